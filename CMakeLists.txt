@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.23)
+
+project(
+  crspline
+  VERSION 0.1.0
+  DESCRIPTION "Header-only C++20 cubic Hermite and Catmull-Rom curves on GLM vectors"
+  LANGUAGES CXX)
+
+include(cmake/dependencies.cmake)
+
+# ---- The library: one INTERFACE target and its header set -------------------
+
+add_library(crspline INTERFACE)
+add_library(crspline::crspline ALIAS crspline)
+target_compile_features(crspline INTERFACE cxx_std_20)
+target_link_libraries(crspline INTERFACE glm::glm)
+target_sources(
+  crspline
+  INTERFACE FILE_SET
+            HEADERS
+            BASE_DIRS
+            include
+            FILES
+            include/crspline/catmull_rom_curve.hpp
+            include/crspline/concepts.hpp
+            include/crspline/config.hpp
+            include/crspline/crspline.hpp
+            include/crspline/error.hpp
+            include/crspline/hermite_segment.hpp
+            include/crspline/options.hpp
+            include/crspline/version.hpp
+            include/crspline/detail/curve_build.hpp
+            include/crspline/detail/glm_vectors.hpp
+            include/crspline/detail/hermite_basis.hpp
+            include/crspline/detail/vec_math.hpp)
+
+# Every header must compile on its own: `all_verify_interface_header_sets`.
+set_target_properties(crspline PROPERTIES VERIFY_INTERFACE_HEADER_SETS ${PROJECT_IS_TOP_LEVEL})
+
+# ---- Options: everything but the library is for crspline's own developers ---
+
+option(CRSPLINE_BUILD_TESTS "Build crspline's tests" ${PROJECT_IS_TOP_LEVEL})
+option(CRSPLINE_BUILD_EXAMPLES "Build crspline's example programs" ${PROJECT_IS_TOP_LEVEL})
+option(CRSPLINE_BUILD_BENCHMARKS "Build crspline's Google Benchmark programs" OFF)
+option(CRSPLINE_INSTALL "Generate crspline's install rules" ${PROJECT_IS_TOP_LEVEL})
+option(CRSPLINE_WARNINGS_AS_ERRORS "Treat warnings in crspline's own targets as errors" OFF)
+
+if(CRSPLINE_BUILD_TESTS OR CRSPLINE_BUILD_EXAMPLES OR CRSPLINE_BUILD_BENCHMARKS)
+  include(cmake/warnings.cmake)
+endif()
+
+if(CRSPLINE_INSTALL)
+  include(cmake/install.cmake)
+endif()
+
+if(CRSPLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(CRSPLINE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(CRSPLINE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,292 @@
+/// @file
+/// @brief `crspline::CatmullRomCurve`: an interpolating cubic curve through points.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <ranges>
+#include <span>
+#include <type_traits>
+#include <utility>
+
+#include "concepts.hpp"
+#include "detail/curve_build.hpp"
+#include "error.hpp"
+#include "hermite_segment.hpp"
+#include "options.hpp"
+
+namespace crspline {
+
+/// @brief A Catmull-Rom (cardinal) curve through a sequence of points.
+///
+/// Segment j is the cubic Hermite piece from point j to point j + 1 over the
+/// knot interval [x(j), x(j+1)). Its tangents come from the neighbouring
+/// points: 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)) on given or uniform
+/// knots, the slope of the parabola through p(j-1), p(j), p(j+1) (times
+/// 2 kappa) on centripetal and chordal knots, and kappa (p1 - p0) / (x1 - x0)
+/// at the ends of an open curve.
+///
+/// Everything is validated and computed once, at construction. Evaluation is
+/// `noexcept`, allocation-free and safe to call from many threads on a const
+/// curve. A moved-from curve may be assigned or destroyed; evaluating it
+/// returns NaN.
+///
+/// @tparam L dimension of the GLM vectors (1 to 4)
+/// @tparam T floating-point scalar type of points, knots and parameters
+/// @tparam Q GLM qualifier (precision and alignment)
+template <glm::length_t L, scalar T = float, glm::qualifier Q = glm::defaultp>
+  requires dimension<L>
+class CatmullRomCurve {
+ public:
+  /// @brief The GLM vector type of the points.
+  using vec_type = glm::vec<L, T, Q>;
+  /// @brief The scalar type.
+  using value_type = T;
+  /// @brief The type `segment(i)` returns.
+  using segment_type = HermiteSegment<L, T, Q>;
+  /// @brief The options type.
+  using options_type = CurveOptions<T>;
+
+  /// @brief A curve through `points` with knots chosen by `options.alpha`.
+  ///
+  /// Knots are t0 = 0 and t(j+1) = t(j) + |p(j+1) - p(j)|^alpha (0, 1, 2, ...
+  /// for the default alpha = 0). The points are copied.
+  /// @pre at least 2 points (3 when closed), all finite; kappa finite;
+  ///   alpha in [0, 1]; with alpha > 0, no two consecutive points coincide
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  explicit CatmullRomCurve(std::span<vec_type const> points, options_type options = {})
+      : options_(options) {
+    if (auto error = detail::build(points, options, data_)) {
+      detail::raise(*error);
+    }
+  }
+
+  /// @brief The same as the span constructor, from a braced list of points.
+  CatmullRomCurve(std::initializer_list<vec_type> points, options_type options = {})
+      : CatmullRomCurve(std::span<vec_type const>(points.begin(), points.size()), options) {}
+
+  /// @brief A key-frame curve: point j is reached at parameter `knots[j]`.
+  ///
+  /// Derivatives are with respect to this parameter (units per second when
+  /// the knots are times in seconds). A closed curve takes points.size() + 1
+  /// knots: the last one is where the loop returns to the first point.
+  /// @pre knots finite and strictly increasing, as many as points (+1 when
+  ///   closed); options.alpha == 0; the point rules of the other constructor
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  CatmullRomCurve(std::span<T const> knots, std::span<vec_type const> points,
+                  options_type options = {})
+      : options_(options) {
+    if (auto error = detail::build(knots, points, options, data_)) {
+      detail::raise(*error);
+    }
+  }
+
+  /// @brief The same as the key-frame span constructor, from braced lists.
+  CatmullRomCurve(std::initializer_list<T> knots, std::initializer_list<vec_type> points,
+                  options_type options = {})
+      : CatmullRomCurve(std::span<T const>(knots.begin(), knots.size()),
+                        std::span<vec_type const>(points.begin(), points.size()), options) {}
+
+  /// @brief Non-throwing construction from points, for builds without exceptions.
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(
+      std::span<vec_type const> points, options_type options = {}, CurveError* error = nullptr) {
+    CatmullRomCurve curve(options);
+    if (auto e = detail::build(points, options, curve.data_)) {
+      if (error != nullptr) {
+        *error = *e;
+      }
+      return std::nullopt;
+    }
+    return curve;
+  }
+
+  /// @brief Non-throwing construction of a key-frame curve.
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(
+      std::span<T const> knots, std::span<vec_type const> points, options_type options = {},
+      CurveError* error = nullptr) {
+    CatmullRomCurve curve(options);
+    if (auto e = detail::build(knots, points, options, curve.data_)) {
+      if (error != nullptr) {
+        *error = *e;
+      }
+      return std::nullopt;
+    }
+    return curve;
+  }
+
+  /// @brief The first knot: where the curve starts (0 for the points-only constructor).
+  [[nodiscard]] T t_min() const noexcept {
+    return data_.knots.empty() ? quiet_nan() : data_.knots.front();
+  }
+
+  /// @brief The last knot: where the curve ends (for a loop, where it is back at point 0).
+  [[nodiscard]] T t_max() const noexcept {
+    return data_.knots.empty() ? quiet_nan() : data_.knots.back();
+  }
+
+  /// @brief Number of segments: points - 1 for an open curve, points for a loop.
+  [[nodiscard]] std::size_t segment_count() const noexcept { return data_.segments.size(); }
+
+  /// @brief The knots, one per point, plus the closing knot of a loop.
+  [[nodiscard]] std::span<T const> knots() const noexcept { return data_.knots; }
+
+  /// @brief The points, as given.
+  [[nodiscard]] std::span<vec_type const> points() const noexcept { return data_.points; }
+
+  /// @brief The derivative with respect to the curve parameter at each point.
+  [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return data_.tangents; }
+
+  /// @brief The options the curve was built with.
+  [[nodiscard]] options_type const& options() const noexcept { return options_; }
+
+  /// @brief True for a loop.
+  [[nodiscard]] bool closed() const noexcept { return options_.closed; }
+
+  /// @brief Segment i on the unit parameter: its tangents are the curve-parameter
+  /// derivatives times the knot interval.
+  /// @pre i < segment_count(); a larger i gives the last segment (never out of bounds)
+  [[nodiscard]] segment_type segment(std::size_t i) const noexcept {
+    if (data_.segments.empty()) {
+      vec_type const nan(quiet_nan());
+      return segment_type{nan, nan, nan, nan};
+    }
+    return data_.segments[std::min(i, data_.segments.size() - 1)];
+  }
+
+  /// @brief The segment that parameter x falls in, after clamping (open) or
+  /// wrapping (closed) it into [t_min(), t_max()].
+  ///
+  /// Segment j covers [x(j), x(j+1)); t_max() belongs to the last segment; NaN
+  /// gives the last segment.
+  [[nodiscard]] std::size_t find_segment(T x) const noexcept {
+    return data_.segments.empty() ? 0 : locate(x).index;
+  }
+
+  /// @brief The position at curve parameter x.
+  ///
+  /// An open curve clamps x to [t_min(), t_max()]; a loop wraps x with the
+  /// period t_max() - t_min(). NaN in gives NaN out.
+  [[nodiscard]] vec_type position(T x) const noexcept { return derivative<0>(x); }
+
+  /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
+  ///
+  /// The segment's unit-parameter derivative divided by h^Order, h the knot
+  /// interval (the seed's chain rule). Past the ends of an open curve the
+  /// parameter is clamped, so derivatives there are those at the end.
+  /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
+  template <int Order = 1>
+    requires derivative_order<Order>
+  [[nodiscard]] vec_type derivative(T x) const noexcept {
+    if (data_.segments.empty()) {
+      return vec_type(quiet_nan());
+    }
+    Location const at = locate(x);
+    vec_type const d = data_.segments[at.index].template derivative<Order>(at.t);
+    if constexpr (Order == 0) {
+      return d;
+    } else {
+      T const inverse = T(1) / at.h;
+      T scale = inverse;
+      for (int k = 1; k < Order; ++k) {
+        scale *= inverse;
+      }
+      return scale * d;
+    }
+  }
+
+ private:
+  struct Location {
+    std::size_t index;  // segment
+    T t;                // local parameter in [0, 1] (NaN for NaN input)
+    T h;                // knot interval of the segment
+  };
+
+  static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
+
+  // Only try_create uses this: options set, data filled by the builder.
+  explicit CatmullRomCurve(options_type const& options) : options_(options) {}
+
+  // Clamps or wraps x into the domain and finds its segment. The comparisons
+  // are written so that NaN passes through untouched.
+  [[nodiscard]] Location locate(T x) const noexcept {
+    std::vector<T> const& k = data_.knots;
+    T const lo = k.front();
+    T const hi = k.back();
+    if (options_.closed) {
+      if (!(x >= lo && x <= hi)) {
+        T const period = hi - lo;
+        T r = std::fmod(x - lo, period);
+        if (r < T(0)) {
+          r += period;
+        }
+        x = std::min(lo + r, hi);
+      }
+    } else {
+      x = x < lo ? lo : (x > hi ? hi : x);
+    }
+    std::size_t const count = data_.segments.size();
+    // Interior knots k[1] .. k[count - 1] separate the segments.
+    auto const first = k.begin() + 1;
+    auto const last = k.begin() + static_cast<std::ptrdiff_t>(count);
+    std::size_t const j = static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
+    T const h = k[j + 1] - k[j];
+    return Location{j, (x - k[j]) / h, h};
+  }
+
+  detail::CurveData<L, T, Q> data_;
+  options_type options_;
+};
+
+namespace detail {
+
+template <typename V>
+struct vec_traits;
+
+template <glm::length_t L, typename T, glm::qualifier Q>
+struct vec_traits<glm::vec<L, T, Q>> {
+  static constexpr glm::length_t length = L;
+  using value_type = T;
+  static constexpr glm::qualifier qualifier = Q;
+};
+
+// The GLM vector type a range of points holds.
+template <typename R>
+using range_vec_traits = vec_traits<std::remove_cvref_t<std::ranges::range_value_t<R>>>;
+
+}  // namespace detail
+
+/// @brief Deduces the curve type from a contiguous range of GLM vectors:
+/// `CatmullRomCurve curve(std::vector<glm::vec3>{...})`.
+template <std::ranges::contiguous_range R>
+CatmullRomCurve(R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
+                                        typename detail::range_vec_traits<R>::value_type,
+                                        detail::range_vec_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from points and options.
+template <std::ranges::contiguous_range R, typename T>
+CatmullRomCurve(R&&, CurveOptions<T>) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
+                                                         typename detail::range_vec_traits<R>::value_type,
+                                                         detail::range_vec_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from key-frame knots and points.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+CatmullRomCurve(K&&, R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
+                                             typename detail::range_vec_traits<R>::value_type,
+                                             detail::range_vec_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from key-frame knots, points and options.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R, typename T>
+CatmullRomCurve(K&&, R&&, CurveOptions<T>)
+    -> CatmullRomCurve<detail::range_vec_traits<R>::length,
+                       typename detail::range_vec_traits<R>::value_type,
+                       detail::range_vec_traits<R>::qualifier>;
+
+}  // namespace crspline

@@ -1,0 +1,11 @@
+/// @file
+/// @brief The umbrella header: every public crspline header.
+#pragma once
+
+#include "catmull_rom_curve.hpp"  // IWYU pragma: export
+#include "concepts.hpp"           // IWYU pragma: export
+#include "config.hpp"             // IWYU pragma: export
+#include "error.hpp"              // IWYU pragma: export
+#include "hermite_segment.hpp"    // IWYU pragma: export
+#include "options.hpp"            // IWYU pragma: export
+#include "version.hpp"            // IWYU pragma: export

@@ -1,0 +1,127 @@
+/// @file
+/// @brief What crspline reports when it refuses input: `CurveError` and `InvalidCurveError`.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "config.hpp"
+
+namespace crspline {
+
+/// @brief Which construction rule the input broke.
+enum class ErrorCode {
+  too_few_points,        ///< fewer than 2 points (3 for a closed curve)
+  knot_count_mismatch,   ///< explicit knots: not points.size() (+1 when closed) of them
+  point_not_finite,      ///< a point has a NaN or infinite coordinate
+  knot_not_finite,       ///< a knot is NaN or infinite
+  knots_not_increasing,  ///< explicit knots: knot[index] <= knot[index - 1]
+  kappa_not_finite,      ///< options.kappa is NaN or infinite
+  alpha_out_of_range,    ///< options.alpha is not in [0, 1] (or is NaN)
+  alpha_with_knots,      ///< options.alpha != 0 together with explicit knots
+  zero_knot_interval,    ///< alpha > 0 and points index, index + 1 coincide (or are too close to
+                         ///< give a representable knot step)
+  not_representable,     ///< the tangents or knots overflow the scalar type
+};
+
+/// @brief A construction error: the rule broken, where, and the offending value.
+///
+/// Returned by the `try_create` functions and carried by `InvalidCurveError`;
+/// `message()` is the same text in both.
+struct CurveError {
+  ErrorCode code{};       ///< the rule broken
+  std::size_t index = 0;  ///< the point, knot or interval concerned (0 for options)
+  std::size_t count = 0;  ///< for counts: what was given; for points: the component
+  double value = 0;       ///< the offending value, where there is one
+
+  /// @brief A one-line description that says what is wrong and where.
+  [[nodiscard]] std::string message() const {
+    char buffer[256];
+    char const* const prefix = "crspline::CatmullRomCurve: ";
+    static constexpr char axes[] = "xyzw";
+    switch (code) {
+      case ErrorCode::too_few_points:
+        std::snprintf(buffer, sizeof buffer, "%sneeds at least %zu points, got %zu", prefix, index,
+                      count);
+        break;
+      case ErrorCode::knot_count_mismatch:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sexpected %zu knots (one per point, one more to close a loop), got %zu",
+                      prefix, index, count);
+        break;
+      case ErrorCode::point_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%spoint %zu has a non-finite coordinate (%c = %g)",
+                      prefix, index, axes[count < 4 ? count : 0], value);
+        break;
+      case ErrorCode::knot_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%sknot %zu is not finite (%g)", prefix, index,
+                      value);
+        break;
+      case ErrorCode::knots_not_increasing:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sknot %zu (%.17g) is not greater than knot %zu: knots must be strictly "
+                      "increasing",
+                      prefix, index, value, index - 1);
+        break;
+      case ErrorCode::kappa_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%soption kappa is not finite (%g)", prefix, value);
+        break;
+      case ErrorCode::alpha_out_of_range:
+        std::snprintf(buffer, sizeof buffer, "%soption alpha = %g is outside [0, 1]", prefix,
+                      value);
+        break;
+      case ErrorCode::alpha_with_knots:
+        std::snprintf(buffer, sizeof buffer,
+                      "%soption alpha = %g conflicts with explicit knots: alpha must be 0 when "
+                      "knots are given",
+                      prefix, value);
+        break;
+      case ErrorCode::zero_knot_interval:
+        std::snprintf(buffer, sizeof buffer,
+                      "%spoints %zu and %zu are %g apart, which gives no knot interval with "
+                      "alpha > 0",
+                      prefix, index, count, value);
+        break;
+      case ErrorCode::not_representable:
+        std::snprintf(buffer, sizeof buffer,
+                      "%ssegment %zu overflows the scalar type (coordinates or knots too large)",
+                      prefix, index);
+        break;
+    }
+    return buffer;
+  }
+};
+
+/// @brief The exception the throwing constructors raise: a `std::invalid_argument`
+/// whose `what()` is `CurveError::message()`.
+class InvalidCurveError : public std::invalid_argument {
+ public:
+  /// @brief Wraps the error; the message is computed once, here.
+  explicit InvalidCurveError(CurveError const& error)
+      : std::invalid_argument(error.message()), error_(error) {}
+
+  /// @brief The structured error, for code that wants the index or the rule.
+  [[nodiscard]] CurveError const& error() const noexcept { return error_; }
+
+ private:
+  CurveError error_;
+};
+
+namespace detail {
+
+// The one place a construction error leaves the library.
+[[noreturn]] inline void raise(CurveError const& error) {
+#if CRSPLINE_HAS_EXCEPTIONS
+  throw InvalidCurveError(error);
+#else
+  std::fprintf(stderr, "%s\n", error.message().c_str());
+  std::abort();
+#endif
+}
+
+}  // namespace detail
+
+}  // namespace crspline

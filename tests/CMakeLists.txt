@@ -1,0 +1,54 @@
+# crspline's tests: Catch2 (v3 when installed, else v2), compile-time tests
+# and a program built without exceptions.
+
+find_package(Catch2 3 CONFIG QUIET)
+if(Catch2_FOUND)
+  set(CRSPLINE_CATCH2_MAJOR 3)
+else()
+  find_package(Catch2 2 CONFIG QUIET)
+  if(NOT Catch2_FOUND)
+    message(
+      FATAL_ERROR
+        "crspline's tests need Catch2 (v2 or v3). Install it (Debian/Ubuntu: apt-get install "
+        "catch2; Fedora: dnf install catch2-devel; Homebrew: brew install catch2; vcpkg: vcpkg "
+        "install catch2) or configure with -DCRSPLINE_BUILD_TESTS=OFF.")
+  endif()
+  set(CRSPLINE_CATCH2_MAJOR 2)
+endif()
+message(STATUS "crspline: testing with Catch2 v${CRSPLINE_CATCH2_MAJOR}")
+
+add_executable(
+  crspline_tests
+  catmull_rom_curve_test.cpp
+  curve_errors_test.cpp
+  hermite_segment_test.cpp)
+if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
+  target_link_libraries(crspline_tests PRIVATE Catch2::Catch2WithMain)
+else()
+  target_sources(crspline_tests PRIVATE main.cpp)
+  target_link_libraries(crspline_tests PRIVATE Catch2::Catch2)
+endif()
+target_link_libraries(crspline_tests PRIVATE crspline::crspline)
+target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
+crspline_target_warnings(crspline_tests)
+add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
+
+# static_assert-only tests: building this library is running them.
+add_library(crspline_static_tests OBJECT static/curve_static.cpp static/segment_static.cpp
+                                         static/version_static.cpp)
+target_link_libraries(crspline_static_tests PRIVATE crspline::crspline)
+target_compile_definitions(
+  crspline_static_tests
+  PRIVATE CRSPLINE_PROJECT_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+          CRSPLINE_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+          CRSPLINE_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+crspline_target_warnings(crspline_static_tests)
+
+# Engines often build without exceptions or RTTI: try_create must serve them.
+if(NOT MSVC)
+  add_executable(crspline_no_exceptions_test no_exceptions_test.cpp)
+  target_link_libraries(crspline_no_exceptions_test PRIVATE crspline::crspline)
+  target_compile_options(crspline_no_exceptions_test PRIVATE -fno-exceptions -fno-rtti)
+  crspline_target_warnings(crspline_no_exceptions_test)
+  add_test(NAME crspline_no_exceptions_test COMMAND crspline_no_exceptions_test)
+endif()

@@ -1,0 +1,465 @@
+// CatmullRomCurve evaluation against independent formulations: GLM's
+// catmullRom, the cardinal matrix form, Barry-Goldman's pyramid, the issue's
+// rules restated naively, finite differences and affine re-timing.
+#include <crspline/catmull_rom_curve.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include <glm/gtx/spline.hpp>
+
+#include "reference.hpp"
+#include "test_framework.hpp"
+
+using crspline::CatmullRomCurve;
+using crspline::CurveOptions;
+using crspline::test::Config;
+using crspline::test::max_abs;
+using crspline::test::near;
+using crspline::test::str;
+
+namespace {
+
+// Tolerance for values of size `scale`, a few hundred ulps.
+template <typename T>
+T tolerance(T scale) {
+  return T(256) * std::numeric_limits<T>::epsilon() * std::max(scale, T(1));
+}
+
+template <typename V>
+auto data_scale(std::vector<V> const& points) {
+  typename V::value_type s(0);
+  for (auto const& p : points) {
+    s = std::max(s, max_abs(p));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("Uniform curves agree with glm::catmullRom on interior segments", "[curve]",
+                   (Config<2, float>), (Config<3, float>), (Config<4, float>),
+                   (Config<2, double>), (Config<3, double>), (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(11);
+  auto const p = crspline::test::random_points<L, T>(rng, 12);
+  CatmullRomCurve<L, T> const curve(p);
+  REQUIRE(curve.segment_count() == p.size() - 1);
+  for (std::size_t j = 1; j + 2 < p.size(); ++j) {
+    for (T u : {T(0), T(0.1), T(0.25), T(0.5), T(0.9), T(0.999)}) {
+      T const x = T(j) + u;
+      auto const expected = glm::catmullRom(p[j - 1], p[j], p[j + 1], p[j + 2], u);
+      INFO("segment " << j << " u = " << u << " got " << str(curve.position(x)) << " want "
+                      << str(expected));
+      CHECK(near(curve.position(x), expected, tolerance(data_scale(p))));
+    }
+  }
+}
+
+TEST_CASE("Uniform cardinal curves match the four-point matrix form for any kappa", "[curve]") {
+  std::mt19937 rng(12);
+  auto const p = crspline::test::random_points<3, double>(rng, 9);
+  for (double kappa : {0.0, 0.25, 0.5, 0.8, 1.0, -0.3}) {
+    CatmullRomCurve<3, double> const curve(p, CurveOptions<double>{.kappa = kappa});
+    for (std::size_t j = 1; j + 2 < p.size(); ++j) {
+      for (double u = 0; u < 1; u += 0.125) {
+        INFO("kappa " << kappa << " segment " << j << " u " << u);
+        auto const expected =
+            crspline::test::cardinal_matrix(p[j - 1], p[j], p[j + 1], p[j + 2], kappa, u);
+        CHECK(near(curve.position(double(j) + u), expected, 1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("Uniform end segments follow the seed's end rule kappa (p1 - p0)", "[curve]") {
+  std::vector<glm::dvec2> const p{{0, 0}, {2, 1}, {3, 4}, {6, 4}};
+  for (double kappa : {0.5, 0.3}) {
+    CatmullRomCurve<2, double> const curve(p, {.kappa = kappa});
+    CHECK(near(curve.tangents()[0], kappa * (p[1] - p[0]), 1e-15));
+    CHECK(near(curve.tangents()[3], kappa * (p[3] - p[2]), 1e-15));
+    CHECK(near(curve.tangents()[1], kappa * (p[2] - p[0]), 1e-15));
+    CHECK(near(curve.derivative(0.0), kappa * (p[1] - p[0]), 1e-15));
+    CHECK(near(curve.derivative(3.0), kappa * (p[3] - p[2]), 1e-15));
+    // The first segment is the seed's Hermite cubic with those tangents.
+    for (double u = 0; u <= 1; u += 0.25) {
+      auto const expected = crspline::test::seed_hermite<0>(
+          p[0], kappa * (p[1] - p[0]), p[1], kappa * (p[2] - p[0]), u);
+      CHECK(near(curve.position(u), expected, 1e-14));
+    }
+  }
+}
+
+TEST_CASE("A two-point curve is the straight segment between them", "[curve]") {
+  glm::dvec3 const a(1, -1, 2);
+  glm::dvec3 const b(3, 5, -1);
+  CatmullRomCurve<3, double> const curve{a, b};
+  REQUIRE(curve.segment_count() == 1);
+  for (double x = 0; x <= 1; x += 0.125) {
+    glm::dvec3 const p = curve.position(x);
+    // Collinear with a and b and between them.
+    glm::dvec3 const along = p - a;
+    double const s = glm::dot(along, b - a) / glm::dot(b - a, b - a);
+    CHECK(near(p, a + s * (b - a), 1e-14));
+    CHECK(s >= -1e-15);
+    CHECK(s <= 1 + 1e-15);
+  }
+}
+
+TEMPLATE_TEST_CASE("Centripetal and chordal curves match Barry-Goldman's pyramid", "[curve]",
+                   (Config<2, double>), (Config<3, double>), (Config<3, float>),
+                   (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(13);
+  auto const p = crspline::test::random_points<L, T>(rng, 10);
+  for (T alpha : {T(0.5), T(1), T(0.25), T(0)}) {
+    CatmullRomCurve<L, T> const curve(p, {.alpha = alpha});
+    auto const k = curve.knots();
+    REQUIRE(k.size() == p.size());
+    // Knots: t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha.
+    CHECK(k[0] == T(0));
+    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+      double const step =
+          std::pow(glm::length(glm::vec<L, double>(p[j + 1] - p[j])), double(alpha));
+      CHECK(std::fabs(double(k[j + 1] - k[j]) - step) <= 1e-5 * step);
+    }
+    for (std::size_t j = 1; j + 2 < p.size(); ++j) {
+      for (T u : {T(0), T(0.2), T(0.5), T(0.75), T(0.95)}) {
+        T const x = k[j] + u * (k[j + 1] - k[j]);
+        auto const expected = crspline::test::barry_goldman(p[j - 1], p[j], p[j + 1], p[j + 2],
+                                                            k[j - 1], k[j], k[j + 1], k[j + 2], x);
+        INFO("alpha " << alpha << " segment " << j << " u " << u << " got "
+                      << str(curve.position(x)) << " want " << str(expected));
+        CHECK(near(curve.position(x), expected, T(16) * tolerance(data_scale(p))));
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Every parametrization agrees with the restated rules on every segment",
+                   "[curve]", (Config<1, double>), (Config<2, double>), (Config<3, double>),
+                   (Config<4, double>), (Config<3, float>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  using V = typename TestType::vec;
+  std::mt19937 rng(14);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::size_t const n = 2 + static_cast<std::size_t>(trial % 7);
+    bool const closed = trial % 3 == 0 && n >= 3;
+    auto const p = crspline::test::random_points<L, T>(rng, n);
+    T const kappa = std::uniform_real_distribution<T>(T(0), T(1))(rng);
+    T const alpha = T(trial % 4) / T(3);
+    auto const explicit_knots =
+        crspline::test::random_knots<T>(rng, closed ? n + 1 : n, T(-5), T(0.1), T(4));
+    CatmullRomCurve<L, T> const automatic(p, {.kappa = kappa, .alpha = alpha, .closed = closed});
+    CatmullRomCurve<L, T> const keyed(explicit_knots, p, {.kappa = kappa, .closed = closed});
+    std::vector<T> const auto_knots(automatic.knots().begin(), automatic.knots().end());
+    T const tol = T(64) * tolerance(data_scale(p));
+    for (int i = 0; i <= 64; ++i) {
+      // Rounding must not carry the last sample past t_max: on a loop that
+      // wraps to the first segment, where second derivatives differ.
+      auto const at = [i](std::vector<T> const& k) {
+        return i == 64 ? k.back() : k.front() + (k.back() - k.front()) * T(i) / T(64);
+      };
+      T const sa = at(auto_knots);
+      T const sk = at(explicit_knots);
+      INFO("trial " << trial << " n " << n << " closed " << closed << " alpha " << alpha
+                    << " kappa " << kappa << " i " << i);
+      using crspline::test::spec_curve;
+      bool const parabola = alpha != T(0);
+      CHECK(near(automatic.position(sa),
+                 spec_curve<0, V>(auto_knots, p, kappa, closed, parabola, sa), tol));
+      CHECK(near(automatic.derivative(sa),
+                 spec_curve<1, V>(auto_knots, p, kappa, closed, parabola, sa), T(4) * tol));
+      CHECK(near(keyed.position(sk), spec_curve<0, V>(explicit_knots, p, kappa, closed, false, sk),
+                 tol));
+      CHECK(near(keyed.template derivative<1>(sk),
+                 spec_curve<1, V>(explicit_knots, p, kappa, closed, false, sk), T(4) * tol));
+      CHECK(near(keyed.template derivative<2>(sk),
+                 spec_curve<2, V>(explicit_knots, p, kappa, closed, false, sk), T(64) * tol));
+      CHECK(near(keyed.template derivative<3>(sk),
+                 spec_curve<3, V>(explicit_knots, p, kappa, closed, false, sk), T(512) * tol));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Curves pass exactly through every point at its knot", "[curve]",
+                   (Config<1, float>), (Config<2, float>), (Config<3, float>), (Config<4, float>),
+                   (Config<1, double>), (Config<2, double>), (Config<3, double>),
+                   (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(15);
+  auto const p = crspline::test::random_points<L, T>(rng, 9, T(1e4));
+  for (bool closed : {false, true}) {
+    for (T alpha : {T(0), T(0.5), T(1)}) {
+      CatmullRomCurve<L, T> const curve(p, {.alpha = alpha, .closed = closed});
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        INFO("closed " << closed << " alpha " << alpha << " point " << j);
+        CHECK(curve.position(curve.knots()[j]) == p[j]);
+      }
+      if (closed) {
+        CHECK(curve.position(curve.t_max()) == p[0]);
+      }
+    }
+    auto const k = crspline::test::random_knots<T>(rng, closed ? p.size() + 1 : p.size(), T(3));
+    CatmullRomCurve<L, T> const keyed(k, p, {.closed = closed});
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      CHECK(keyed.position(k[j]) == p[j]);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Derivatives of every order agree with finite differences of positions",
+                   "[curve]", (Config<1, double>), (Config<2, double>), (Config<3, double>),
+                   (Config<4, double>)) {
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(16);
+  auto const p = crspline::test::random_points<L, double>(rng, 8);
+  auto const keys = crspline::test::random_knots<double>(rng, 8, 2.0, 0.3, 5.0);
+  std::vector<CatmullRomCurve<L, double>> curves;
+  curves.emplace_back(p);
+  curves.emplace_back(p, CurveOptions<double>{.alpha = 0.5});
+  curves.emplace_back(p, CurveOptions<double>{.kappa = 0.7, .alpha = 1.0, .closed = true});
+  curves.emplace_back(keys, p);
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    auto const& curve = curves[c];
+    auto const f = [&](double x) { return curve.position(x); };
+    auto const k = curve.knots();
+    for (std::size_t j = 0; j + 1 < k.size(); ++j) {
+      double const h = k[j + 1] - k[j];
+      for (double u : {0.3, 0.5, 0.7}) {
+        double const x = k[j] + u * h;
+        INFO("curve " << c << " segment " << j << " u " << u);
+        using crspline::test::finite_difference;
+        double const scale = max_abs(curve.position(x)) + 1;
+        CHECK(near(curve.template derivative<1>(x), finite_difference<1>(f, x, 1e-3 * h),
+                   1e-8 * scale / h));
+        CHECK(near(curve.template derivative<2>(x), finite_difference<2>(f, x, 1e-2 * h),
+                   1e-7 * scale / (h * h)));
+        CHECK(near(curve.template derivative<3>(x), finite_difference<3>(f, x, 5e-2 * h),
+                   1e-7 * scale / (h * h * h)));
+        CHECK(curve.template derivative<0>(x) == curve.position(x));
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Curves are C1 at interior knots: values and first derivatives meet",
+                   "[curve]", (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(17);
+  auto const p = crspline::test::random_points<L, T>(rng, 10);
+  auto const keys = crspline::test::random_knots<T>(rng, 10, T(0), T(0.01), T(10));
+  std::vector<CatmullRomCurve<L, T>> curves;
+  curves.emplace_back(p);
+  curves.emplace_back(p, CurveOptions<T>{.alpha = T(0.5)});
+  curves.emplace_back(p, CurveOptions<T>{.alpha = T(1)});
+  curves.emplace_back(keys, p);
+  for (auto const& curve : curves) {
+    auto const k = curve.knots();
+    T const tol = T(64) * tolerance(data_scale(p));
+    for (std::size_t j = 1; j + 1 < k.size(); ++j) {
+      auto const left = curve.segment(j - 1);
+      auto const right = curve.segment(j);
+      T const h_left = k[j] - k[j - 1];
+      T const h_right = k[j + 1] - k[j];
+      INFO("knot " << j);
+      CHECK(left.position(T(1)) == right.position(T(0)));
+      auto const d_left = left.derivative(T(1)) / h_left;
+      auto const d_right = right.derivative(T(0)) / h_right;
+      CHECK(near(d_left, d_right, tol / std::min(h_left, h_right)));
+      CHECK(near(curve.derivative(k[j]), curve.tangents()[j], tol / h_right));
+    }
+  }
+}
+
+TEST_CASE("Key frames on evenly spaced times are the unit curve re-timed", "[curve]") {
+  std::mt19937 rng(18);
+  auto const p = crspline::test::random_points<3, double>(rng, 7);
+  for (bool closed : {false, true}) {
+    double const a = 1e3;  // start time
+    double const b = 0.04;  // seconds per key
+    std::vector<double> keys(closed ? p.size() + 1 : p.size());
+    for (std::size_t j = 0; j < keys.size(); ++j) {
+      keys[j] = a + b * double(j);
+    }
+    CatmullRomCurve<3, double> const unit(p, {.kappa = 0.6, .closed = closed});
+    CatmullRomCurve<3, double> const timed(keys, p, {.kappa = 0.6, .closed = closed});
+    REQUIRE(timed.segment_count() == unit.segment_count());
+    for (double u = 0; u <= unit.t_max(); u += 0.0625) {
+      double const x = a + b * u;
+      INFO("closed " << closed << " u " << u);
+      CHECK(near(timed.position(x), unit.position(u), 1e-9));
+      CHECK(near(timed.derivative<1>(x), unit.derivative<1>(u) / b, 1e-9 / b));
+      CHECK(near(timed.derivative<2>(x), unit.derivative<2>(u) / (b * b), 1e-8 / (b * b)));
+      CHECK(near(timed.derivative<3>(x), unit.derivative<3>(u) / (b * b * b),
+                 1e-7 / (b * b * b)));
+    }
+  }
+}
+
+TEST_CASE("Key-frame interior tangents are 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1))",
+          "[curve]") {
+  std::vector<double> const x{0.0, 0.5, 2.0, 2.25, 4.0};
+  std::vector<glm::dvec2> const p{{0, 0}, {1, 3}, {4, 1}, {5, 5}, {2, 8}};
+  double const kappa = 0.5;
+  CatmullRomCurve<2, double> const curve(x, p, {.kappa = kappa});
+  auto const m = curve.tangents();
+  CHECK(near(m[0], kappa * (p[1] - p[0]) / (x[1] - x[0]), 1e-15));
+  for (std::size_t j = 1; j + 1 < p.size(); ++j) {
+    CHECK(near(m[j], 2 * kappa * (p[j + 1] - p[j - 1]) / (x[j + 1] - x[j - 1]), 1e-14));
+  }
+  CHECK(near(m[4], kappa * (p[4] - p[3]) / (x[4] - x[3]), 1e-15));
+  // Segment tangents carry the seed's chain rule: times the interval.
+  for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+    double const h = x[j + 1] - x[j];
+    CHECK(near(curve.segment(j).m0, h * m[j], 1e-14));
+    CHECK(near(curve.segment(j).m1, h * m[j + 1], 1e-14));
+  }
+}
+
+TEMPLATE_TEST_CASE("Closed curves are periodic and C1 at the seam", "[curve]",
+                   (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(19);
+  auto const p = crspline::test::random_points<L, T>(rng, 6);
+  auto const keys = crspline::test::random_knots<T>(rng, 7, T(-2));
+  std::vector<CatmullRomCurve<L, T>> curves;
+  curves.emplace_back(p, CurveOptions<T>{.closed = true});
+  curves.emplace_back(p, CurveOptions<T>{.alpha = T(0.5), .closed = true});
+  curves.emplace_back(keys, p, CurveOptions<T>{.kappa = T(0.4), .closed = true});
+  for (auto const& curve : curves) {
+    REQUIRE(curve.segment_count() == p.size());
+    REQUIRE(curve.knots().size() == p.size() + 1);
+    T const period = curve.t_max() - curve.t_min();
+    T const tol = T(64) * tolerance(data_scale(p)) * (T(1) + std::fabs(curve.t_max()));
+    for (int i = 0; i < 40; ++i) {
+      T const x = curve.t_min() + period * T(i) / T(40);
+      INFO("i " << i);
+      CHECK(near(curve.position(x + period), curve.position(x), T(8) * tol));
+      CHECK(near(curve.position(x - T(3) * period), curve.position(x), T(8) * tol));
+      CHECK(near(curve.derivative(x + T(2) * period), curve.derivative(x), T(64) * tol));
+    }
+    auto const last = curve.segment(curve.segment_count() - 1);
+    auto const first = curve.segment(0);
+    T const h_last = curve.knots()[p.size()] - curve.knots()[p.size() - 1];
+    T const h_first = curve.knots()[1] - curve.knots()[0];
+    CHECK(last.position(T(1)) == p[0]);
+    CHECK(near(last.derivative(T(1)) / h_last, first.derivative(T(0)) / h_first,
+               tol / std::min(h_last, h_first)));
+    // The first tangent uses the last point as its left neighbour.
+    T const kappa = curve.options().kappa;
+    if (curve.options().alpha == T(0)) {
+      auto const expected = T(2) * kappa * (p[1] - p[p.size() - 1]) / (h_first + h_last);
+      CHECK(near(curve.tangents()[0], expected, tol));
+    }
+  }
+}
+
+TEST_CASE("Points-only loops close with the distance from the last point to the first",
+          "[curve]") {
+  std::vector<glm::dvec2> const square{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  CatmullRomCurve<2, double> const chordal(square, {.alpha = 1, .closed = true});
+  CHECK(chordal.t_max() == 16.0);
+  CHECK(chordal.knots()[3] == 12.0);
+  CatmullRomCurve<2, double> const uniform(square, {.closed = true});
+  CHECK(uniform.t_max() == 4.0);
+  // A square's uniform closed Catmull-Rom curve has the square's symmetry.
+  for (double u = 0; u < 1; u += 0.125) {
+    glm::dvec2 const a = uniform.position(u);
+    glm::dvec2 const b = uniform.position(u + 1);  // rotated by 90 degrees about (2, 2)
+    glm::dvec2 const rotated(2 - (a.y - 2), 2 + (a.x - 2));
+    CHECK(near(b, rotated, 1e-14));
+  }
+}
+
+TEST_CASE("Open curves clamp the parameter; NaN in gives NaN out", "[curve]") {
+  std::vector<glm::vec3> const p{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 1, 2}};
+  CatmullRomCurve const curve(p, CurveOptions<float>{.alpha = 0.5f});
+  CHECK(curve.position(-10.0f) == p.front());
+  CHECK(curve.position(curve.t_max() + 1.0f) == p.back());
+  CHECK(curve.position(-std::numeric_limits<float>::infinity()) == p.front());
+  CHECK(curve.position(std::numeric_limits<float>::infinity()) == p.back());
+  CHECK(curve.derivative(-1.0f) == curve.derivative(0.0f));
+  float const nan = std::numeric_limits<float>::quiet_NaN();
+  CHECK(crspline::test::is_nan(curve.position(nan)));
+  CHECK(crspline::test::is_nan(curve.derivative<2>(nan)));
+  CatmullRomCurve<3, float> const loop(p, {.closed = true});
+  CHECK(crspline::test::is_nan(loop.position(nan)));
+  CHECK(crspline::test::is_nan(loop.position(std::numeric_limits<float>::infinity())));
+  CHECK(loop.find_segment(nan) < loop.segment_count());
+}
+
+TEST_CASE("find_segment gives half-open segments with the last knot in the last", "[curve]") {
+  std::vector<double> const x{0.0, 1.0, 1.5, 4.0};
+  std::vector<glm::dvec2> const p{{0, 0}, {1, 1}, {2, 0}, {3, 1}};
+  CatmullRomCurve<2, double> const curve(x, p);
+  CHECK(curve.find_segment(-1.0) == 0);
+  CHECK(curve.find_segment(0.0) == 0);
+  CHECK(curve.find_segment(std::nextafter(1.0, 0.0)) == 0);
+  CHECK(curve.find_segment(1.0) == 1);
+  CHECK(curve.find_segment(1.49) == 1);
+  CHECK(curve.find_segment(1.5) == 2);
+  CHECK(curve.find_segment(4.0) == 2);
+  CHECK(curve.find_segment(9.0) == 2);
+  CatmullRomCurve<2, double> const loop(std::vector<double>{0, 1, 1.5, 4, 5}, p, {.closed = true});
+  CHECK(loop.find_segment(4.5) == 3);
+  CHECK(loop.find_segment(5.0) == 3);
+  CHECK(loop.find_segment(5.25) == 0);
+  CHECK(loop.find_segment(-0.25) == 3);
+}
+
+TEST_CASE("Uniform curves accept holds: repeated consecutive points", "[curve]") {
+  std::vector<glm::dvec2> const p{{0, 0}, {1, 1}, {1, 1}, {3, 0}};
+  CatmullRomCurve<2, double> const curve(p);
+  CHECK(curve.position(1.0) == p[1]);
+  CHECK(curve.position(2.0) == p[2]);
+  for (double x = 0; x <= 3; x += 0.125) {
+    auto const v = curve.position(x);
+    CHECK(std::isfinite(v.x));
+    CHECK(std::isfinite(v.y));
+  }
+}
+
+TEST_CASE("Construction reads naturally: CTAD and braced lists", "[curve]") {
+  CatmullRomCurve const from_vector(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(from_vector)>,
+                                CatmullRomCurve<3, float>>);
+  CatmullRomCurve const from_list{glm::dvec2(0, 0), glm::dvec2(1, 2), glm::dvec2(3, 1)};
+  STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(from_list)>,
+                                CatmullRomCurve<2, double>>);
+  std::vector<double> const times{0.0, 0.5, 2.0};
+  std::vector<glm::dvec4> const keys{glm::dvec4(0), glm::dvec4(1), glm::dvec4(3)};
+  CatmullRomCurve const keyed(times, keys);
+  STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(keyed)>, CatmullRomCurve<4, double>>);
+  CHECK(keyed.t_max() == 2.0);
+  CHECK(from_list.segment_count() == 2);
+  CHECK(from_vector.position(2.0f) == glm::vec3(1, 1, 0));
+}
+
+TEST_CASE("Copies evaluate the same; a moved-from curve returns NaN and never crashes",
+          "[curve]") {
+  std::mt19937 rng(20);
+  auto const p = crspline::test::random_points<3, double>(rng, 5);
+  CatmullRomCurve<3, double> original(p, {.alpha = 0.5});
+  CatmullRomCurve<3, double> const copy = original;
+  CatmullRomCurve<3, double> const moved = std::move(original);
+  for (double x = 0; x < copy.t_max(); x += 0.3) {
+    CHECK(copy.position(x) == moved.position(x));
+  }
+  // NOLINTBEGIN(bugprone-use-after-move): the moved-from state is what is tested.
+  CHECK(crspline::test::is_nan(original.position(0.5)));
+  CHECK(crspline::test::is_nan(original.derivative<3>(0.5)));
+  CHECK(crspline::test::is_nan(original.segment(0).p0));
+  CHECK(original.segment_count() == 0);
+  CHECK(std::isnan(original.t_max()));
+  // NOLINTEND(bugprone-use-after-move)
+}
