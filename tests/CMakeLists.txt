@@ -19,6 +19,7 @@ message(STATUS "crspline: testing with Catch2 v${CRSPLINE_CATCH2_MAJOR}")
 
 add_executable(
   crspline_tests
+  batch_test.cpp
   catmull_rom_curve_test.cpp
   curve_errors_test.cpp
   hermite_segment_test.cpp)

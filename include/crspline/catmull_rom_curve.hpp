@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "concepts.hpp"
+#include "detail/batch.hpp"
 #include "detail/curve_build.hpp"
 #include "error.hpp"
 #include "hermite_segment.hpp"
@@ -165,7 +166,8 @@ class CatmullRomCurve {
   /// wrapping (closed) it into [t_min(), t_max()].
   ///
   /// Segment j covers [x(j), x(j+1)); t_max() belongs to the last segment; NaN
-  /// gives the last segment.
+  /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
+  /// binary search inside a bucket only where knots cluster.
   [[nodiscard]] std::size_t find_segment(T x) const noexcept {
     return data_.segments.empty() ? 0 : locate(x).index;
   }
@@ -189,24 +191,93 @@ class CatmullRomCurve {
       return vec_type(quiet_nan());
     }
     Location const at = locate(x);
-    vec_type const d = data_.segments[at.index].template derivative<Order>(at.t);
-    if constexpr (Order == 0) {
-      return d;
-    } else {
-      T const inverse = T(1) / at.h;
-      T scale = inverse;
-      for (int k = 1; k < Order; ++k) {
-        scale *= inverse;
+    return evaluate_in<Order>(at.index, at.x);
+  }
+
+  /// @brief Writes out.size() values at parameters evenly spaced from t_min() to
+  /// t_max(), both ends included (one value: at t_min()).
+  ///
+  /// The same values as `derivative<Order>` at those parameters, computed
+  /// segment by segment without a lookup per sample. Allocation-free.
+  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
+  template <int Order = 0>
+    requires derivative_order<Order>
+  void sample(std::span<vec_type> out) const noexcept {
+    std::size_t const n = out.size();
+    if (n == 0) {
+      return;
+    }
+    if (data_.segments.empty() || n == 1) {
+      out[0] = derivative<Order>(t_min());
+      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    std::span<T const> const k(data_.knots);
+    T const lo = k.front();
+    T const hi = k.back();
+    T const step = (hi - lo) / T(n - 1);
+    auto const at = [&](std::size_t i) { return lo + T(i) * step; };
+    std::size_t const inner = n - 1;  // the last sample is set exactly at hi below
+    std::size_t const last = data_.segments.size() - 1;
+    std::size_t begin = 0;
+    for (std::size_t j = 0; j <= last && begin < inner; ++j) {
+      std::size_t end = inner;
+      if (j < last) {
+        // First sample at or past knot j + 1, from an estimate corrected
+        // with the same arithmetic `at` uses.
+        T const knot = k[j + 1];
+        T const guess = std::ceil((knot - lo) / step);
+        end = guess >= T(inner) ? inner : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
+        end = std::max(end, begin);
+        while (end > begin && at(end - 1) >= knot) {
+          --end;
+        }
+        while (end < inner && at(end) < knot) {
+          ++end;
+        }
       }
-      return scale * d;
+      detail::evaluate_segment<Order>(data_.segments[j], k[j], k[j + 1], lo, step, begin, end,
+                                      out.data());
+      begin = end;
+    }
+    out[n - 1] = evaluate_in<Order>(last, hi);
+  }
+
+  /// @brief Writes the value at each parameter of xs into out.
+  ///
+  /// Any order is correct; sorted parameters are fastest, because a cursor
+  /// stays on the current segment. Parameters are clamped or wrapped as in
+  /// `position`. Allocation-free.
+  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
+  /// @throws std::invalid_argument if xs and out differ in size, before writing anything
+  template <int Order = 0>
+    requires derivative_order<Order>
+  void evaluate(std::span<T const> xs, std::span<vec_type> out) const {
+    if (xs.size() != out.size()) {
+      detail::raise_size_mismatch("evaluate", xs.size(), out.size());
+    }
+    if (data_.segments.empty()) {
+      std::fill(out.begin(), out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    std::span<T const> const k(data_.knots);
+    std::size_t const last = data_.segments.size() - 1;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      T const x = into_domain(xs[i]);
+      bool const here = x >= k[j] && (x < k[j + 1] || j == last);
+      if (!here) {
+        bool const next = j < last && x >= k[j + 1] && (j + 1 == last || x < k[j + 2]);
+        j = next ? j + 1 : data_.index.find(k, x);
+      }
+      out[i] = evaluate_in<Order>(j, x);
     }
   }
 
  private:
   struct Location {
     std::size_t index;  // segment
-    T t;                // local parameter in [0, 1] (NaN for NaN input)
-    T h;                // knot interval of the segment
+    T x;                // the parameter, clamped or wrapped into the domain
   };
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
@@ -214,12 +285,11 @@ class CatmullRomCurve {
   // Only try_create uses this: options set, data filled by the builder.
   explicit CatmullRomCurve(options_type const& options) : options_(options) {}
 
-  // Clamps or wraps x into the domain and finds its segment. The comparisons
-  // are written so that NaN passes through untouched.
-  [[nodiscard]] Location locate(T x) const noexcept {
-    std::vector<T> const& k = data_.knots;
-    T const lo = k.front();
-    T const hi = k.back();
+  // Clamps (open) or wraps (closed) x into [t_min, t_max]. Written so that
+  // NaN passes through untouched.
+  [[nodiscard]] T into_domain(T x) const noexcept {
+    T const lo = data_.knots.front();
+    T const hi = data_.knots.back();
     if (options_.closed) {
       if (!(x >= lo && x <= hi)) {
         T const period = hi - lo;
@@ -229,16 +299,28 @@ class CatmullRomCurve {
         }
         x = std::min(lo + r, hi);
       }
-    } else {
-      x = x < lo ? lo : (x > hi ? hi : x);
+      return x;
     }
-    std::size_t const count = data_.segments.size();
-    // Interior knots k[1] .. k[count - 1] separate the segments.
-    auto const first = k.begin() + 1;
-    auto const last = k.begin() + static_cast<std::ptrdiff_t>(count);
-    std::size_t const j = static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
-    T const h = k[j + 1] - k[j];
-    return Location{j, (x - k[j]) / h, h};
+    return x < lo ? lo : (x > hi ? hi : x);
+  }
+
+  [[nodiscard]] Location locate(T x) const noexcept {
+    T const inside = into_domain(x);
+    return Location{data_.index.find(data_.knots, inside), inside};
+  }
+
+  // Segment j's value at parameter x (already in the domain): the unit
+  // derivative divided by h^Order, the seed's chain rule.
+  template <int Order>
+  [[nodiscard]] vec_type evaluate_in(std::size_t j, T x) const noexcept {
+    T const k0 = data_.knots[j];
+    T const h = data_.knots[j + 1] - k0;
+    vec_type const d = data_.segments[j].template derivative<Order>((x - k0) / h);
+    if constexpr (Order == 0) {
+      return d;
+    } else {
+      return detail::inverse_power<Order>(h) * d;
+    }
   }
 
   detail::CurveData<L, T, Q> data_;

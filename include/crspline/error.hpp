@@ -15,6 +15,7 @@ namespace crspline {
 /// @brief Which construction rule the input broke.
 enum class ErrorCode {
   too_few_points,        ///< fewer than 2 points (3 for a closed curve)
+  too_many_points,       ///< more points than a 32-bit segment number can count
   knot_count_mismatch,   ///< explicit knots: not points.size() (+1 when closed) of them
   point_not_finite,      ///< a point has a NaN or infinite coordinate
   knot_not_finite,       ///< a knot is NaN or infinite
@@ -45,6 +46,10 @@ struct CurveError {
     switch (code) {
       case ErrorCode::too_few_points:
         std::snprintf(buffer, sizeof buffer, "%sneeds at least %zu points, got %zu", prefix, index,
+                      count);
+        break;
+      case ErrorCode::too_many_points:
+        std::snprintf(buffer, sizeof buffer, "%stakes at most %zu points, got %zu", prefix, index,
                       count);
         break;
       case ErrorCode::knot_count_mismatch:
@@ -118,6 +123,21 @@ namespace detail {
   throw InvalidCurveError(error);
 #else
   std::fprintf(stderr, "%s\n", error.message().c_str());
+  std::abort();
+#endif
+}
+
+// Batch calls whose input and output spans differ in length.
+[[noreturn]] inline void raise_size_mismatch(char const* function, std::size_t in,
+                                             std::size_t out) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer,
+                "crspline::CatmullRomCurve::%s: %zu parameters but room for %zu results", function,
+                in, out);
+#if CRSPLINE_HAS_EXCEPTIONS
+  throw std::invalid_argument(buffer);
+#else
+  std::fprintf(stderr, "%s\n", buffer);
   std::abort();
 #endif
 }

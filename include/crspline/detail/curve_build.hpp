@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "../error.hpp"
 #include "../hermite_segment.hpp"
 #include "../options.hpp"
+#include "knot_index.hpp"
 #include "vec_math.hpp"
 
 namespace crspline::detail {
@@ -23,6 +26,7 @@ struct CurveData {
   std::vector<T> knots;                         // points.size() (+1 when closed)
   std::vector<glm::vec<L, T, Q>> tangents;      // d/dx at each point
   std::vector<HermiteSegment<L, T, Q>> segments;
+  KnotIndex<T> index;                           // knots -> segment
 };
 
 template <scalar T>
@@ -46,6 +50,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::size_t const needed = closed ? 3 : 2;
   if (points.size() < needed) {
     return CurveError{ErrorCode::too_few_points, needed, points.size(), 0};
+  }
+  // The segment index stores 32-bit segment numbers.
+  std::size_t const most = std::numeric_limits<std::uint32_t>::max() - 1;
+  if (points.size() > most) {
+    return CurveError{ErrorCode::too_many_points, most, points.size(), 0};
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     glm::length_t const c = first_non_finite(points[i]);
@@ -173,6 +182,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     }
     data.segments[j] = s;
   }
+  data.index = KnotIndex<T>(knots);
   return std::nullopt;
 }
 

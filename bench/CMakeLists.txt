@@ -1,0 +1,39 @@
+# Google Benchmark programs: crspline beside GLM, Boost.Math (when its headers
+# are present: comparison only, never a dependency of the library), a plain
+# loop and a store-only kernel, all in one binary and one run.
+
+find_package(benchmark CONFIG QUIET)
+if(NOT benchmark_FOUND)
+  message(
+    FATAL_ERROR
+      "crspline's benchmarks need Google Benchmark. Install it (Debian/Ubuntu: apt-get install "
+      "libbenchmark-dev; Fedora: dnf install google-benchmark-devel; Homebrew: brew install "
+      "google-benchmark; vcpkg: vcpkg install benchmark) or configure with "
+      "-DCRSPLINE_BUILD_BENCHMARKS=OFF.")
+endif()
+
+find_path(CRSPLINE_BOOST_MATH_INCLUDE_DIR boost/math/interpolators/catmull_rom.hpp)
+
+add_executable(crspline_bench evaluation_bench.cpp)
+target_link_libraries(crspline_bench PRIVATE crspline::crspline benchmark::benchmark)
+crspline_target_warnings(crspline_bench)
+if(CRSPLINE_BOOST_MATH_INCLUDE_DIR)
+  target_include_directories(crspline_bench SYSTEM PRIVATE "${CRSPLINE_BOOST_MATH_INCLUDE_DIR}")
+  target_compile_definitions(crspline_bench PRIVATE CRSPLINE_BENCH_BOOST=1)
+else()
+  message(STATUS "crspline: Boost.Math not found, benchmarks run without it")
+endif()
+
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native CRSPLINE_HAS_MARCH_NATIVE)
+if(CRSPLINE_HAS_MARCH_NATIVE)
+  target_compile_options(crspline_bench PRIVATE -O3 -march=native)
+endif()
+
+# A smoke run (a handful of iterations each: it checks that every benchmark
+# runs, it measures nothing) for CI.
+add_custom_target(
+  bench_smoke
+  COMMAND crspline_bench --benchmark_min_time=0.0001 --benchmark_format=console
+  DEPENDS crspline_bench
+  USES_TERMINAL)

@@ -1,0 +1,295 @@
+// Evaluation throughput of crspline beside its peers, measured in one run:
+// a store-only kernel (the memory limit), a plain hand-written loop, GLM's
+// glm::catmullRom with a caller-side index, Boost.Math's catmull_rom, and
+// crspline's batch and single-point paths.
+//
+// Every benchmark reports items_per_second (one item = one sample written);
+// bench/make_table.py turns the JSON into the ratios in bench/README.md.
+#include <crspline/crspline.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <glm/gtx/spline.hpp>
+#if CRSPLINE_BENCH_BOOST
+#  include <boost/math/interpolators/catmull_rom.hpp>
+#endif
+
+namespace {
+
+constexpr std::size_t kSamples = 1'000'000;
+
+template <typename V>
+std::vector<V> make_points(std::size_t n) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<typename V::value_type> step(-1, 1);
+  std::vector<V> points(n);
+  V p(0);
+  for (auto& q : points) {
+    for (glm::length_t c = 0; c < V::length(); ++c) {
+      p[c] += step(rng) + typename V::value_type(0.5);  // drift, so points rarely coincide
+    }
+    q = p;
+  }
+  return points;
+}
+
+template <typename T>
+std::vector<T> random_parameters(T lo, T hi, bool sorted) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<T> u(lo, hi);
+  std::vector<T> xs(kSamples);
+  for (T& x : xs) {
+    x = u(rng);
+  }
+  if (sorted) {
+    std::sort(xs.begin(), xs.end());
+  }
+  return xs;
+}
+
+void finish(benchmark::State& state, std::size_t per_iteration) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(per_iteration));
+}
+
+// ---- Baselines --------------------------------------------------------------
+
+// The memory limit: one lerp written per sample.
+template <typename V>
+void store_only(benchmark::State& state) {
+  using T = typename V::value_type;
+  std::vector<V> out(kSamples);
+  V const a(1);
+  V const b(2);
+  T const step = T(1) / T(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      T const t = T(i) * step;
+      out[i] = a + t * (b - a);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// What a user writes by hand: the uniform Catmull-Rom formula per sample,
+// index from the parameter, end points clamped.
+template <typename V>
+void plain_loop(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  std::vector<V> out(kSamples);
+  auto const n = static_cast<std::ptrdiff_t>(points.size());
+  T const step = T(n - 1) / T(kSamples - 1);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      T const x = T(i) * step;
+      std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
+      T const u = x - T(j);
+      V const& a = points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))];
+      V const& b = points[static_cast<std::size_t>(j)];
+      V const& c = points[static_cast<std::size_t>(j + 1)];
+      V const& d = points[static_cast<std::size_t>(std::min(j + 2, n - 1))];
+      T const u2 = u * u;
+      T const u3 = u2 * u;
+      out[i] = T(0.5) * ((T(2) * b) + (c - a) * u + (T(2) * a - T(5) * b + T(4) * c - d) * u2 +
+                         (T(3) * b - a - T(3) * c + d) * u3);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// GLM's per-segment call, with the caller finding the segment.
+template <typename V>
+void glm_catmull_rom(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  std::vector<V> out(kSamples);
+  auto const n = static_cast<std::ptrdiff_t>(points.size());
+  T const step = T(n - 1) / T(kSamples - 1);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      T const x = T(i) * step;
+      std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
+      out[i] = glm::catmullRom(
+          points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))],
+          points[static_cast<std::size_t>(j)], points[static_cast<std::size_t>(j + 1)],
+          points[static_cast<std::size_t>(std::min(j + 2, n - 1))], x - T(j));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+#if CRSPLINE_BENCH_BOOST
+// Boost.Math's centripetal catmull_rom: sequential or random parameters.
+template <typename V>
+void boost_catmull_rom(benchmark::State& state, bool random) {
+  using T = typename V::value_type;
+  constexpr auto L = static_cast<std::size_t>(V::length());
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  std::vector<std::array<T, L>> pts(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t c = 0; c < L; ++c) {
+      pts[i][c] = points[i][static_cast<glm::length_t>(c)];
+    }
+  }
+  boost::math::catmull_rom<std::array<T, L>> const curve(std::move(pts));
+  T const hi = curve.max_parameter();
+  std::vector<T> xs = random ? random_parameters<T>(T(0), hi, false) : std::vector<T>(kSamples);
+  if (!random) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      xs[i] = std::min(hi, T(i) * (hi / T(kSamples - 1)));
+    }
+  }
+  std::vector<std::array<T, L>> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = curve(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+#endif
+
+// ---- crspline ---------------------------------------------------------------
+
+template <typename V>
+auto make_curve(std::size_t n, typename V::value_type alpha) {
+  auto const points = make_points<V>(n);
+  return crspline::CatmullRomCurve<V::length(), typename V::value_type>(
+      points, {.alpha = alpha});
+}
+
+template <typename V, int Order>
+void crspline_sample(benchmark::State& state, typename V::value_type alpha) {
+  auto const curve = make_curve<V>(static_cast<std::size_t>(state.range(0)), alpha);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    curve.template sample<Order>(out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+template <typename V>
+void crspline_evaluate(benchmark::State& state, typename V::value_type alpha, bool sorted) {
+  using T = typename V::value_type;
+  auto const curve = make_curve<V>(static_cast<std::size_t>(state.range(0)), alpha);
+  auto const xs = random_parameters<T>(curve.t_min(), curve.t_max(), sorted);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    curve.evaluate(xs, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// One position() call per sample: the single-point path, lookup included.
+template <typename V>
+void crspline_single_point(benchmark::State& state, typename V::value_type alpha, bool random) {
+  using T = typename V::value_type;
+  auto const curve = make_curve<V>(static_cast<std::size_t>(state.range(0)), alpha);
+  std::vector<T> xs = random ? random_parameters<T>(curve.t_min(), curve.t_max(), false)
+                             : std::vector<T>(kSamples);
+  if (!random) {
+    T const step = (curve.t_max() - curve.t_min()) / T(kSamples - 1);
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      xs[i] = curve.t_min() + T(i) * step;
+    }
+  }
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = curve.position(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// Construction: points per second, centripetal (the costliest knots).
+template <typename V>
+void crspline_construct(benchmark::State& state) {
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  using T = typename V::value_type;
+  for (auto _ : state) {
+    crspline::CatmullRomCurve<V::length(), T> curve(points, {.alpha = T(0.5)});
+    benchmark::DoNotOptimize(curve.segment_count());
+  }
+  finish(state, points.size());
+}
+
+template <typename V>
+void register_all(char const* name) {
+  using T = typename V::value_type;
+  auto const sizes = [](benchmark::internal::Benchmark* b) {
+    b->Arg(16)->Arg(1024)->Arg(65536)->Unit(benchmark::kMillisecond);
+  };
+  std::string const suffix = std::string("/") + name;
+  benchmark::RegisterBenchmark(("store_only" + suffix).c_str(), store_only<V>)
+      ->Arg(0)
+      ->Unit(benchmark::kMillisecond);
+  sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
+  sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));
+#if CRSPLINE_BENCH_BOOST
+  sizes(benchmark::RegisterBenchmark(("boost_sequential" + suffix).c_str(),
+                                     [](benchmark::State& s) { boost_catmull_rom<V>(s, false); }));
+  sizes(benchmark::RegisterBenchmark(("boost_random" + suffix).c_str(),
+                                     [](benchmark::State& s) { boost_catmull_rom<V>(s, true); }));
+#endif
+  sizes(benchmark::RegisterBenchmark(("sample_uniform" + suffix).c_str(),
+                                     [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0)); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("sample_centripetal" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0.5)); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("sample_derivative_uniform" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_sample<V, 1>(s, T(0)); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("evaluate_sorted_centripetal" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_evaluate<V>(s, T(0.5), true); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("evaluate_random_centripetal" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_evaluate<V>(s, T(0.5), false); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("single_point_uniform" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_single_point<V>(s, T(0), false); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("single_point_random_centripetal" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_single_point<V>(s, T(0.5), true); }));
+  sizes(benchmark::RegisterBenchmark(("construct_centripetal" + suffix).c_str(),
+                                     crspline_construct<V>));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all<glm::vec3>("vec3");
+  register_all<glm::dvec3>("dvec3");
+  register_all<glm::vec2>("vec2");
+  register_all<glm::vec4>("vec4");
+  register_all<glm::dvec2>("dvec2");
+  register_all<glm::dvec4>("dvec4");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

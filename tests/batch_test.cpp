@@ -1,0 +1,198 @@
+// The batch paths (sample, evaluate) against the single-point functions, and
+// the segment lookup against a linear scan.
+#include <crspline/catmull_rom_curve.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "test_framework.hpp"
+
+using crspline::CatmullRomCurve;
+using crspline::CurveOptions;
+using crspline::test::Config;
+using crspline::test::near;
+using crspline::test::str;
+
+namespace {
+
+template <glm::length_t L, typename T>
+std::vector<CatmullRomCurve<L, T>> every_kind(std::mt19937& rng, std::size_t n) {
+  auto const p = crspline::test::random_points<L, T>(rng, n);
+  std::vector<CatmullRomCurve<L, T>> curves;
+  for (bool closed : {false, true}) {
+    for (T alpha : {T(0), T(0.5), T(1)}) {
+      curves.emplace_back(p, CurveOptions<T>{.kappa = T(0.5), .alpha = alpha, .closed = closed});
+    }
+    auto const k = crspline::test::random_knots<T>(rng, closed ? n + 1 : n, T(-3), T(0.05), T(6));
+    curves.emplace_back(k, p, CurveOptions<T>{.kappa = T(0.7), .closed = closed});
+  }
+  return curves;
+}
+
+// Batch (power form) and single-point (Hermite form) results agree to a few
+// ulps of the size of the segment's controls, scaled by the chain rule: the
+// rounding error of evaluating a cubic is relative to its coefficients, not
+// to its value, which may cancel to near zero.
+template <int Order, glm::length_t L, typename T>
+bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch,
+            glm::vec<L, T> const& single) {
+  if (crspline::test::is_nan(single)) {
+    return crspline::test::is_nan(batch);
+  }
+  using crspline::test::max_abs;
+  std::size_t const j = curve.find_segment(x);
+  auto const s = curve.segment(j);
+  T const h = curve.knots()[j + 1] - curve.knots()[j];
+  T size = std::max({max_abs(s.p0), max_abs(s.m0), max_abs(s.p1), max_abs(s.m1)});
+  for (int k = 0; k < Order; ++k) {
+    size /= h;
+  }
+  return near(batch, single, T(64) * std::numeric_limits<T>::epsilon() * size);
+}
+
+template <int Order, glm::length_t L, typename T>
+void check_sample(CatmullRomCurve<L, T> const& curve, std::size_t n) {
+  std::vector<glm::vec<L, T>> out(n, glm::vec<L, T>(T(-12345)));
+  curve.template sample<Order>(out);
+  T const lo = curve.t_min();
+  T const hi = curve.t_max();
+  for (std::size_t i = 0; i < n; ++i) {
+    T const x = n == 1 ? lo : (i + 1 == n ? hi : lo + T(i) * ((hi - lo) / T(n - 1)));
+    auto const single = curve.template derivative<Order>(x);
+    INFO("order " << Order << " n " << n << " i " << i << " batch " << str(out[i]) << " single "
+                  << str(single));
+    CHECK(agrees<Order>(curve, x, out[i], single));
+  }
+}
+
+template <int Order, glm::length_t L, typename T>
+void check_evaluate(CatmullRomCurve<L, T> const& curve, std::vector<T> const& xs) {
+  std::vector<glm::vec<L, T>> out(xs.size());
+  curve.template evaluate<Order>(xs, out);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    INFO("order " << Order << " x " << xs[i]);
+    CHECK(agrees<Order>(curve, xs[i], out[i], curve.template derivative<Order>(xs[i])));
+  }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of curve", "[batch]",
+                   (Config<1, double>), (Config<2, float>), (Config<3, float>),
+                   (Config<3, double>), (Config<4, float>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(31);
+  for (auto const& curve : every_kind<L, T>(rng, 9)) {
+    for (std::size_t n : {1U, 2U, 3U, 17U, 1000U}) {
+      check_sample<0>(curve, n);
+      check_sample<1>(curve, n);
+      check_sample<2>(curve, n);
+      check_sample<3>(curve, n);
+    }
+  }
+}
+
+TEST_CASE("sample includes both ends exactly", "[batch]") {
+  std::mt19937 rng(32);
+  for (auto const& curve : every_kind<3, float>(rng, 6)) {
+    std::vector<glm::vec3> out(101);
+    curve.sample(out);
+    CHECK(out.front() == curve.points().front());
+    CHECK(out.back() == (curve.closed() ? curve.points().front() : curve.points().back()));
+  }
+  std::vector<glm::vec3> none;
+  every_kind<3, float>(rng, 4).front().sample(none);  // an empty span is fine
+  CHECK(none.empty());
+}
+
+TEMPLATE_TEST_CASE("evaluate matches the single-point functions, sorted and shuffled", "[batch]",
+                   (Config<2, double>), (Config<3, float>), (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(33);
+  for (auto const& curve : every_kind<L, T>(rng, 12)) {
+    T const lo = curve.t_min();
+    T const hi = curve.t_max();
+    std::uniform_real_distribution<T> inside(lo, hi);
+    std::vector<T> xs(500);
+    for (T& x : xs) {
+      x = inside(rng);
+    }
+    // Knots themselves, the ends, outside the domain and NaN.
+    for (T k : curve.knots()) {
+      xs.push_back(k);
+      xs.push_back(std::nextafter(k, -std::numeric_limits<T>::infinity()));
+    }
+    xs.push_back(lo - T(2.5) * (hi - lo));
+    xs.push_back(hi + T(0.5));
+    std::sort(xs.begin(), xs.end());
+    xs.push_back(std::numeric_limits<T>::quiet_NaN());
+    check_evaluate<0>(curve, xs);
+    check_evaluate<1>(curve, xs);
+    check_evaluate<3>(curve, xs);
+    std::shuffle(xs.begin(), xs.end(), rng);
+    check_evaluate<0>(curve, xs);
+    check_evaluate<2>(curve, xs);
+    // Descending order walks the cursor backwards.
+    std::sort(xs.begin(), xs.end(), [](T a, T b) { return a > b; });
+    check_evaluate<0>(curve, xs);
+  }
+}
+
+TEST_CASE("evaluate refuses mismatched spans before writing anything", "[batch]") {
+  CatmullRomCurve<2, double> const curve{glm::dvec2(0, 0), glm::dvec2(1, 1), glm::dvec2(2, 0)};
+  std::vector<double> const xs{0.0, 0.5, 1.0};
+  std::vector<glm::dvec2> out(2, glm::dvec2(7, 7));
+  CHECK_THROWS_AS(curve.evaluate(xs, out), std::invalid_argument);
+  std::string const message = crspline::test::thrown_message([&] { curve.evaluate(xs, out); });
+  CHECK(crspline::test::contains(message, "evaluate: 3 parameters but room for 2 results"));
+  CHECK(out[0] == glm::dvec2(7, 7));
+  CHECK(out[1] == glm::dvec2(7, 7));
+}
+
+TEST_CASE("find_segment agrees with a linear scan, even on clustered knots", "[batch]") {
+  std::mt19937 rng(34);
+  std::vector<std::vector<double>> knot_sets;
+  knot_sets.push_back(crspline::test::random_knots<double>(rng, 200));
+  // Tiny intervals beside huge ones (ratio 1e-9), and a dense cluster.
+  std::vector<double> clustered{0.0};
+  for (int i = 0; i < 100; ++i) {
+    clustered.push_back(clustered.back() + (i % 10 == 0 ? 1.0 : 1e-9));
+  }
+  for (int i = 0; i < 300; ++i) {
+    clustered.push_back(clustered.back() + 1e-6);
+  }
+  clustered.push_back(clustered.back() + 1000.0);
+  knot_sets.push_back(clustered);
+  for (auto const& k : knot_sets) {
+    std::vector<glm::dvec2> const p = crspline::test::random_points<2, double>(rng, k.size());
+    CatmullRomCurve<2, double> const curve(k, p);
+    auto scan = [&](double x) {
+      std::size_t j = 0;
+      while (j + 2 < k.size() && x >= k[j + 1]) {
+        ++j;
+      }
+      return j;
+    };
+    std::vector<double> xs;
+    std::uniform_real_distribution<double> inside(k.front(), k.back());
+    for (int i = 0; i < 2000; ++i) {
+      xs.push_back(inside(rng));
+    }
+    for (double knot : k) {
+      xs.push_back(knot);
+      xs.push_back(std::nextafter(knot, -1e300));
+      xs.push_back(std::nextafter(knot, 1e300));
+    }
+    for (double x : xs) {
+      double const clamped = std::clamp(x, k.front(), k.back());
+      INFO("x = " << x);
+      CHECK(curve.find_segment(x) == scan(clamped));
+    }
+  }
+}
