@@ -14,8 +14,8 @@
 #include <utility>
 
 #include "concepts.hpp"
-#include "detail/batch.hpp"
 #include "detail/curve_build.hpp"
+#include "detail/power_form.hpp"
 #include "error.hpp"
 #include "hermite_segment.hpp"
 #include "options.hpp"
@@ -236,7 +236,7 @@ class CatmullRomCurve {
           ++end;
         }
       }
-      detail::evaluate_segment<Order>(data_.segments[j], k[j], k[j + 1], lo, step, begin, end,
+      detail::evaluate_segment<Order>(data_.power[j], k[j], k[j + 1], lo, step, begin, end,
                                       out.data());
       begin = end;
     }
@@ -262,15 +262,51 @@ class CatmullRomCurve {
     }
     std::span<T const> const k(data_.knots);
     std::size_t const last = data_.segments.size() - 1;
+    T const* const x_in = xs.data();
+    std::size_t const n = xs.size();
+    // Sorted input keeps a cursor on the current segment and evaluates each
+    // run of parameters inside one segment with the vectorized kernel. On
+    // scattered input a cursor only chains one lookup to the next, so a
+    // running score of cursor misses switches to independent lookups.
+    constexpr int threshold = 32;
+    int misses = 0;
     std::size_t j = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      T const x = into_domain(xs[i]);
-      bool const here = x >= k[j] && (x < k[j + 1] || j == last);
-      if (!here) {
-        bool const next = j < last && x >= k[j + 1] && (j + 1 == last || x < k[j + 2]);
-        j = next ? j + 1 : data_.index.find(k, x);
+    std::size_t i = 0;
+    while (i < n) {
+      T const raw = x_in[i];
+      T const x = into_domain(raw);
+      std::size_t next = j;
+      bool const scattered = misses > threshold;
+      if (scattered) {
+        next = data_.index.find(k, x);
+      } else if (!(x >= k[j] && (x < k[j + 1] || j == last))) {
+        bool const step = j < last && x >= k[j + 1] && (j + 1 == last || x < k[j + 2]);
+        next = step ? j + 1 : data_.index.find(k, x);
       }
-      out[i] = evaluate_in<Order>(j, x);
+      bool const hit = next == j || next == j + 1;
+      misses = hit ? std::max(misses - 1, 0) : std::min(misses + 1, 2 * threshold);
+      j = next;
+      // A run: parameters already in the domain, inside [k[j], end), where
+      // end excludes t_max so that the end point stays exact.
+      T const run_end = k[j + 1];
+      std::size_t e = i;
+      if (!scattered && x == raw) {
+        constexpr std::size_t chunk = 16;
+        while (e + chunk <= n && detail::all_in(x_in + e, chunk, k[j], run_end)) {
+          e += chunk;
+        }
+        while (e < n && x_in[e] >= k[j] && x_in[e] < run_end) {
+          ++e;
+        }
+      }
+      if (e > i) {
+        detail::evaluate_run<Order>(data_.power[j], k[j], run_end, x_in + i, e - i,
+                                    out.data() + i);
+        i = e;
+      } else {
+        out[i] = evaluate_in<Order>(j, x);
+        ++i;
+      }
     }
   }
 
@@ -310,16 +346,22 @@ class CatmullRomCurve {
   }
 
   // Segment j's value at parameter x (already in the domain): the unit
-  // derivative divided by h^Order, the seed's chain rule.
+  // derivative divided by h^Order, the seed's chain rule. Power form is
+  // exact at t = 0; t = 1 only happens at t_max, where the end point is
+  // returned as given so that the curve passes exactly through it.
   template <int Order>
   [[nodiscard]] vec_type evaluate_in(std::size_t j, T x) const noexcept {
     T const k0 = data_.knots[j];
-    T const h = data_.knots[j + 1] - k0;
-    vec_type const d = data_.segments[j].template derivative<Order>((x - k0) / h);
+    T const k1 = data_.knots[j + 1];
+    T const h = k1 - k0;
     if constexpr (Order == 0) {
-      return d;
+      if (x == k1) [[unlikely]] {
+        return data_.segments[j].p1;
+      }
+      return detail::evaluate_power<0>(data_.power[j], (x - k0) / h);
     } else {
-      return detail::inverse_power<Order>(h) * d;
+      return detail::inverse_power<Order>(h) *
+             detail::evaluate_power<Order>(data_.power[j], (x - k0) / h);
     }
   }
 

@@ -14,6 +14,7 @@
 #include "../hermite_segment.hpp"
 #include "../options.hpp"
 #include "knot_index.hpp"
+#include "power_form.hpp"
 #include "vec_math.hpp"
 
 namespace crspline::detail {
@@ -25,8 +26,9 @@ struct CurveData {
   std::vector<glm::vec<L, T, Q>> points;
   std::vector<T> knots;                         // points.size() (+1 when closed)
   std::vector<glm::vec<L, T, Q>> tangents;      // d/dx at each point
-  std::vector<HermiteSegment<L, T, Q>> segments;
-  KnotIndex<T> index;                           // knots -> segment
+  std::vector<HermiteSegment<L, T, Q>> segments;  // what segment(i) returns
+  std::vector<PowerSegment<L, T, Q>> power;       // what evaluation reads
+  KnotIndex<T> index;                             // knots -> segment
 };
 
 template <scalar T>
@@ -172,6 +174,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   }
   std::size_t const count = knots.size() - 1;
   data.segments.resize(count);
+  data.power.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     std::size_t const next = j + 1 == n ? 0 : j + 1;
     T const h = knots[j + 1] - knots[j];
@@ -181,6 +184,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
       return CurveError{ErrorCode::not_representable, j, 0, 0};
     }
     data.segments[j] = s;
+    data.power[j] = to_power(s);
   }
   data.index = KnotIndex<T>(knots);
   return std::nullopt;

@@ -12,10 +12,11 @@
 
 namespace crspline::detail {
 
-// A uniform grid of buckets over [k0, kn], one per segment. Each bucket
-// remembers the segment its start falls in, so a lookup is one multiply, one
-// load and, for evenly spread knots, a step or two; clustered knots fall back
-// to a binary search inside the bucket, so the worst case stays O(log n).
+// A uniform grid of buckets over [k0, kn], two per segment. Each bucket
+// remembers the segment its start falls in; with knots spread evenly enough
+// that a bucket holds at most one knot, a lookup is one multiply, one load
+// and one branch-free step. Buckets that hold more (clustered knots) fall
+// back to a binary search inside the bucket, so the worst case is O(log n).
 template <scalar T>
 class KnotIndex {
  public:
@@ -23,10 +24,11 @@ class KnotIndex {
 
   explicit KnotIndex(std::span<T const> knots) {
     std::size_t const segments = knots.size() - 1;
+    std::size_t const buckets = 2 * segments;
     lo_ = knots.front();
-    scale_ = T(segments) / (knots.back() - knots.front());
-    first_.resize(segments + 1);
-    for (std::size_t b = 0; b <= segments; ++b) {
+    scale_ = T(buckets) / (knots.back() - knots.front());
+    first_.resize(buckets + 1);
+    for (std::size_t b = 0; b <= buckets; ++b) {
       T const start = lo_ + T(b) / scale_;
       first_[b] = static_cast<std::uint32_t>(search(knots, 0, segments - 1, start));
     }
@@ -42,11 +44,16 @@ class KnotIndex {
     }
     std::size_t const buckets = first_.size() - 1;
     std::size_t const b = u < T(buckets) ? static_cast<std::size_t>(u) : buckets - 1;
-    std::size_t lo = first_[b];
-    std::size_t hi = first_[b + 1];
-    // Rounding in u may put x one bucket off; widen by one segment each way.
-    lo = lo > 0 ? lo - 1 : 0;
-    hi = std::min(hi + 1, last);
+    std::size_t j = first_[b];
+    // One step without a branch covers a bucket that holds one knot.
+    j += static_cast<std::size_t>(j < last && x >= knots[j + 1]);
+    bool const found = x >= knots[j] && (j == last || x < knots[j + 1]);
+    if (found) [[likely]] {
+      return j;
+    }
+    // Several knots in the bucket, or rounding put x one bucket off.
+    std::size_t const lo = first_[b] > 0 ? first_[b] - 1U : 0;
+    std::size_t const hi = std::min<std::size_t>(first_[b + 1] + 1U, last);
     return search(knots, lo, hi, x);
   }
 

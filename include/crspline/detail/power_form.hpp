@@ -1,0 +1,139 @@
+/// @file
+/// @brief Segments in power form: the evaluation layout of CatmullRomCurve.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "../concepts.hpp"
+#include "../hermite_segment.hpp"
+#include "hermite_basis.hpp"
+
+namespace crspline::detail {
+
+// (1 / h)^Order: the chain-rule factor of an Order-th derivative on an
+// interval of length h. One division, then multiplications.
+template <int Order, scalar T>
+[[nodiscard]] constexpr T inverse_power(T h) noexcept {
+  T const inverse = T(1) / h;
+  T scale = inverse;
+  for (int k = 1; k < Order; ++k) {
+    scale *= inverse;
+  }
+  return scale;
+}
+
+// The coefficients of 1, t, t^2, t^3 of one segment.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+using PowerSegment = std::array<glm::vec<L, T, Q>, 4>;
+
+// M^-1 applied to (p0, m0, p1, m1). Row 0 of the matrix is (1, 0, 0, 0), so
+// the constant term is p0 exactly: t = 0 reproduces the point bit for bit.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] constexpr PowerSegment<L, T, Q> to_power(HermiteSegment<L, T, Q> const& s) noexcept {
+  constexpr basis_matrix<T> const& m = hermite_matrix<T>;
+  PowerSegment<L, T, Q> a{};
+  for (std::size_t p = 0; p < 4; ++p) {
+    a[p] = m[p][0] * s.p0 + m[p][1] * s.m0 + m[p][2] * s.p1 + m[p][3] * s.m1;
+  }
+  return a;
+}
+
+// p! / (p - Order)!: what differentiating t^p Order times leaves in front.
+template <int Order>
+[[nodiscard]] constexpr int falling_factorial(int p) noexcept {
+  int f = 1;
+  for (int k = 0; k < Order; ++k) {
+    f *= p - k;
+  }
+  return f;
+}
+
+// d^Order/dt^Order of the power form at t, by Horner. The loops have
+// constant bounds and unroll; the factors are integers, exact in T.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+  requires derivative_order<Order>
+[[nodiscard]] constexpr glm::vec<L, T, Q> evaluate_power(PowerSegment<L, T, Q> const& a,
+                                                         T t) noexcept {
+  constexpr auto top = static_cast<std::size_t>(3 - Order);
+  glm::vec<L, T, Q> v = T(falling_factorial<Order>(3)) * a[3];
+  for (std::size_t p = top; p-- > 0;) {
+    v = v * t + T(falling_factorial<Order>(static_cast<int>(p) + Order)) * a[p + Order];
+  }
+  return v;
+}
+
+// One segment prepared for many samples: the derivative factors and the
+// chain rule folded into per-component coefficients, so each sample is one
+// Horner pass per component. Stores write components one by one: GCC does
+// not vectorize whole-struct copies.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+class SegmentKernel {
+ public:
+  SegmentKernel(PowerSegment<L, T, Q> const& a, T k0, T k1) noexcept
+      : k0_(k0), inv_h_(T(1) / (k1 - k0)) {
+    T scale(1);
+    if constexpr (Order > 0) {
+      scale = inverse_power<Order>(k1 - k0);
+    }
+    for (std::size_t p = 0; p <= top; ++p) {
+      T const f = scale * T(falling_factorial<Order>(static_cast<int>(p) + Order));
+      for (std::size_t d = 0; d < dims; ++d) {
+        c_[p][d] = f * a[p + Order][static_cast<glm::length_t>(d)];
+      }
+    }
+  }
+
+  void store(T x, glm::vec<L, T, Q>& out) const noexcept {
+    T const t = (x - k0_) * inv_h_;
+    for (std::size_t d = 0; d < dims; ++d) {
+      T v = c_[top][d];
+      for (std::size_t p = top; p-- > 0;) {
+        v = v * t + c_[p][d];
+      }
+      out[static_cast<glm::length_t>(d)] = v;
+    }
+  }
+
+ private:
+  static constexpr auto top = static_cast<std::size_t>(3 - Order);
+  static constexpr auto dims = static_cast<std::size_t>(L);
+  std::array<std::array<T, dims>, 4> c_{};
+  T k0_;
+  T inv_h_;
+};
+
+// Samples begin..end-1 at parameters lo + i * step, all inside the segment
+// on [k0, k1). No branches and no lookups: the compiler vectorizes it.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step,
+                      std::size_t begin, std::size_t end, glm::vec<L, T, Q>* out) noexcept {
+  SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
+  for (std::size_t i = begin; i < end; ++i) {
+    kernel.store(lo + T(i) * step, out[i]);
+  }
+}
+
+// True when every xs[i], i < count, lies in [lo, hi). A reduction without an
+// early exit, so it vectorizes; NaN fails it.
+template <scalar T>
+[[nodiscard]] bool all_in(T const* xs, std::size_t count, T lo, T hi) noexcept {
+  bool ok = true;
+  for (std::size_t i = 0; i < count; ++i) {
+    ok &= xs[i] >= lo && xs[i] < hi;
+  }
+  return ok;
+}
+
+// The same for caller-given parameters xs[0 .. count-1], all inside
+// [k0, k1): the run of a sorted batch that falls in one segment.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_run(PowerSegment<L, T, Q> const& a, T k0, T k1, T const* xs, std::size_t count,
+                  glm::vec<L, T, Q>* out) noexcept {
+  SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
+  for (std::size_t i = 0; i < count; ++i) {
+    kernel.store(xs[i], out[i]);
+  }
+}
+
+}  // namespace crspline::detail
