@@ -463,3 +463,26 @@ TEST_CASE("Copies evaluate the same; a moved-from curve returns NaN and never cr
   CHECK(std::isnan(original.t_max()));
   // NOLINTEND(bugprone-use-after-move)
 }
+
+TEST_CASE("to_beziers exports the whole path exactly", "[curve]") {
+  std::mt19937 rng(21);
+  auto const p = crspline::test::random_points<2, double>(rng, 7);
+  for (bool closed : {false, true}) {
+    CatmullRomCurve<2, double> const curve(p, {.alpha = 0.5, .closed = closed});
+    auto const path = curve.to_beziers();
+    REQUIRE(path.size() == curve.segment_count());
+    for (std::size_t j = 0; j < path.size(); ++j) {
+      CHECK(path[j][0] == p[j]);
+      CHECK(path[j][3] == p[(j + 1) % p.size()]);
+      // Bernstein form at u against the curve at the matching parameter.
+      double const k0 = curve.knots()[j];
+      double const k1 = curve.knots()[j + 1];
+      for (double u = 0.1; u < 1; u += 0.2) {
+        double const v = 1 - u;
+        glm::dvec2 const b = v * v * v * path[j][0] + 3 * v * v * u * path[j][1] +
+                             3 * v * u * u * path[j][2] + u * u * u * path[j][3];
+        CHECK(near(b, curve.position(k0 + u * (k1 - k0)), 1e-12));
+      }
+    }
+  }
+}

@@ -81,3 +81,51 @@ TEST_CASE("A straight constant-speed segment reproduces the line", "[segment]") 
     CHECK(near(s.derivative<3>(t), glm::dvec3(0), 1e-13));
   }
 }
+
+namespace {
+
+// Bezier evaluation by de Casteljau's repeated interpolation: no Hermite basis.
+template <typename V, typename T>
+V de_casteljau(std::array<V, 4> b, T t) {
+  for (int level = 3; level > 0; --level) {
+    for (int i = 0; i < level; ++i) {
+      b[static_cast<std::size_t>(i)] =
+          (T(1) - t) * b[static_cast<std::size_t>(i)] + t * b[static_cast<std::size_t>(i + 1)];
+    }
+  }
+  return b[0];
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("to_bezier, to_power and subsegment describe the same cubic", "[segment]",
+                   (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(5);
+  T const tol = T(64) * std::numeric_limits<T>::epsilon() * T(10);
+  for (int trial = 0; trial < 50; ++trial) {
+    auto const c = crspline::test::random_points<L, T>(rng, 4);
+    HermiteSegment<L, T> const s{c[0], c[1], c[2], c[3]};
+    auto const bezier = s.to_bezier();
+    auto const power = s.to_power();
+    CHECK(bezier[0] == s.p0);
+    CHECK(bezier[3] == s.p1);
+    CHECK(power[0] == s.p0);
+    // A Bezier's end tangents are 3 (b1 - b0) and 3 (b3 - b2).
+    CHECK(near(T(3) * (bezier[1] - bezier[0]), s.m0, tol));
+    CHECK(near(T(3) * (bezier[3] - bezier[2]), s.m1, tol));
+    T const t0 = std::uniform_real_distribution<T>(T(0), T(0.5))(rng);
+    T const t1 = std::uniform_real_distribution<T>(T(0.5), T(1))(rng);
+    auto const sub = s.subsegment(t0, t1);
+    for (T t : {T(0), T(0.2), T(0.5), T(0.9), T(1)}) {
+      INFO("trial " << trial << " t " << t);
+      CHECK(near(de_casteljau(bezier, t), s.position(t), T(4) * tol));
+      auto const by_power = ((power[3] * t + power[2]) * t + power[1]) * t + power[0];
+      CHECK(near(by_power, s.position(t), T(4) * tol));
+      T const u = t0 + t * (t1 - t0);
+      CHECK(near(sub.position(t), s.position(u), T(4) * tol));
+      CHECK(near(sub.derivative(t), (t1 - t0) * s.derivative(u), T(8) * tol));
+    }
+  }
+}

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
@@ -12,6 +13,7 @@
 #include <span>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "concepts.hpp"
 #include "detail/curve_build.hpp"
@@ -160,6 +162,17 @@ class CatmullRomCurve {
       return segment_type{nan, nan, nan, nan};
     }
     return data_.segments[std::min(i, data_.segments.size() - 1)];
+  }
+
+  /// @brief The whole path as cubic Beziers, one per segment, each the four
+  /// control points of `HermiteSegment::to_bezier` (exact, not a fit).
+  [[nodiscard]] std::vector<std::array<vec_type, 4>> to_beziers() const {
+    std::vector<std::array<vec_type, 4>> out;
+    out.reserve(data_.segments.size());
+    for (segment_type const& s : data_.segments) {
+      out.push_back(s.to_bezier());
+    }
+    return out;
   }
 
   /// @brief The segment that parameter x falls in, after clamping (open) or

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 
 #include "detail/glm_vectors.hpp"
@@ -53,6 +54,33 @@ struct HermiteSegment {
   [[nodiscard]] CRSPLINE_FUNC constexpr vec_type derivative(T t) const noexcept {
     std::array<T, 4> const w = detail::basis_weights<T, Order>(t);
     return w[0] * p0 + w[1] * m0 + w[2] * p1 + w[3] * m1;
+  }
+
+  /// @brief The four control points of the same curve as a cubic Bezier:
+  /// p0, p0 + m0 / 3, p1 - m1 / 3, p1 (what SVG, Skia and Cairo paths take).
+  [[nodiscard]] CRSPLINE_FUNC constexpr std::array<vec_type, 4> to_bezier() const noexcept {
+    T const third = T(1) / T(3);
+    return {p0, p0 + third * m0, p1 - third * m1, p1};
+  }
+
+  /// @brief The power-form coefficients a0..a3 of c(t) = a0 + a1 t + a2 t^2 + a3 t^3,
+  /// the seed's M^-1 applied to (p0, m0, p1, m1). a0 is p0 exactly.
+  [[nodiscard]] CRSPLINE_FUNC constexpr std::array<vec_type, 4> to_power() const noexcept {
+    constexpr detail::basis_matrix<T> const& m = detail::hermite_matrix<T>;
+    std::array<vec_type, 4> a{};
+    for (std::size_t p = 0; p < 4; ++p) {
+      a[p] = m[p][0] * p0 + m[p][1] * m0 + m[p][2] * p1 + m[p][3] * m1;
+    }
+    return a;
+  }
+
+  /// @brief The piece of this curve between t0 and t1, re-parametrized on [0, 1]:
+  /// its tangents are the derivatives at t0 and t1 times (t1 - t0).
+  /// @param t0 where the piece starts (t1 < t0 gives the piece reversed)
+  /// @param t1 where the piece ends
+  [[nodiscard]] CRSPLINE_FUNC constexpr HermiteSegment subsegment(T t0, T t1) const noexcept {
+    T const span = t1 - t0;
+    return {position(t0), span * derivative<1>(t0), position(t1), span * derivative<1>(t1)};
   }
 
   /// @brief Memberwise equality (exact comparison of every component).

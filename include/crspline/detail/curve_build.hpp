@@ -184,7 +184,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
       return CurveError{ErrorCode::not_representable, j, 0, 0};
     }
     data.segments[j] = s;
-    data.power[j] = to_power(s);
+    data.power[j] = s.to_power();
   }
   data.index = KnotIndex<T>(knots);
   return std::nullopt;

@@ -27,18 +27,6 @@ template <int Order, scalar T>
 template <glm::length_t L, scalar T, glm::qualifier Q>
 using PowerSegment = std::array<glm::vec<L, T, Q>, 4>;
 
-// M^-1 applied to (p0, m0, p1, m1). Row 0 of the matrix is (1, 0, 0, 0), so
-// the constant term is p0 exactly: t = 0 reproduces the point bit for bit.
-template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] constexpr PowerSegment<L, T, Q> to_power(HermiteSegment<L, T, Q> const& s) noexcept {
-  constexpr basis_matrix<T> const& m = hermite_matrix<T>;
-  PowerSegment<L, T, Q> a{};
-  for (std::size_t p = 0; p < 4; ++p) {
-    a[p] = m[p][0] * s.p0 + m[p][1] * s.m0 + m[p][2] * s.p1 + m[p][3] * s.m1;
-  }
-  return a;
-}
-
 // p! / (p - Order)!: what differentiating t^p Order times leaves in front.
 template <int Order>
 [[nodiscard]] constexpr int falling_factorial(int p) noexcept {
