@@ -1,6 +1,6 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
-set(CRSPLINE_EXAMPLES keyframe_camera)
+set(CRSPLINE_EXAMPLES keyframe_camera resample_points svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -8,12 +8,46 @@ foreach(example IN LISTS CRSPLINE_EXAMPLES)
   crspline_target_warnings(${example})
 endforeach()
 
-if(CRSPLINE_BUILD_TESTS)
-  add_test(NAME example_keyframe_camera COMMAND keyframe_camera)
-  set_tests_properties(example_keyframe_camera PROPERTIES PASS_REGULAR_EXPRESSION
-                                                          "^time,x,y,z,vx,vy,vz,speed")
-  add_test(NAME example_keyframe_camera_svg COMMAND keyframe_camera --svg)
-  set_tests_properties(example_keyframe_camera_svg PROPERTIES PASS_REGULAR_EXPRESSION "</svg>")
-  add_test(NAME example_keyframe_camera_bad_argument COMMAND keyframe_camera --nope)
-  set_tests_properties(example_keyframe_camera_bad_argument PROPERTIES WILL_FAIL TRUE)
+if(NOT CRSPLINE_BUILD_TESTS)
+  return()
 endif()
+
+# run_example.cmake runs one program and checks its exit code, and the
+# text its output or its error must contain.
+function(crspline_example_test name)
+  cmake_parse_arguments(arg "" "EXIT;EXPECT;STDIN" "COMMAND" ${ARGN})
+  add_test(
+    NAME example_${name}
+    COMMAND
+      ${CMAKE_COMMAND} "-DCOMMAND=${arg_COMMAND}" "-DEXIT=${arg_EXIT}" "-DEXPECT=${arg_EXPECT}"
+      "-DSTDIN=${arg_STDIN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+endfunction()
+
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+
+crspline_example_test(keyframe_camera COMMAND $<TARGET_FILE:keyframe_camera> EXIT 0
+                      EXPECT "^time,x,y,z,vx,vy,vz,speed\n0.0000,")
+crspline_example_test(keyframe_camera_svg COMMAND $<TARGET_FILE:keyframe_camera> --svg EXIT 0
+                      EXPECT "<polyline")
+crspline_example_test(keyframe_camera_bad_argument COMMAND $<TARGET_FILE:keyframe_camera> --nope
+                      EXIT 2 EXPECT "unknown argument '--nope'")
+
+crspline_example_test(svg_curves COMMAND $<TARGET_FILE:svg_curves> EXIT 0
+                      EXPECT "<path fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" d=\"M [^\"]+ C ")
+crspline_example_test(svg_curves_csv COMMAND $<TARGET_FILE:svg_curves> ${data}/square.csv EXIT 0
+                      EXPECT "centripetal")
+crspline_example_test(svg_curves_missing_file COMMAND $<TARGET_FILE:svg_curves> ${data}/nope.csv
+                      EXIT 1 EXPECT "nope.csv: cannot open the file")
+crspline_example_test(svg_curves_malformed COMMAND $<TARGET_FILE:svg_curves> ${data}/malformed.csv
+                      EXIT 1 EXPECT "malformed.csv:4: expected 2 or 3 numbers separated by commas, got '3,x'")
+crspline_example_test(svg_curves_too_few COMMAND $<TARGET_FILE:svg_curves> ${data}/one_point.csv
+                      EXIT 1 EXPECT "needs at least 2 points, got 1")
+
+crspline_example_test(resample_points COMMAND $<TARGET_FILE:resample_points> -n 5 EXIT 0
+                      STDIN ${data}/square.csv EXPECT "^0,0\n[^\n]+\n[^\n]+\n[^\n]+\n4,4\n$")
+crspline_example_test(resample_points_3d COMMAND $<TARGET_FILE:resample_points> -n 3 --closed
+                      EXIT 0 STDIN ${data}/helix.csv EXPECT "^1,0,0\n[^\n]+\n1,0,0\n$")
+crspline_example_test(resample_points_coincident COMMAND $<TARGET_FILE:resample_points> EXIT 1
+                      STDIN ${data}/coincident.csv EXPECT "<stdin>: crspline::CatmullRomCurve: points 1 and 2 are 0 apart")
+crspline_example_test(resample_points_bad_count COMMAND $<TARGET_FILE:resample_points> -n many
+                      EXIT 2 STDIN ${data}/square.csv EXPECT "-n wants a whole number")

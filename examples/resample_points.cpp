@@ -1,0 +1,84 @@
+// A filter for shell pipelines: reads points (x,y or x,y,z per line) from
+// standard input, fits a Catmull-Rom curve through them and writes COUNT
+// points evenly spaced in the curve parameter, in the same number of columns.
+//
+//   resample_points [-n COUNT] [--alpha A] [--closed] < in.csv > out.csv
+#include <crspline/crspline.hpp>
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "csv_points.hpp"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr, "usage: resample_points [-n COUNT] [--alpha A] [--closed] < points.csv\n");
+  return 2;
+}
+
+template <typename Number>
+bool parse(std::string const& text, Number& value) {
+  auto const [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t count = 100;
+  crspline::CurveOptions<double> options{.alpha = 0.5};
+  for (int i = 1; i < argc; ++i) {
+    std::string const arg = argv[i];
+    if ((arg == "-n" || arg == "--alpha") && i + 1 == argc) {
+      return usage();
+    }
+    if (arg == "-n") {
+      std::string const value = argv[++i];
+      if (!parse(value, count) || count < 2) {
+        std::fprintf(stderr, "resample_points: -n wants a whole number of at least 2, got '%s'\n",
+                     value.c_str());
+        return 2;
+      }
+    } else if (arg == "--alpha") {
+      std::string const value = argv[++i];
+      if (!parse(value, options.alpha)) {
+        std::fprintf(stderr, "resample_points: --alpha wants a number, got '%s'\n", value.c_str());
+        return 2;
+      }
+    } else if (arg == "--closed") {
+      options.closed = true;
+    } else {
+      std::fprintf(stderr, "resample_points: unknown argument '%s'\n", arg.c_str());
+      return usage();
+    }
+  }
+
+  std::string error;
+  auto const table = examples::read_points(std::cin, "<stdin>", error);
+  if (!table) {
+    std::fprintf(stderr, "resample_points: %s\n", error.c_str());
+    return 1;
+  }
+  crspline::CurveError curve_error{};
+  auto const curve =
+      crspline::CatmullRomCurve<3, double>::try_create(table->points, options, &curve_error);
+  if (!curve) {
+    std::fprintf(stderr, "resample_points: <stdin>: %s\n", curve_error.message().c_str());
+    return 1;
+  }
+  std::vector<glm::dvec3> out(count);
+  curve->sample(out);
+  for (auto const& p : out) {
+    if (table->columns == 3) {
+      std::printf("%.17g,%.17g,%.17g\n", p.x, p.y, p.z);
+    } else {
+      std::printf("%.17g,%.17g\n", p.x, p.y);
+    }
+  }
+  return 0;
+}
