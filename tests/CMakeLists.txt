@@ -53,3 +53,42 @@ if(NOT MSVC)
   crspline_target_warnings(crspline_no_exceptions_test)
   add_test(NAME crspline_no_exceptions_test COMMAND crspline_no_exceptions_test)
 endif()
+
+# Consumers: an installed package through find_package and pkg-config, and
+# the source tree through add_subdirectory and FetchContent.
+if(CRSPLINE_INSTALL)
+  set(prefix ${PROJECT_BINARY_DIR}/package-prefix)
+  add_test(NAME package_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix
+                                        ${prefix})
+  set_tests_properties(package_install PROPERTIES FIXTURES_SETUP crspline_installed)
+  add_test(
+    NAME package_find_package
+    COMMAND
+      ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package
+      ${CMAKE_CURRENT_BINARY_DIR}/consumer-find-package --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCRSPLINE_CONSUME=find_package -DCMAKE_PREFIX_PATH=${prefix}
+      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} --test-command ${CMAKE_CTEST_COMMAND}
+      --output-on-failure)
+  set_tests_properties(package_find_package PROPERTIES FIXTURES_REQUIRED crspline_installed)
+  find_program(CRSPLINE_PKG_CONFIG pkg-config)
+  if(CRSPLINE_PKG_CONFIG)
+    add_test(
+      NAME package_pkg_config
+      COMMAND
+        ${CMAKE_COMMAND} -DPREFIX=${prefix} -DCXX=${CMAKE_CXX_COMPILER}
+        -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package/main.cpp
+        -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/consumer-pkg-config -P
+        ${CMAKE_CURRENT_SOURCE_DIR}/package/pkg_config_test.cmake)
+    set_tests_properties(package_pkg_config PROPERTIES FIXTURES_REQUIRED crspline_installed)
+  endif()
+endif()
+foreach(way add_subdirectory fetchcontent)
+  add_test(
+    NAME package_${way}
+    COMMAND
+      ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package
+      ${CMAKE_CURRENT_BINARY_DIR}/consumer-${way} --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCRSPLINE_CONSUME=${way} -DCRSPLINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} --test-command ${CMAKE_CTEST_COMMAND}
+      --output-on-failure)
+endforeach()
