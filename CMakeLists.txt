@@ -67,3 +67,16 @@ endif()
 if(CRSPLINE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# API reference: `docs` target when Doxygen is installed (top level only).
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    configure_file(docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+    add_custom_target(
+      docs
+      COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/Doxyfile
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      COMMENT "API reference (warnings are errors)")
+  endif()
+endif()

@@ -119,10 +119,10 @@ void glm_catmull_rom(benchmark::State& state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
       T const x = T(i) * step;
       std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
-      out[i] = glm::catmullRom(
-          points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))],
-          points[static_cast<std::size_t>(j)], points[static_cast<std::size_t>(j + 1)],
-          points[static_cast<std::size_t>(std::min(j + 2, n - 1))], x - T(j));
+      out[i] = glm::catmullRom(points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))],
+                               points[static_cast<std::size_t>(j)],
+                               points[static_cast<std::size_t>(j + 1)],
+                               points[static_cast<std::size_t>(std::min(j + 2, n - 1))], x - T(j));
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
@@ -168,8 +168,7 @@ void boost_catmull_rom(benchmark::State& state, bool random) {
 template <typename V>
 auto make_curve(std::size_t n, typename V::value_type alpha) {
   auto const points = make_points<V>(n);
-  return crspline::CatmullRomCurve<V::length(), typename V::value_type>(
-      points, {.alpha = alpha});
+  return crspline::CatmullRomCurve<V::length(), typename V::value_type>(points, {.alpha = alpha});
 }
 
 template <typename V, int Order>
@@ -203,8 +202,8 @@ template <typename V>
 void crspline_single_point(benchmark::State& state, typename V::value_type alpha, bool random) {
   using T = typename V::value_type;
   auto const curve = make_curve<V>(static_cast<std::size_t>(state.range(0)), alpha);
-  std::vector<T> xs = random ? random_parameters<T>(curve.t_min(), curve.t_max(), false)
-                             : std::vector<T>(kSamples);
+  std::vector<T> xs =
+      random ? random_parameters<T>(curve.t_min(), curve.t_max(), false) : std::vector<T>(kSamples);
   if (!random) {
     T const step = (curve.t_max() - curve.t_min()) / T(kSamples - 1);
     for (std::size_t i = 0; i < kSamples; ++i) {
@@ -254,12 +253,11 @@ void register_all(char const* name) {
 #endif
   sizes(benchmark::RegisterBenchmark(("sample_uniform" + suffix).c_str(),
                                      [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0)); }));
-  sizes(benchmark::RegisterBenchmark(
-      ("sample_centripetal" + suffix).c_str(),
-      [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0.5)); }));
-  sizes(benchmark::RegisterBenchmark(
-      ("sample_derivative_uniform" + suffix).c_str(),
-      [](benchmark::State& s) { crspline_sample<V, 1>(s, T(0)); }));
+  sizes(
+      benchmark::RegisterBenchmark(("sample_centripetal" + suffix).c_str(),
+                                   [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0.5)); }));
+  sizes(benchmark::RegisterBenchmark(("sample_derivative_uniform" + suffix).c_str(),
+                                     [](benchmark::State& s) { crspline_sample<V, 1>(s, T(0)); }));
   sizes(benchmark::RegisterBenchmark(
       ("evaluate_sorted_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_evaluate<V>(s, T(0.5), true); }));

@@ -42,8 +42,8 @@ inline std::optional<PointTable> read_points(std::istream& in, std::string const
     std::size_t start = 0;
     while (ok) {
       std::size_t const comma = text.find(',', start);
-      std::string_view field =
-          text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+      std::string_view field = text.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
       while (!field.empty() && field.front() == ' ') {
         field.remove_prefix(1);
       }

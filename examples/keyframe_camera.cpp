@@ -40,11 +40,9 @@ void print_svg(std::vector<Sample> const& samples, std::vector<double> const& ti
   double const t0 = samples.front().time;
   double const t1 = samples.back().time;
   auto const px = [&](double t) { return margin + (t - t0) / (t1 - t0) * (width - 2 * margin); };
-  auto const py = [&](double v) {
-    return height - margin - v / top_speed * (height - 2 * margin);
-  };
-  std::printf("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\">\n",
-              width, height);
+  auto const py = [&](double v) { return height - margin - v / top_speed * (height - 2 * margin); };
+  std::printf("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\">\n", width,
+              height);
   std::printf("<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
   for (double t : times) {
     std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#ccc\"/>\n", px(t),
@@ -55,9 +53,10 @@ void print_svg(std::vector<Sample> const& samples, std::vector<double> const& ti
     std::printf("%.2f,%.2f ", px(s.time), py(glm::length(s.velocity)));
   }
   std::printf("\"/>\n");
-  std::printf("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\">speed "
-              "(units/s) over time (s); grey lines are key frames; peak %.2f</text>\n",
-              margin, margin - 12, top_speed);
+  std::printf(
+      "<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\">speed "
+      "(units/s) over time (s); grey lines are key frames; peak %.2f</text>\n",
+      margin, margin - 12, top_speed);
   std::printf("</svg>\n");
 }
 
@@ -69,7 +68,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--svg") == 0) {
       svg = true;
     } else {
-      std::fprintf(stderr, "keyframe_camera: unknown argument '%s' (usage: keyframe_camera [--svg])\n",
+      std::fprintf(stderr,
+                   "keyframe_camera: unknown argument '%s' (usage: keyframe_camera [--svg])\n",
                    argv[i]);
       return 2;
     }

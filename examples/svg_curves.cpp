@@ -57,8 +57,7 @@ Frame fit(std::vector<glm::dvec2> const& points, double width, double height, do
     hi = glm::max(hi, p);
   }
   glm::dvec2 const size = glm::max(hi - lo, glm::dvec2(1e-9));
-  double const scale =
-      std::min((width - 2 * margin) / size.x, (height - 2 * margin - 60) / size.y);
+  double const scale = std::min((width - 2 * margin) / size.x, (height - 2 * margin - 60) / size.y);
   return {scale, margin - scale * lo.x, margin - scale * lo.y, height};
 }
 
@@ -104,8 +103,7 @@ std::string draw(std::vector<glm::dvec2> const& points) {
           << "\" stroke=\"" << style.colour << "\" stroke-width=\"1\" opacity=\"0.7\"/>\n";
     }
     svg << "<line x1=\"" << width - 250 << "\" y1=\"" << legend_y << "\" x2=\"" << width - 220
-        << "\" y2=\"" << legend_y << "\" stroke=\"" << style.colour
-        << "\" stroke-width=\"2.5\"/>\n"
+        << "\" y2=\"" << legend_y << "\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\"/>\n"
         << "<text x=\"" << width - 212 << "\" y=\"" << legend_y + 4
         << "\" font-family=\"sans-serif\" font-size=\"13\">" << style.name << "</text>\n";
     legend_y += 20;
@@ -174,10 +172,9 @@ int main(int argc, char** argv) {
   // Check every curve before writing anything.
   for (Style const& style : kStyles) {
     crspline::CurveError error{};
-    if (!crspline::CatmullRomCurve<2, double>::try_create(points, {.alpha = style.alpha},
-                                                          &error)) {
-      std::fprintf(stderr, "svg_curves: %s: %s\n", input.empty() ? "built-in points" : input.c_str(),
-                   error.message().c_str());
+    if (!crspline::CatmullRomCurve<2, double>::try_create(points, {.alpha = style.alpha}, &error)) {
+      std::fprintf(stderr, "svg_curves: %s: %s\n",
+                   input.empty() ? "built-in points" : input.c_str(), error.message().c_str());
       return 1;
     }
   }

@@ -82,8 +82,8 @@ void check_evaluate(CatmullRomCurve<L, T> const& curve, std::vector<T> const& xs
 }  // namespace
 
 TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of curve", "[batch]",
-                   (Config<1, double>), (Config<2, float>), (Config<3, float>),
-                   (Config<3, double>), (Config<4, float>)) {
+                   (Config<1, double>), (Config<2, float>), (Config<3, float>), (Config<3, double>),
+                   (Config<4, float>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(31);

@@ -41,8 +41,8 @@ auto data_scale(std::vector<V> const& points) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("Uniform curves agree with glm::catmullRom on interior segments", "[curve]",
-                   (Config<2, float>), (Config<3, float>), (Config<4, float>),
-                   (Config<2, double>), (Config<3, double>), (Config<4, double>)) {
+                   (Config<2, float>), (Config<3, float>), (Config<4, float>), (Config<2, double>),
+                   (Config<3, double>), (Config<4, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(11);
@@ -87,8 +87,8 @@ TEST_CASE("Uniform end segments follow the seed's end rule kappa (p1 - p0)", "[c
     CHECK(near(curve.derivative(3.0), kappa * (p[3] - p[2]), 1e-15));
     // The first segment is the seed's Hermite cubic with those tangents.
     for (double u = 0; u <= 1; u += 0.25) {
-      auto const expected = crspline::test::seed_hermite<0>(
-          p[0], kappa * (p[1] - p[0]), p[1], kappa * (p[2] - p[0]), u);
+      auto const expected = crspline::test::seed_hermite<0>(p[0], kappa * (p[1] - p[0]), p[1],
+                                                            kappa * (p[2] - p[0]), u);
       CHECK(near(curve.position(u), expected, 1e-14));
     }
   }
@@ -250,8 +250,8 @@ TEMPLATE_TEST_CASE("Derivatives of every order agree with finite differences of 
   }
 }
 
-TEMPLATE_TEST_CASE("Curves are C1 at interior knots: values and first derivatives meet",
-                   "[curve]", (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
+TEMPLATE_TEST_CASE("Curves are C1 at interior knots: values and first derivatives meet", "[curve]",
+                   (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(17);
@@ -284,7 +284,7 @@ TEST_CASE("Key frames on evenly spaced times are the unit curve re-timed", "[cur
   std::mt19937 rng(18);
   auto const p = crspline::test::random_points<3, double>(rng, 7);
   for (bool closed : {false, true}) {
-    double const a = 1e3;  // start time
+    double const a = 1e3;   // start time
     double const b = 0.04;  // seconds per key
     std::vector<double> keys(closed ? p.size() + 1 : p.size());
     for (std::size_t j = 0; j < keys.size(); ++j) {
@@ -299,8 +299,7 @@ TEST_CASE("Key frames on evenly spaced times are the unit curve re-timed", "[cur
       CHECK(near(timed.position(x), unit.position(u), 1e-9));
       CHECK(near(timed.derivative<1>(x), unit.derivative<1>(u) / b, 1e-9 / b));
       CHECK(near(timed.derivative<2>(x), unit.derivative<2>(u) / (b * b), 1e-8 / (b * b)));
-      CHECK(near(timed.derivative<3>(x), unit.derivative<3>(u) / (b * b * b),
-                 1e-7 / (b * b * b)));
+      CHECK(near(timed.derivative<3>(x), unit.derivative<3>(u) / (b * b * b), 1e-7 / (b * b * b)));
     }
   }
 }
@@ -325,8 +324,8 @@ TEST_CASE("Key-frame interior tangents are 2 kappa (p(j+1) - p(j-1)) / (x(j+1) -
   }
 }
 
-TEMPLATE_TEST_CASE("Closed curves are periodic and C1 at the seam", "[curve]",
-                   (Config<2, float>), (Config<3, double>), (Config<4, double>)) {
+TEMPLATE_TEST_CASE("Closed curves are periodic and C1 at the seam", "[curve]", (Config<2, float>),
+                   (Config<3, double>), (Config<4, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(19);
@@ -364,8 +363,7 @@ TEMPLATE_TEST_CASE("Closed curves are periodic and C1 at the seam", "[curve]",
   }
 }
 
-TEST_CASE("Points-only loops close with the distance from the last point to the first",
-          "[curve]") {
+TEST_CASE("Points-only loops close with the distance from the last point to the first", "[curve]") {
   std::vector<glm::dvec2> const square{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
   CatmullRomCurve<2, double> const chordal(square, {.alpha = 1, .closed = true});
   CHECK(chordal.t_max() == 16.0);
@@ -431,11 +429,11 @@ TEST_CASE("Uniform curves accept holds: repeated consecutive points", "[curve]")
 
 TEST_CASE("Construction reads naturally: CTAD and braced lists", "[curve]") {
   CatmullRomCurve const from_vector(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
-  STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(from_vector)>,
-                                CatmullRomCurve<3, float>>);
+  STATIC_REQUIRE(
+      std::is_same_v<std::remove_const_t<decltype(from_vector)>, CatmullRomCurve<3, float>>);
   CatmullRomCurve const from_list{glm::dvec2(0, 0), glm::dvec2(1, 2), glm::dvec2(3, 1)};
-  STATIC_REQUIRE(std::is_same_v<std::remove_const_t<decltype(from_list)>,
-                                CatmullRomCurve<2, double>>);
+  STATIC_REQUIRE(
+      std::is_same_v<std::remove_const_t<decltype(from_list)>, CatmullRomCurve<2, double>>);
   std::vector<double> const times{0.0, 0.5, 2.0};
   std::vector<glm::dvec4> const keys{glm::dvec4(0), glm::dvec4(1), glm::dvec4(3)};
   CatmullRomCurve const keyed(times, keys);
@@ -445,8 +443,7 @@ TEST_CASE("Construction reads naturally: CTAD and braced lists", "[curve]") {
   CHECK(from_vector.position(2.0f) == glm::vec3(1, 1, 0));
 }
 
-TEST_CASE("Copies evaluate the same; a moved-from curve returns NaN and never crashes",
-          "[curve]") {
+TEST_CASE("Copies evaluate the same; a moved-from curve returns NaN and never crashes", "[curve]") {
   std::mt19937 rng(20);
   auto const p = crspline::test::random_points<3, double>(rng, 5);
   CatmullRomCurve<3, double> original(p, {.alpha = 0.5});

@@ -74,8 +74,8 @@ TEST_CASE("Non-finite points are refused with the point and the component", "[er
                  "point 2 has a non-finite coordinate (y = nan)");
   expect_refused({{kInf, 0}, {1, 1}}, {.alpha = 0.5}, ErrorCode::point_not_finite, 0,
                  "point 0 has a non-finite coordinate (x = inf)");
-  expect_refused({0.0, 1.0, 2.0}, {{0, 0}, {-kInf, 1}, {2, 2}}, {}, ErrorCode::point_not_finite,
-                 1, "point 1");
+  expect_refused({0.0, 1.0, 2.0}, {{0, 0}, {-kInf, 1}, {2, 2}}, {}, ErrorCode::point_not_finite, 1,
+                 "point 1");
 }
 
 TEST_CASE("Bad options are refused with their value", "[errors]") {
@@ -115,8 +115,8 @@ TEST_CASE("Coincident consecutive points are refused when alpha > 0", "[errors]"
   expect_refused({{0, 0}, {1, 0}, {1, 1}, {0, 0}}, {.alpha = 0.5, .closed = true},
                  ErrorCode::zero_knot_interval, 3, "points 3 and 0");
   // A step that vanishes against the knot's magnitude is as bad as a zero one.
-  expect_refused({{0, 0}, {1e20, 0}, {1e20, 1e-20}}, {.alpha = 1}, ErrorCode::zero_knot_interval,
-                 1, "points 1 and 2");
+  expect_refused({{0, 0}, {1e20, 0}, {1e20, 1e-20}}, {.alpha = 1}, ErrorCode::zero_knot_interval, 1,
+                 "points 1 and 2");
   // Uniform curves take the same points: a hold.
   CHECK_NOTHROW(Curve(hold));
 }

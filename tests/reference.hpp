@@ -44,8 +44,7 @@ V cardinal_matrix(V const& a, V const& b, V const& c, V const& d, T s, T u) {
 // Barry and Goldman's pyramid of linear interpolations: the non-uniform
 // Catmull-Rom segment between p1 and p2 (kappa 0.5) at parameter t in [t1, t2].
 template <typename V, typename T>
-V barry_goldman(V const& p0, V const& p1, V const& p2, V const& p3, T t0, T t1, T t2, T t3,
-                T t) {
+V barry_goldman(V const& p0, V const& p1, V const& p2, V const& p3, T t0, T t1, T t2, T t3, T t) {
   V const a1 = ((t1 - t) * p0 + (t - t0) * p1) / (t1 - t0);
   V const a2 = ((t2 - t) * p1 + (t - t1) * p2) / (t2 - t1);
   V const a3 = ((t3 - t) * p2 + (t - t2) * p3) / (t3 - t2);
@@ -79,8 +78,8 @@ namespace crspline::test {
 // seed's closed-form basis, the chain rule. `parabola` selects the
 // Barry-Goldman tangent (alpha > 0) instead of the central difference.
 template <int Order, typename V, typename T>
-V spec_curve(std::vector<T> const& x, std::vector<V> const& p, T kappa, bool closed,
-             bool parabola, T at) {
+V spec_curve(std::vector<T> const& x, std::vector<V> const& p, T kappa, bool closed, bool parabola,
+             T at) {
   std::size_t const n = p.size();
   std::size_t const segments = closed ? n : n - 1;
   auto point = [&](std::size_t i) { return p[i % n]; };

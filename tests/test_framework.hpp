@@ -94,8 +94,8 @@ std::vector<glm::vec<L, T, glm::defaultp>> random_points(std::mt19937& rng, std:
 
 // n strictly increasing knots starting at start, with gaps in [min_gap, max_gap].
 template <typename T>
-std::vector<T> random_knots(std::mt19937& rng, std::size_t n, T start = T(0),
-                            T min_gap = T(0.2), T max_gap = T(3)) {
+std::vector<T> random_knots(std::mt19937& rng, std::size_t n, T start = T(0), T min_gap = T(0.2),
+                            T max_gap = T(3)) {
   std::uniform_real_distribution<T> gap(min_gap, max_gap);
   std::vector<T> out(n);
   T x = start;

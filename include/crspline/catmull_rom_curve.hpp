@@ -42,7 +42,7 @@ namespace crspline {
 /// @tparam T floating-point scalar type of points, knots and parameters
 /// @tparam Q GLM qualifier (precision and alignment)
 template <glm::length_t L, scalar T = float, glm::qualifier Q = glm::defaultp>
-  requires dimension<L>
+requires dimension<L>
 class CatmullRomCurve {
  public:
   /// @brief The GLM vector type of the points.
@@ -95,10 +95,13 @@ class CatmullRomCurve {
                         std::span<vec_type const>(points.begin(), points.size()), options) {}
 
   /// @brief Non-throwing construction from points, for builds without exceptions.
+  /// @param points the points, as for the throwing constructor
+  /// @param options the options, as for the throwing constructor
   /// @param error if not null, receives the error when construction is refused
   /// @return the curve, or an empty optional on invalid input
-  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(
-      std::span<vec_type const> points, options_type options = {}, CurveError* error = nullptr) {
+  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(std::span<vec_type const> points,
+                                                                 options_type options = {},
+                                                                 CurveError* error = nullptr) {
     CatmullRomCurve curve(options);
     if (auto e = detail::build(points, options, curve.data_)) {
       if (error != nullptr) {
@@ -110,11 +113,15 @@ class CatmullRomCurve {
   }
 
   /// @brief Non-throwing construction of a key-frame curve.
+  /// @param knots the key-frame parameters, as for the throwing constructor
+  /// @param points the points, as for the throwing constructor
+  /// @param options the options (alpha must be 0)
   /// @param error if not null, receives the error when construction is refused
   /// @return the curve, or an empty optional on invalid input
-  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(
-      std::span<T const> knots, std::span<vec_type const> points, options_type options = {},
-      CurveError* error = nullptr) {
+  [[nodiscard]] static std::optional<CatmullRomCurve> try_create(std::span<T const> knots,
+                                                                 std::span<vec_type const> points,
+                                                                 options_type options = {},
+                                                                 CurveError* error = nullptr) {
     CatmullRomCurve curve(options);
     if (auto e = detail::build(knots, points, options, curve.data_)) {
       if (error != nullptr) {
@@ -198,7 +205,7 @@ class CatmullRomCurve {
   /// parameter is clamped, so derivatives there are those at the end.
   /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
   template <int Order = 1>
-    requires derivative_order<Order>
+  requires derivative_order<Order>
   [[nodiscard]] vec_type derivative(T x) const noexcept {
     if (data_.segments.empty()) {
       return vec_type(quiet_nan());
@@ -214,7 +221,7 @@ class CatmullRomCurve {
   /// segment by segment without a lookup per sample. Allocation-free.
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   template <int Order = 0>
-    requires derivative_order<Order>
+  requires derivative_order<Order>
   void sample(std::span<vec_type> out) const noexcept {
     std::size_t const n = out.size();
     if (n == 0) {
@@ -264,7 +271,7 @@ class CatmullRomCurve {
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   /// @throws std::invalid_argument if xs and out differ in size, before writing anything
   template <int Order = 0>
-    requires derivative_order<Order>
+  requires derivative_order<Order>
   void evaluate(std::span<T const> xs, std::span<vec_type> out) const {
     if (xs.size() != out.size()) {
       detail::raise_size_mismatch("evaluate", xs.size(), out.size());
@@ -313,8 +320,7 @@ class CatmullRomCurve {
         }
       }
       if (e > i) {
-        detail::evaluate_run<Order>(data_.power[j], k[j], run_end, x_in + i, e - i,
-                                    out.data() + i);
+        detail::evaluate_run<Order>(data_.power[j], k[j], run_end, x_in + i, e - i, out.data() + i);
         i = e;
       } else {
         out[i] = evaluate_in<Order>(j, x);
@@ -409,9 +415,10 @@ CatmullRomCurve(R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
 
 /// @brief Deduces the curve type from points and options.
 template <std::ranges::contiguous_range R, typename T>
-CatmullRomCurve(R&&, CurveOptions<T>) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
-                                                         typename detail::range_vec_traits<R>::value_type,
-                                                         detail::range_vec_traits<R>::qualifier>;
+CatmullRomCurve(R&&, CurveOptions<T>)
+    -> CatmullRomCurve<detail::range_vec_traits<R>::length,
+                       typename detail::range_vec_traits<R>::value_type,
+                       detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from key-frame knots and points.
 template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>

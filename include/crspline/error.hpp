@@ -62,8 +62,7 @@ struct CurveError {
                       prefix, index, axes[count < 4 ? count : 0], value);
         break;
       case ErrorCode::knot_not_finite:
-        std::snprintf(buffer, sizeof buffer, "%sknot %zu is not finite (%g)", prefix, index,
-                      value);
+        std::snprintf(buffer, sizeof buffer, "%sknot %zu is not finite (%g)", prefix, index, value);
         break;
       case ErrorCode::knots_not_increasing:
         std::snprintf(buffer, sizeof buffer,

@@ -5,10 +5,9 @@
 #include <array>
 #include <cstddef>
 
-
-#include "detail/glm_vectors.hpp"
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/glm_vectors.hpp"
 #include "detail/hermite_basis.hpp"
 
 namespace crspline {
@@ -27,7 +26,7 @@ namespace crspline {
 /// @tparam T floating-point scalar type
 /// @tparam Q GLM qualifier (precision and alignment)
 template <glm::length_t L, scalar T = float, glm::qualifier Q = glm::defaultp>
-  requires dimension<L>
+requires dimension<L>
 struct HermiteSegment {
   /// @brief The GLM vector type of the points and tangents.
   using vec_type = glm::vec<L, T, Q>;
@@ -50,7 +49,7 @@ struct HermiteSegment {
   /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
   /// @param t local parameter
   template <int Order = 1>
-    requires derivative_order<Order>
+  requires derivative_order<Order>
   [[nodiscard]] CRSPLINE_FUNC constexpr vec_type derivative(T t) const noexcept {
     std::array<T, 4> const w = detail::basis_weights<T, Order>(t);
     return w[0] * p0 + w[1] * m0 + w[2] * p1 + w[3] * m1;

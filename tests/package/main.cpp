@@ -14,7 +14,7 @@ int main() {
       return 1;
     }
   }
-  std::printf("consumer: crspline %d.%d.%d works\n", CRSPLINE_VERSION_MAJOR,
-              CRSPLINE_VERSION_MINOR, CRSPLINE_VERSION_PATCH);
+  std::printf("consumer: crspline %d.%d.%d works\n", CRSPLINE_VERSION_MAJOR, CRSPLINE_VERSION_MINOR,
+              CRSPLINE_VERSION_PATCH);
   return 0;
 }

@@ -25,11 +25,15 @@ static_assert(noexcept(std::declval<Curve const&>().derivative<3>(0.5f)));
 static_assert(noexcept(std::declval<Curve const&>().find_segment(0.5f)));
 static_assert(noexcept(std::declval<Curve const&>().segment(0)));
 static_assert(noexcept(std::declval<Curve const&>().knots()));
-static_assert(std::is_same_v<decltype(std::declval<Curve const&>().knots()), std::span<float const>>);
-static_assert(std::is_same_v<decltype(std::declval<Curve const&>().segment(0)), crspline::HermiteSegment<3, float>>);
+static_assert(
+    std::is_same_v<decltype(std::declval<Curve const&>().knots()), std::span<float const>>);
+static_assert(std::is_same_v<decltype(std::declval<Curve const&>().segment(0)),
+                             crspline::HermiteSegment<3, float>>);
 
 template <typename C, int Order>
-concept has_derivative = requires(C const& c) { c.template derivative<Order>(0.5f); };
+concept has_derivative = requires(C const& c) {
+  c.template derivative<Order>(0.5f);
+};
 static_assert(has_derivative<Curve, 2> && !has_derivative<Curve, 4>);
 
 // Copyable and nothrow-movable, so it sits well in containers.
@@ -43,8 +47,8 @@ static_assert(!std::is_convertible_v<std::span<glm::vec3 const>, Curve>);
 // Deduction guides.
 static_assert(std::is_same_v<decltype(CatmullRomCurve(std::vector<glm::dvec2>{})),
                              CatmullRomCurve<2, double>>);
-static_assert(std::is_same_v<decltype(CatmullRomCurve(std::vector<float>{},
-                                                      std::vector<glm::vec4>{})),
-                             CatmullRomCurve<4, float>>);
+static_assert(
+    std::is_same_v<decltype(CatmullRomCurve(std::vector<float>{}, std::vector<glm::vec4>{})),
+                   CatmullRomCurve<4, float>>);
 
 }  // namespace

@@ -42,13 +42,17 @@ static_assert(std::is_trivially_copyable_v<S3>);
 
 // Orders outside 0..3, integer scalars and dimensions outside 1..4 do not compile.
 template <typename S, int Order>
-concept has_derivative = requires(S s) { s.template derivative<Order>(0.5); };
+concept has_derivative = requires(S s) {
+  s.template derivative<Order>(0.5);
+};
 static_assert(has_derivative<S3, 0> && has_derivative<S3, 3>);
 static_assert(!has_derivative<S3, 4>);
 static_assert(!has_derivative<S3, -1>);
 
 template <glm::length_t L, typename T>
-concept valid_segment = requires { typename HermiteSegment<L, T>; };
+concept valid_segment = requires {
+  typename HermiteSegment<L, T>;
+};
 static_assert(valid_segment<1, float> && valid_segment<4, long double>);
 static_assert(!valid_segment<3, int>);
 static_assert(!valid_segment<5, float>);

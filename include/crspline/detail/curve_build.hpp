@@ -24,8 +24,8 @@ namespace crspline::detail {
 template <glm::length_t L, scalar T, glm::qualifier Q>
 struct CurveData {
   std::vector<glm::vec<L, T, Q>> points;
-  std::vector<T> knots;                         // points.size() (+1 when closed)
-  std::vector<glm::vec<L, T, Q>> tangents;      // d/dx at each point
+  std::vector<T> knots;                           // points.size() (+1 when closed)
+  std::vector<glm::vec<L, T, Q>> tangents;        // d/dx at each point
   std::vector<HermiteSegment<L, T, Q>> segments;  // what segment(i) returns
   std::vector<PowerSegment<L, T, Q>> power;       // what evaluation reads
   KnotIndex<T> index;                             // knots -> segment
@@ -155,8 +155,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     return (T(2) * kappa / (h0 + h1)) * (c - a);
   }
   // Barry-Goldman / Yuksel: slope at t(j) of the parabola through a, b, c.
-  glm::vec<L, T, Q> const slope = (h1 / (h0 + h1)) * ((b - a) / h0) +
-                                  (h0 / (h0 + h1)) * ((c - b) / h1);
+  glm::vec<L, T, Q> const slope =
+      (h1 / (h0 + h1)) * ((b - a) / h0) + (h0 / (h0 + h1)) * ((c - b) / h1);
   return (T(2) * kappa) * slope;
 }
 

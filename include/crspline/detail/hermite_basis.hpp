@@ -25,7 +25,7 @@ inline constexpr basis_matrix<T> hermite_matrix{{
 // Differentiating t^p Order times gives p!/(p-Order)! t^(p-Order): shift the
 // rows up and scale them, so no derivative coefficient is typed in by hand.
 template <scalar T, int Order>
-  requires derivative_order<Order>
+requires derivative_order<Order>
 consteval basis_matrix<T> differentiate(basis_matrix<T> const& m) {
   basis_matrix<T> out{};
   for (int power = Order; power < 4; ++power) {
@@ -42,13 +42,13 @@ consteval basis_matrix<T> differentiate(basis_matrix<T> const& m) {
 }
 
 template <scalar T, int Order>
-  requires derivative_order<Order>
+requires derivative_order<Order>
 inline constexpr basis_matrix<T> hermite_basis = differentiate<T, Order>(hermite_matrix<T>);
 
 // The four control weights at t. Horner over the rows that can be non-zero
 // only: multiplying by a zero coefficient is not free under IEEE rules.
 template <scalar T, int Order>
-  requires derivative_order<Order>
+requires derivative_order<Order>
 [[nodiscard]] CRSPLINE_FUNC constexpr std::array<T, 4> basis_weights(T t) noexcept {
   constexpr basis_matrix<T> const& b = hermite_basis<T, Order>;
   constexpr std::size_t top = 3 - Order;

@@ -40,7 +40,7 @@ template <int Order>
 // d^Order/dt^Order of the power form at t, by Horner. The loops have
 // constant bounds and unroll; the factors are integers, exact in T.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-  requires derivative_order<Order>
+requires derivative_order<Order>
 [[nodiscard]] constexpr glm::vec<L, T, Q> evaluate_power(PowerSegment<L, T, Q> const& a,
                                                          T t) noexcept {
   constexpr auto top = static_cast<std::size_t>(3 - Order);
@@ -94,8 +94,8 @@ class SegmentKernel {
 // Samples begin..end-1 at parameters lo + i * step, all inside the segment
 // on [k0, k1). No branches and no lookups: the compiler vectorizes it.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step,
-                      std::size_t begin, std::size_t end, glm::vec<L, T, Q>* out) noexcept {
+void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step, std::size_t begin,
+                      std::size_t end, glm::vec<L, T, Q>* out) noexcept {
   SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
   for (std::size_t i = begin; i < end; ++i) {
     kernel.store(lo + T(i) * step, out[i]);

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-
 #include "../concepts.hpp"
 #include "glm_vectors.hpp"
 
