@@ -37,3 +37,12 @@ add_custom_target(
   COMMAND crspline_bench --benchmark_min_time=0.0001 --benchmark_format=console
   DEPENDS crspline_bench
   USES_TERMINAL)
+
+# For callgrind instruction counts; AVX2 + FMA, which valgrind decodes.
+add_executable(crspline_instruction_counts instruction_counts.cpp)
+target_link_libraries(crspline_instruction_counts PRIVATE crspline::crspline)
+crspline_target_warnings(crspline_instruction_counts)
+check_cxx_compiler_flag(-march=x86-64-v3 CRSPLINE_HAS_MARCH_X86_64_V3)
+if(CRSPLINE_HAS_MARCH_X86_64_V3)
+  target_compile_options(crspline_instruction_counts PRIVATE -O3 -march=x86-64-v3)
+endif()

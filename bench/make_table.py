@@ -30,7 +30,6 @@ def main():
     table = defaultdict(dict)  # vector -> kind -> N -> rate
     for name, rate in rates.items():
         kind, vector, n = name.split("/")
-        table[vector][kind][int(n)] = rate if kind in table[vector] else None
         table[vector].setdefault(kind, {})[int(n)] = rate
     print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, "
           f"library build type {context.get('library_build_type', '?')}; "

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -12,11 +13,14 @@
 
 namespace crspline::detail {
 
-// A uniform grid of buckets over [k0, kn], two per segment. Each bucket
-// remembers the segment its start falls in; with knots spread evenly enough
-// that a bucket holds at most one knot, a lookup is one multiply, one load
-// and one branch-free step. Buckets that hold more (clustered knots) fall
-// back to a binary search inside the bucket, so the worst case is O(log n).
+// A uniform grid of buckets over [k0, kn], two per segment. A parameter x
+// falls in bucket floor((x - k0) * scale); interior knots are put in buckets
+// by the same expression. That map is monotonic even after rounding, so
+// every knot in an earlier bucket is below x and every knot in a later one
+// above it: the bucket alone bounds the answer exactly. A bucket holding one
+// knot (the common case) keeps a copy of it, and the lookup is one multiply,
+// one load and one comparison, without touching the knot array; a bucket
+// holding several (clustered knots) binary-searches just those.
 template <scalar T>
 class KnotIndex {
  public:
@@ -24,57 +28,58 @@ class KnotIndex {
 
   explicit KnotIndex(std::span<T const> knots) {
     std::size_t const segments = knots.size() - 1;
-    std::size_t const buckets = 2 * segments;
+    std::size_t const count = 2 * segments;
     lo_ = knots.front();
-    scale_ = T(buckets) / (knots.back() - knots.front());
-    first_.resize(buckets + 1);
-    for (std::size_t b = 0; b <= buckets; ++b) {
-      T const start = lo_ + T(b) / scale_;
-      first_[b] = static_cast<std::uint32_t>(search(knots, 0, segments - 1, start));
+    scale_ = T(count) / (knots.back() - knots.front());
+    buckets_.assign(count, Bucket{std::numeric_limits<T>::infinity(), 0, 0});
+    // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
+    std::size_t i = 1;
+    for (std::size_t b = 0; b < count; ++b) {
+      buckets_[b].first = static_cast<std::uint32_t>(i - 1);
+      std::size_t const start = i;
+      while (i < segments && bucket_of(knots[i]) == b) {
+        ++i;
+      }
+      buckets_[b].count = static_cast<std::uint32_t>(i - start);
+      if (i > start) {
+        buckets_[b].knot = knots[start];
+      }
     }
   }
 
-  // The segment j with knots[j] <= x < knots[j+1] (the last one for x at or
-  // past the end, the first for x before the start or NaN).
+  // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
+  // one at kn), the first for NaN.
   [[nodiscard]] std::size_t find(std::span<T const> knots, T x) const noexcept {
-    std::size_t const last = knots.size() - 2;
     T const u = (x - lo_) * scale_;
     if (!(u >= T(0))) {
       return 0;
     }
-    std::size_t const buckets = first_.size() - 1;
-    std::size_t const b = u < T(buckets) ? static_cast<std::size_t>(u) : buckets - 1;
-    std::size_t j = first_[b];
-    // One step without a branch covers a bucket that holds one knot.
-    j += static_cast<std::size_t>(j < last && x >= knots[j + 1]);
-    bool const found = x >= knots[j] && (j == last || x < knots[j + 1]);
-    if (found) [[likely]] {
-      return j;
+    Bucket const& bucket = buckets_[bucket_index(u)];
+    if (bucket.count <= 1) [[likely]] {
+      return bucket.first + static_cast<std::size_t>(x >= bucket.knot);
     }
-    // Several knots in the bucket, or rounding put x one bucket off.
-    std::size_t const lo = first_[b] > 0 ? first_[b] - 1U : 0;
-    std::size_t const hi = std::min<std::size_t>(first_[b + 1] + 1U, last);
-    return search(knots, lo, hi, x);
+    auto const first = knots.begin() + static_cast<std::ptrdiff_t>(bucket.first + 1);
+    auto const last = first + static_cast<std::ptrdiff_t>(bucket.count);
+    return bucket.first + static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
   }
 
  private:
-  // The segment in [lo, hi] holding x, assuming the answer is in that range
-  // (clamped to it otherwise).
-  [[nodiscard]] static std::size_t search(std::span<T const> knots, std::size_t lo, std::size_t hi,
-                                          T x) noexcept {
-    if (hi - lo <= 4) {
-      while (lo < hi && !(x < knots[lo + 1])) {
-        ++lo;
-      }
-      return lo;
-    }
-    // Knots lo+1 .. hi separate the candidate segments.
-    auto const first = knots.begin() + static_cast<std::ptrdiff_t>(lo + 1);
-    auto const last = knots.begin() + static_cast<std::ptrdiff_t>(hi + 1);
-    return lo + static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
+  struct Bucket {
+    T knot;               // the first interior knot in the bucket (+inf if none)
+    std::uint32_t first;  // the segment just before the bucket's knots
+    std::uint32_t count;  // how many interior knots the bucket holds
+  };
+
+  [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
+    std::size_t const count = buckets_.size();
+    return u < T(count) ? static_cast<std::size_t>(u) : count - 1;
   }
 
-  std::vector<std::uint32_t> first_;
+  [[nodiscard]] std::size_t bucket_of(T knot) const noexcept {
+    return bucket_index((knot - lo_) * scale_);
+  }
+
+  std::vector<Bucket> buckets_;
   T lo_ = T(0);
   T scale_ = T(0);
 };

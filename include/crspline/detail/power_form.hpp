@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 
 #include "../concepts.hpp"
 #include "../hermite_segment.hpp"
@@ -97,6 +99,15 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step, std::size_t begin,
                       std::size_t end, glm::vec<L, T, Q>* out) noexcept {
   SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
+  // The index converts to T exactly either way; a 32-bit one converts in
+  // vector registers without AVX-512, a 64-bit one does not.
+  if (end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    auto const stop = static_cast<std::int32_t>(end);
+    for (auto i = static_cast<std::int32_t>(begin); i < stop; ++i) {
+      kernel.store(lo + T(i) * step, out[i]);
+    }
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     kernel.store(lo + T(i) * step, out[i]);
   }
