@@ -196,3 +196,24 @@ TEST_CASE("find_segment agrees with a linear scan, even on clustered knots", "[b
     }
   }
 }
+
+TEST_CASE("evaluate handles sorted runs broken by NaN and out-of-order values", "[batch]") {
+  std::mt19937 rng(35);
+  auto const p = crspline::test::random_points<3, float>(rng, 20);
+  CatmullRomCurve<3, float> const curve(p, {.alpha = 0.5f});
+  std::vector<float> xs(3000);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    xs[i] = curve.t_max() * float(i) / float(xs.size());
+  }
+  // Inside what galloping takes for one segment's run: a NaN, a value from
+  // another segment, and a value below the domain.
+  xs[101] = std::numeric_limits<float>::quiet_NaN();
+  xs[205] = xs[2900];
+  xs[310] = -1.0f;
+  std::vector<glm::vec3> out(xs.size());
+  curve.evaluate(xs, out);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    INFO("i " << i << " x " << xs[i]);
+    CHECK(agrees<0>(curve, xs[i], out[i], curve.position(xs[i])));
+  }
+}

@@ -310,14 +310,8 @@ class CatmullRomCurve {
       // end excludes t_max so that the end point stays exact.
       T const run_end = k[j + 1];
       std::size_t e = i;
-      if (!scattered && x == raw) {
-        constexpr std::size_t chunk = 16;
-        while (e + chunk <= n && detail::all_in(x_in + e, chunk, k[j], run_end)) {
-          e += chunk;
-        }
-        while (e < n && x_in[e] >= k[j] && x_in[e] < run_end) {
-          ++e;
-        }
+      if (!scattered && x == raw && x < run_end) {
+        e = detail::run_length(x_in, i, n, k[j], run_end);
       }
       if (e > i) {
         detail::evaluate_run<Order>(data_.power[j], k[j], run_end, x_in + i, e - i, out.data() + i);

@@ -2,6 +2,7 @@
 /// @brief Segments in power form: the evaluation layout of CatmullRomCurve.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -113,15 +114,43 @@ void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step, 
   }
 }
 
-// True when every xs[i], i < count, lies in [lo, hi). A reduction without an
-// early exit, so it vectorizes; NaN fails it.
+// True when every xs[i], i < count, lies in [lo, hi). A counting reduction
+// with no branch and no early exit, so it vectorizes; NaN fails it.
 template <scalar T>
 [[nodiscard]] bool all_in(T const* xs, std::size_t count, T lo, T hi) noexcept {
-  bool ok = true;
+  std::size_t inside = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    ok &= xs[i] >= lo && xs[i] < hi;
+    inside += static_cast<std::size_t>((xs[i] >= lo) & (xs[i] < hi));
   }
-  return ok;
+  return inside == count;
+}
+
+// The end of the run of parameters from xs[i] on that lie in [lo, hi), for
+// xs[i] itself in it. Sorted input finds it by galloping and binary search,
+// then checks the run in one vectorized pass; input that fails the check
+// (unsorted, or NaN inside) is walked element by element instead.
+template <scalar T>
+[[nodiscard]] std::size_t run_length(T const* xs, std::size_t i, std::size_t n, T lo,
+                                     T hi) noexcept {
+  std::size_t inside = i;  // xs[inside] < hi
+  std::size_t step = 1;
+  std::size_t probe = i + 1;
+  while (probe < n && xs[probe] < hi) {
+    inside = probe;
+    step *= 2;
+    probe = inside + step;
+  }
+  probe = std::min(probe, n);
+  T const* const end = std::lower_bound(xs + inside + 1, xs + probe, hi);
+  auto const e = static_cast<std::size_t>(end - xs);
+  if (all_in(xs + i, e - i, lo, hi)) [[likely]] {
+    return e;
+  }
+  std::size_t walk = i;
+  while (walk < n && xs[walk] >= lo && xs[walk] < hi) {
+    ++walk;
+  }
+  return walk;
 }
 
 // The same for caller-given parameters xs[0 .. count-1], all inside
