@@ -1,61 +1,103 @@
 #!/usr/bin/env python3
-"""Turns crspline_bench's JSON output into the Markdown tables of bench/README.md.
+"""Turns crspline_bench's JSON output into the Markdown of bench/README.md.
 
-    python3 bench/make_table.py results.json > table.md
+    python3 bench/make_table.py bench/results/latest.json
 
-Takes the median of the repetitions of every benchmark and divides it by the
-store-only kernel and by GLM's per-segment loop of the same run (same vector
-type, and same N for GLM).
+Uses the median of the repetitions of every benchmark and divides it by the
+store-only kernel, by GLM's per-segment loop and by Boost.Math's catmull_rom
+of the same run (same vector type; same N for GLM and Boost; Boost's random
+parameters for crspline's random ones). Then checks the targets of the
+throughput issue.
 """
 import json
 import sys
 from collections import defaultdict
 
+ORDER = ["store_only", "plain_loop", "glm_catmull_rom", "boost_sequential", "boost_random",
+         "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
+         "evaluate_sorted_centripetal", "evaluate_random_centripetal",
+         "single_point_uniform", "single_point_random_centripetal", "construct_centripetal"]
+VECTORS = ["vec3", "dvec3", "vec2", "dvec2", "vec4", "dvec4"]
 
-def medians(path):
+
+def load(path):
     with open(path) as f:
         data = json.load(f)
-    rates = {}
+    table = defaultdict(lambda: defaultdict(dict))  # vector -> kind -> N -> rate
     for b in data["benchmarks"]:
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        name = b.get("run_name", b["name"])
-        # name: kind/vector/N
-        rates[name] = b["items_per_second"]
-    return data.get("context", {}), rates
+        kind, vector, n = b.get("run_name", b["name"]).split("/")
+        table[vector][kind][int(n)] = b["items_per_second"]
+    return data.get("context", {}), table
 
 
-def main():
-    context, rates = medians(sys.argv[1])
-    table = defaultdict(dict)  # vector -> kind -> N -> rate
-    for name, rate in rates.items():
-        kind, vector, n = name.split("/")
-        table[vector].setdefault(kind, {})[int(n)] = rate
-    print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, "
-          f"library build type {context.get('library_build_type', '?')}; "
-          f"{context.get('date', '')}\n")
-    order = ["store_only", "plain_loop", "glm_catmull_rom", "boost_sequential", "boost_random",
-             "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
-             "evaluate_sorted_centripetal", "evaluate_random_centripetal",
-             "single_point_uniform", "single_point_random_centripetal", "construct_centripetal"]
-    for vector in ["vec3", "dvec3", "vec2", "dvec2", "vec4", "dvec4"]:
+def boost_for(rows, kind, n):
+    if not kind.startswith(("sample", "evaluate", "single_point")):
+        return None
+    return rows["boost_random" if "random" in kind else "boost_sequential"].get(n)
+
+
+def print_tables(table):
+    for vector in VECTORS:
         if vector not in table:
             continue
         rows = table[vector]
-        store = rows.get("store_only", {}).get(0)
+        store = rows["store_only"].get(0)
         print(f"### {vector}\n")
-        print("| benchmark | N | M items/s | ÷ store-only | ÷ GLM loop |")
-        print("| --- | ---: | ---: | ---: | ---: |")
-        for kind in order:
+        print("| benchmark | N | M items/s | ÷ store-only | ÷ GLM loop | ÷ Boost |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: |")
+        for kind in ORDER:
             for n in sorted(rows.get(kind, {})):
                 rate = rows[kind][n]
-                glm = rows.get("glm_catmull_rom", {}).get(n)
                 construct = kind.startswith("construct")
-                vs_store = "" if construct or not store else f"{rate / store:.2f}"
-                vs_glm = "" if construct or not glm else f"{rate / glm:.2f}"
+                glm = rows["glm_catmull_rom"].get(n)
+                boost = boost_for(rows, kind, n)
+                cells = [
+                    "" if construct or not store else f"{rate / store:.2f}",
+                    "" if construct or not glm else f"{rate / glm:.2f}",
+                    "" if not boost else f"{rate / boost:.1f}",
+                ]
                 shown_n = "" if kind == "store_only" else str(n)
-                print(f"| {kind} | {shown_n} | {rate / 1e6:,.1f} | {vs_store} | {vs_glm} |")
+                print(f"| {kind} | {shown_n} | {rate / 1e6:,.1f} | " + " | ".join(cells) + " |")
         print()
+
+
+def print_targets(table):
+    print("### Targets (N = 1,024 unless stated)\n")
+    print("| target | vec3 | dvec3 |")
+    print("| --- | --- | --- |")
+
+    def row(label, check):
+        cells = []
+        for vector in ["vec3", "dvec3"]:
+            rows = table[vector]
+            value, goal = check(rows)
+            mark = "met" if value >= goal else "**not met**"
+            cells.append(f"{value:.2f} (goal {goal:g}): {mark}")
+        print(f"| {label} | " + " | ".join(cells) + " |")
+
+    store = lambda r: r["store_only"][0]
+    row("sample ÷ store-only", lambda r: (r["sample_uniform"][1024] / store(r), 0.40))
+    row("sample ÷ GLM loop", lambda r: (r["sample_uniform"][1024] / r["glm_catmull_rom"][1024], 5))
+    row("sample ÷ Boost", lambda r: (r["sample_uniform"][1024] / r["boost_sequential"][1024], 15))
+    row("sorted centripetal evaluate ÷ store-only",
+        lambda r: (r["evaluate_sorted_centripetal"][1024] / store(r), 0.25))
+    row("random single point, centripetal, N = 65,536, ÷ Boost random",
+        lambda r: (r["single_point_random_centripetal"][65536] / r["boost_random"][65536], 10))
+    row("first derivative rate ÷ position rate (goal: cost within 1.25x)",
+        lambda r: (r["sample_derivative_uniform"][1024] / r["sample_uniform"][1024], 0.8))
+    row("single point ÷ GLM per-segment call",
+        lambda r: (r["single_point_uniform"][1024] / r["glm_catmull_rom"][1024], 0.95))
+    print()
+
+
+def main():
+    context, table = load(sys.argv[1])
+    print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
+          f"run {context.get('date', '')}\n")
+    print_targets(table)
+    print_tables(table)
 
 
 if __name__ == "__main__":
