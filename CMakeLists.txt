@@ -26,14 +26,19 @@ target_sources(
             include/crspline/config.hpp
             include/crspline/crspline.hpp
             include/crspline/error.hpp
+            include/crspline/geometry.hpp
             include/crspline/hermite_segment.hpp
             include/crspline/options.hpp
             include/crspline/version.hpp
             include/crspline/detail/curve_build.hpp
+            include/crspline/detail/differential.hpp
+            include/crspline/detail/geometry.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
             include/crspline/detail/knot_index.hpp
+            include/crspline/detail/polynomial.hpp
             include/crspline/detail/power_form.hpp
+            include/crspline/detail/quadrature.hpp
             include/crspline/detail/vec_math.hpp)
 
 # Every header must compile on its own: `all_verify_interface_header_sets`.

@@ -21,6 +21,7 @@ add_executable(
   crspline_tests
   batch_test.cpp
   catmull_rom_curve_test.cpp
+  geometry_test.cpp
   curve_errors_test.cpp
   hermite_segment_test.cpp)
 if(CRSPLINE_CATCH2_MAJOR EQUAL 3)

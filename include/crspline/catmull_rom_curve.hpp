@@ -15,10 +15,16 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include "concepts.hpp"
 #include "detail/curve_build.hpp"
+#include "detail/differential.hpp"
+#include "detail/geometry.hpp"
 #include "detail/power_form.hpp"
 #include "error.hpp"
+#include "geometry.hpp"
 #include "hermite_segment.hpp"
 #include "options.hpp"
 
@@ -181,6 +187,266 @@ class CatmullRomCurve {
     }
     return out;
   }
+
+  /// @name Geometry
+  /// Arc length, constant-speed sampling, closest point, bounds and frames.
+  /// @{
+
+  /// @brief The whole curve's arc length, computed once at construction to a
+  /// relative error of about `default_length_tolerance<T>`.
+  [[nodiscard]] T length() const noexcept {
+    return data_.arc.empty() ? quiet_nan() : data_.arc.back();
+  }
+
+  /// @brief The arc length between parameters x0 and x1 (clamped to the domain,
+  /// no wrapping), negative when x1 < x0.
+  /// @param x0 where to start
+  /// @param x1 where to end
+  /// @param tolerance relative error wanted; pieces of whole segments reuse the
+  ///   construction-time lengths when it is not tighter than the default
+  [[nodiscard]] T length(T x0, T x1, T tolerance = default_length_tolerance<T>) const noexcept {
+    if (data_.segments.empty() || std::isnan(x0) || std::isnan(x1)) {
+      return quiet_nan();
+    }
+    T sign(1);
+    if (x1 < x0) {
+      std::swap(x0, x1);
+      sign = T(-1);
+    }
+    T const lo = data_.knots.front();
+    T const hi = data_.knots.back();
+    x0 = std::clamp(x0, lo, hi);
+    x1 = std::clamp(x1, lo, hi);
+    std::size_t const j0 = data_.index.find(data_.knots, x0);
+    std::size_t const j1 = data_.index.find(data_.knots, x1);
+    bool const reuse = tolerance >= default_length_tolerance<T>;
+    T const scale = data_.arc.back() / T(data_.segments.size());
+    auto const piece = [&](std::size_t j, T a, T b) {
+      T const seg = data_.arc[j + 1] - data_.arc[j];
+      if (reuse && a == T(0) && b == T(1)) {
+        return seg;
+      }
+      return detail::segment_length(data_.power[j], a, b, tolerance * std::fmax(seg, scale));
+    };
+    if (j0 == j1) {
+      return sign * piece(j0, local(j0, x0), local(j0, x1));
+    }
+    T total = piece(j0, local(j0, x0), T(1)) + piece(j1, T(0), local(j1, x1));
+    for (std::size_t j = j0 + 1; j < j1; ++j) {
+      total += piece(j, T(0), T(1));
+    }
+    return sign * total;
+  }
+
+  /// @brief The parameter at arc length s from the start: the inverse of
+  /// `length(t_min(), x)`, s clamped to [0, length()] (the ends exactly), NaN for NaN.
+  ///
+  /// Safeguarded Newton on the exact speed inside the segment the
+  /// construction-time length table points to.
+  [[nodiscard]] T parameter_at_length(T s) const noexcept {
+    if (data_.segments.empty() || std::isnan(s)) {
+      return quiet_nan();
+    }
+    if (!(s > T(0))) {
+      return t_min();
+    }
+    if (!(s < data_.arc.back())) {
+      return t_max();
+    }
+    std::size_t const j = segment_at_length(s);
+    std::array<T, 2> const found =
+        detail::solve_length(data_.power[j], s - data_.arc[j], length_tolerance(j), T(0), T(0));
+    return at_local(j, found[0]);
+  }
+
+  /// @brief Writes out.size() points evenly spaced by arc length, both ends
+  /// included exactly (one point: the start). Allocation-free.
+  ///
+  /// Consecutive points are length() / (out.size() - 1) apart along the
+  /// curve, to the default length tolerance.
+  void sample_by_length(std::span<vec_type> out) const noexcept {
+    std::size_t const n = out.size();
+    if (n == 0) {
+      return;
+    }
+    if (data_.segments.empty() || n == 1) {
+      out[0] = position(t_min());
+      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    T const total = data_.arc.back();
+    std::size_t const last = data_.segments.size() - 1;
+    std::size_t j = 0;
+    T t(0);  // where the previous point was found in segment j
+    T g(0);  // the arc length from the start of segment j to t
+    out[0] = position(t_min());
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      T const s = total * (T(i) / T(n - 1));
+      while (j < last && s >= data_.arc[j + 1]) {
+        ++j;
+        t = T(0);
+        g = T(0);
+      }
+      std::array<T, 2> const found =
+          detail::solve_length(data_.power[j], s - data_.arc[j], length_tolerance(j), t, g);
+      t = found[0];
+      g = found[1];
+      out[i] = evaluate_in<0>(j, at_local(j, t));
+    }
+    out[n - 1] = position(t_max());
+  }
+
+  /// @brief The point of the curve nearest q, exactly: per segment, the roots
+  /// of (c(t) - q) . c'(t) (degree 5) and the ends, over the segments whose
+  /// exact bounding box is nearer than the best point found so far.
+  ///
+  /// NaN in q gives NaN members.
+  [[nodiscard]] ClosestPoint<L, T, Q> closest(vec_type const& q) const noexcept {
+    if (data_.segments.empty() || !detail::all_finite(q)) {
+      return {quiet_nan(), vec_type(quiet_nan()), quiet_nan()};
+    }
+    std::size_t const count = data_.segments.size();
+    // Start from the segment whose box is nearest, then visit only the
+    // segments whose box could hold something nearer.
+    std::size_t start = 0;
+    T start_bound = std::numeric_limits<T>::infinity();
+    for (std::size_t j = 0; j < count; ++j) {
+      T const bound = detail::box_distance2(data_.box_lo[j], data_.box_hi[j], q);
+      if (bound < start_bound) {
+        start_bound = bound;
+        start = j;
+      }
+    }
+    std::array<T, 2> best = detail::closest_on_segment(data_.power[start], q);
+    std::size_t best_j = start;
+    for (std::size_t j = 0; j < count; ++j) {
+      if (j == start || !(detail::box_distance2(data_.box_lo[j], data_.box_hi[j], q) < best[1])) {
+        continue;
+      }
+      std::array<T, 2> const candidate = detail::closest_on_segment(data_.power[j], q);
+      if (candidate[1] < best[1]) {
+        best = candidate;
+        best_j = j;
+      }
+    }
+    T const x = at_local(best_j, best[0]);
+    vec_type const point = evaluate_in<0>(best_j, x);
+    return {x, point, detail::robust_length(point - q)};
+  }
+
+  /// @brief The exact axis-aligned bounding box of the whole curve (not of
+  /// its points: Catmull-Rom curves overshoot them).
+  [[nodiscard]] Box<L, T, Q> bounds() const noexcept {
+    if (data_.segments.empty()) {
+      return {vec_type(quiet_nan()), vec_type(quiet_nan())};
+    }
+    Box<L, T, Q> box{data_.box_lo[0], data_.box_hi[0]};
+    for (std::size_t j = 1; j < data_.segments.size(); ++j) {
+      box.min = glm::min(box.min, data_.box_lo[j]);
+      box.max = glm::max(box.max, data_.box_hi[j]);
+    }
+    return box;
+  }
+
+  /// @brief The unit tangent at x, from the first derivative; at a point where
+  /// the speed vanishes (a cusp), the direction of the first non-zero higher
+  /// derivative; zero only on a constant curve. Never NaN for finite x.
+  [[nodiscard]] vec_type unit_tangent(T x) const noexcept {
+    return detail::unit_tangent(derivative<1>(x), derivative<2>(x), derivative<3>(x));
+  }
+
+  /// @brief The curvature vector d^2 c / ds^2 with respect to arc length: the
+  /// second derivative without its tangential part, over the squared speed.
+  /// Zero on straight pieces and where the speed vanishes.
+  [[nodiscard]] vec_type curvature_vector(T x) const noexcept {
+    return detail::curvature_vector(derivative<1>(x), derivative<2>(x));
+  }
+
+  /// @brief The curvature |d^2 c / ds^2|: 1 / radius of the osculating circle;
+  /// 0 on straight pieces and where the speed vanishes.
+  [[nodiscard]] T curvature(T x) const noexcept {
+    vec_type const k = curvature_vector(x);
+    return std::sqrt(glm::dot(k, k));
+  }
+
+  /// @brief The torsion of a 3D curve at x; 0 where the curvature vanishes.
+  [[nodiscard]] T torsion(T x) const noexcept requires(L == 3) {
+    return detail::torsion(derivative<1>(x), derivative<2>(x), derivative<3>(x));
+  }
+
+  /// @brief The Frenet frame at x: unit tangent, principal normal, binormal.
+  ///
+  /// Where the curvature vanishes (straight pieces, inflections) the normal is
+  /// undefined; a fixed perpendicular of the tangent is used instead.
+  [[nodiscard]] Frame<T, Q> frenet_frame(T x) const noexcept requires(L == 3) {
+    vec_type const t = unit_tangent(x);
+    vec_type n = detail::normalize_or_zero(curvature_vector(x));
+    if (!(glm::dot(n, n) > T(0))) {
+      n = detail::any_perpendicular(t);
+    }
+    return {t, n, glm::cross(t, n)};
+  }
+
+  /// @brief Rotation-minimizing frames at out.size() parameters evenly spaced
+  /// from t_min() to t_max() (like `sample`), by double reflection.
+  ///
+  /// The first normal is the Frenet normal at t_min() (a fixed perpendicular
+  /// where that is undefined). Between output frames the reflections take at
+  /// least 32 steps per segment, so accuracy does not depend on out.size(). On
+  /// a loop the twist left at the seam is spread evenly over arc length, so
+  /// the last frame meets the first. Allocation-free.
+  void rotation_minimizing_frames(std::span<Frame<T, Q>> out) const noexcept requires(L == 3) {
+    std::size_t const n = out.size();
+    if (n == 0) {
+      return;
+    }
+    Frame<T, Q> const first = frenet_frame(t_min());
+    out[0] = first;
+    if (n == 1 || data_.segments.empty()) {
+      return;
+    }
+    T const lo = t_min();
+    T const hi = t_max();
+    std::size_t const steps = std::max<std::size_t>(
+        1, (32 * data_.segments.size() + (n - 2)) / (n - 1));  // per output interval
+    T const dx = (hi - lo) / T(n - 1);
+    vec_type x_prev = position(lo);
+    vec_type t_prev = first.tangent;
+    vec_type r = first.normal;
+    for (std::size_t i = 1; i < n; ++i) {
+      T const x0 = lo + T(i - 1) * dx;
+      T const x1 = i + 1 == n ? hi : lo + T(i) * dx;
+      for (std::size_t k = 1; k <= steps; ++k) {
+        T const x = k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps));
+        vec_type const p = position(x);
+        vec_type const t = unit_tangent(x);
+        r = detail::double_reflection(x_prev, t_prev, r, p, t);
+        x_prev = p;
+        t_prev = t;
+      }
+      out[i] = {t_prev, r, glm::cross(t_prev, r)};
+    }
+    if (!options_.closed) {
+      return;
+    }
+    // The loop's last normal differs from the first by a rotation about the
+    // (shared) tangent; undo it gradually, in proportion to arc length.
+    vec_type const& r_end = out[n - 1].normal;
+    T const angle = std::atan2(glm::dot(glm::cross(r_end, first.normal), first.tangent),
+                               glm::dot(r_end, first.normal));
+    T const total = length();
+    for (std::size_t i = 1; i < n; ++i) {
+      T const x = i + 1 == n ? hi : lo + T(i) * dx;
+      T const fraction = total > T(0) ? length(lo, x) / total : T(i) / T(n - 1);
+      T const a = angle * fraction;
+      Frame<T, Q>& f = out[i];
+      vec_type const normal = std::cos(a) * f.normal + std::sin(a) * f.binormal;
+      f.normal = normal;
+      f.binormal = glm::cross(f.tangent, normal);
+    }
+  }
+
+  /// @}
 
   /// @brief The segment that parameter x falls in, after clamping (open) or
   /// wrapping (closed) it into [t_min(), t_max()].
@@ -351,6 +617,30 @@ class CatmullRomCurve {
       return x;
     }
     return x < lo ? lo : (x > hi ? hi : x);
+  }
+
+  // The local parameter of x in segment j, and back.
+  [[nodiscard]] T local(std::size_t j, T x) const noexcept {
+    return (x - data_.knots[j]) / (data_.knots[j + 1] - data_.knots[j]);
+  }
+  [[nodiscard]] T at_local(std::size_t j, T t) const noexcept {
+    T const k0 = data_.knots[j];
+    T const k1 = data_.knots[j + 1];
+    return t >= T(1) ? k1 : std::clamp(k0 + t * (k1 - k0), k0, k1);
+  }
+
+  // The segment holding arc length s in [0, length()]; the last for length().
+  [[nodiscard]] std::size_t segment_at_length(T s) const noexcept {
+    auto const first = data_.arc.begin() + 1;
+    auto const last = data_.arc.end() - 1;
+    return static_cast<std::size_t>(std::upper_bound(first, last, s) - first);
+  }
+
+  // The absolute tolerance of arc-length solves in segment j.
+  [[nodiscard]] T length_tolerance(std::size_t j) const noexcept {
+    T const seg = data_.arc[j + 1] - data_.arc[j];
+    return default_length_tolerance<T> *
+           std::fmax(seg, data_.arc.back() / T(data_.segments.size()));
   }
 
   [[nodiscard]] Location locate(T x) const noexcept {

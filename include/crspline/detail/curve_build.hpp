@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "../error.hpp"
+#include "../geometry.hpp"
 #include "../hermite_segment.hpp"
 #include "../options.hpp"
+#include "geometry.hpp"
 #include "knot_index.hpp"
 #include "power_form.hpp"
 #include "vec_math.hpp"
@@ -29,6 +31,9 @@ struct CurveData {
   std::vector<HermiteSegment<L, T, Q>> segments;  // what segment(i) returns
   std::vector<PowerSegment<L, T, Q>> power;       // what evaluation reads
   KnotIndex<T> index;                             // knots -> segment
+  std::vector<T> arc;                             // arc length up to each knot
+  std::vector<glm::vec<L, T, Q>> box_lo;          // exact box of each segment
+  std::vector<glm::vec<L, T, Q>> box_hi;
 };
 
 template <scalar T>
@@ -187,6 +192,30 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     data.power[j] = s.to_power();
   }
   data.index = KnotIndex<T>(knots);
+  data.box_lo.resize(count);
+  data.box_hi.resize(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    segment_box(data.power[j], data.box_lo[j], data.box_hi[j]);
+  }
+  // Arc lengths to the default tolerance, relative to each segment's length
+  // (or to the mean segment, for segments much shorter than it).
+  std::vector<T> estimate(count);
+  T total(0);
+  for (std::size_t j = 0; j < count; ++j) {
+    estimate[j] =
+        gauss_kronrod<T>([&](T t) { return speed(data.power[j], t); }, T(0), T(1)).kronrod;
+    total += estimate[j];
+  }
+  T const tolerance = default_length_tolerance<T>;
+  data.arc.resize(count + 1);
+  data.arc[0] = T(0);
+  for (std::size_t j = 0; j < count; ++j) {
+    T const scale = std::fmax(estimate[j], total / T(count));
+    data.arc[j + 1] = data.arc[j] + segment_length(data.power[j], T(0), T(1), tolerance * scale);
+  }
+  if (!std::isfinite(data.arc[count])) {
+    return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
+  }
   return std::nullopt;
 }
 

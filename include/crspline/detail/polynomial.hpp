@@ -1,0 +1,128 @@
+/// @file
+/// @brief Real roots of low-degree polynomials on [0, 1], for closest points and bounds.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "../concepts.hpp"
+
+namespace crspline::detail {
+
+// p(t) = c[0] + c[1] t + ... + c[D] t^D by Horner.
+template <scalar T, std::size_t N>
+[[nodiscard]] constexpr T horner(std::array<T, N> const& c, T t) noexcept {
+  T v = c[N - 1];
+  for (std::size_t k = N - 1; k-- > 0;) {
+    v = v * t + c[k];
+  }
+  return v;
+}
+
+// The Bernstein coefficients on [0, 1] of the polynomial with power
+// coefficients c: b_i = sum_{k <= i} C(i, k) / C(D, k) c_k.
+template <scalar T, std::size_t N>
+[[nodiscard]] constexpr std::array<T, N> to_bernstein(std::array<T, N> const& c) noexcept {
+  constexpr std::size_t degree = N - 1;
+  auto binomial = [](std::size_t n, std::size_t k) {
+    T r(1);
+    for (std::size_t i = 1; i <= k; ++i) {
+      r = r * T(n - k + i) / T(i);
+    }
+    return r;
+  };
+  std::array<T, N> b{};
+  for (std::size_t i = 0; i <= degree; ++i) {
+    T sum(0);
+    for (std::size_t k = 0; k <= i; ++k) {
+      sum += binomial(i, k) / binomial(degree, k) * c[k];
+    }
+    b[i] = sum;
+  }
+  return b;
+}
+
+// Sign changes of the Bernstein coefficients bound the roots in the interval
+// from above (Descartes' rule for the Bernstein basis); exactly one means
+// exactly one root.
+template <scalar T, std::size_t N>
+[[nodiscard]] constexpr int sign_changes(std::array<T, N> const& b) noexcept {
+  int changes = 0;
+  int previous = 0;
+  for (T v : b) {
+    int const sign = v > T(0) ? 1 : (v < T(0) ? -1 : 0);
+    if (sign != 0) {
+      changes += static_cast<int>(previous != 0 && sign != previous);
+      previous = sign;
+    }
+  }
+  return changes;
+}
+
+// Bisection of a bracketed root of p in [lo, hi] to the last bit of T.
+template <scalar T, std::size_t N>
+[[nodiscard]] T refine_root(std::array<T, N> const& c, T lo, T hi) noexcept {
+  T f_lo = horner(c, lo);
+  for (int i = 0; i < std::numeric_limits<T>::digits + 4; ++i) {
+    T const mid = lo + (hi - lo) / T(2);
+    if (!(mid > lo && mid < hi)) {
+      break;
+    }
+    T const f_mid = horner(c, mid);
+    if (f_mid == T(0)) {
+      return mid;
+    }
+    if ((f_mid < T(0)) == (f_lo < T(0))) {
+      lo = mid;
+      f_lo = f_mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo + (hi - lo) / T(2);
+}
+
+// Calls found(t) for the roots of p (power coefficients c) in [lo, hi],
+// given p's Bernstein coefficients b on that interval: subdivide at the
+// middle (de Casteljau) until each piece holds at most one sign change, then
+// bisect. A piece still ambiguous at the depth limit (a multiple root)
+// reports its middle.
+template <scalar T, std::size_t N, typename Found>
+void isolate_roots(std::array<T, N> const& c, std::array<T, N> const& b, T lo, T hi, int depth,
+                   Found const& found) {
+  int const changes = sign_changes(b);
+  if (changes == 0) {
+    return;
+  }
+  if (changes == 1) {
+    found(refine_root(c, lo, hi));
+    return;
+  }
+  T const mid = lo + (hi - lo) / T(2);
+  if (depth == 0 || !(mid > lo && mid < hi)) {
+    found(mid);
+    return;
+  }
+  std::array<T, N> left{};
+  std::array<T, N> right{};
+  std::array<T, N> work = b;
+  for (std::size_t level = 0; level < N; ++level) {
+    left[level] = work[0];
+    right[N - 1 - level] = work[N - 1 - level];
+    for (std::size_t i = 0; i + 1 < N - level; ++i) {
+      work[i] = (work[i] + work[i + 1]) / T(2);
+    }
+  }
+  isolate_roots(c, left, lo, mid, depth - 1, found);
+  isolate_roots(c, right, mid, hi, depth - 1, found);
+}
+
+// Calls found(t) for every root in [0, 1] of the polynomial with power coefficients c.
+template <scalar T, std::size_t N, typename Found>
+void roots_in_unit_interval(std::array<T, N> const& c, Found const& found) {
+  isolate_roots(c, to_bernstein(c), T(0), T(1), 60, found);
+}
+
+}  // namespace crspline::detail
