@@ -30,6 +30,7 @@ target_sources(
             include/crspline/hermite_segment.hpp
             include/crspline/options.hpp
             include/crspline/version.hpp
+            include/crspline/detail/box_tree.hpp
             include/crspline/detail/curve_build.hpp
             include/crspline/detail/differential.hpp
             include/crspline/detail/geometry.hpp

@@ -24,10 +24,15 @@ else()
   message(STATUS "crspline: Boost.Math not found, benchmarks run without it")
 endif()
 
+add_executable(crspline_geometry_bench geometry_bench.cpp)
+target_link_libraries(crspline_geometry_bench PRIVATE crspline::crspline benchmark::benchmark)
+crspline_target_warnings(crspline_geometry_bench)
+
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native CRSPLINE_HAS_MARCH_NATIVE)
 if(CRSPLINE_HAS_MARCH_NATIVE)
   target_compile_options(crspline_bench PRIVATE -O3 -march=native)
+  target_compile_options(crspline_geometry_bench PRIVATE -O3 -march=native)
 endif()
 
 # A smoke run (a handful of iterations each: it checks that every benchmark
@@ -35,7 +40,8 @@ endif()
 add_custom_target(
   bench_smoke
   COMMAND crspline_bench --benchmark_min_time=0.0001 --benchmark_format=console
-  DEPENDS crspline_bench
+  COMMAND crspline_geometry_bench --benchmark_min_time=0.0001 --benchmark_format=console
+  DEPENDS crspline_bench crspline_geometry_bench
   USES_TERMINAL)
 
 # For callgrind instruction counts; AVX2 + FMA, which valgrind decodes.

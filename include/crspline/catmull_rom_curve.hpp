@@ -298,37 +298,25 @@ class CatmullRomCurve {
 
   /// @brief The point of the curve nearest q, exactly: per segment, the roots
   /// of (c(t) - q) . c'(t) (degree 5) and the ends, over the segments whose
-  /// exact bounding box is nearer than the best point found so far.
+  /// exact bounding box is nearer than the best point found so far, found
+  /// through a tree of boxes over consecutive segments (O(log n) typical).
   ///
   /// NaN in q gives NaN members.
   [[nodiscard]] ClosestPoint<L, T, Q> closest(vec_type const& q) const noexcept {
     if (data_.segments.empty() || !detail::all_finite(q)) {
       return {quiet_nan(), vec_type(quiet_nan()), quiet_nan()};
     }
-    std::size_t const count = data_.segments.size();
-    // Start from the segment whose box is nearest, then visit only the
-    // segments whose box could hold something nearer.
-    std::size_t start = 0;
-    T start_bound = std::numeric_limits<T>::infinity();
-    for (std::size_t j = 0; j < count; ++j) {
-      T const bound = detail::box_distance2(data_.box_lo[j], data_.box_hi[j], q);
-      if (bound < start_bound) {
-        start_bound = bound;
-        start = j;
-      }
-    }
-    std::array<T, 2> best = detail::closest_on_segment(data_.power[start], q);
-    std::size_t best_j = start;
-    for (std::size_t j = 0; j < count; ++j) {
-      if (j == start || !(detail::box_distance2(data_.box_lo[j], data_.box_hi[j], q) < best[1])) {
-        continue;
-      }
-      std::array<T, 2> const candidate = detail::closest_on_segment(data_.power[j], q);
-      if (candidate[1] < best[1]) {
-        best = candidate;
-        best_j = j;
-      }
-    }
+    std::array<T, 2> best{T(0), std::numeric_limits<T>::infinity()};
+    std::size_t best_j = 0;
+    data_.boxes.query(
+        data_.box_lo, data_.box_hi, q, [&] { return best[1]; },
+        [&](std::size_t j) {
+          std::array<T, 2> const candidate = detail::closest_on_segment(data_.power[j], q);
+          if (candidate[1] < best[1]) {
+            best = candidate;
+            best_j = j;
+          }
+        });
     T const x = at_local(best_j, best[0]);
     vec_type const point = evaluate_in<0>(best_j, x);
     return {x, point, detail::robust_length(point - q)};

@@ -14,6 +14,7 @@
 #include "../geometry.hpp"
 #include "../hermite_segment.hpp"
 #include "../options.hpp"
+#include "box_tree.hpp"
 #include "geometry.hpp"
 #include "knot_index.hpp"
 #include "power_form.hpp"
@@ -34,6 +35,7 @@ struct CurveData {
   std::vector<T> arc;                             // arc length up to each knot
   std::vector<glm::vec<L, T, Q>> box_lo;          // exact box of each segment
   std::vector<glm::vec<L, T, Q>> box_hi;
+  BoxTree<L, T, Q> boxes;  // over box_lo, box_hi
 };
 
 template <scalar T>
@@ -197,6 +199,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   for (std::size_t j = 0; j < count; ++j) {
     segment_box(data.power[j], data.box_lo[j], data.box_hi[j]);
   }
+  data.boxes = BoxTree<L, T, Q>(data.box_lo, data.box_hi);
   // Arc lengths to the default tolerance, relative to each segment's length
   // (or to the mean segment, for segments much shorter than it).
   std::vector<T> estimate(count);

@@ -61,27 +61,40 @@ template <scalar T, std::size_t N>
   return changes;
 }
 
-// Bisection of a bracketed root of p in [lo, hi] to the last bit of T.
+// The bracketed root of p in [lo, hi] (p(lo) and p(hi) of opposite signs)
+// to the last bits of T: Newton steps, replaced by bisection whenever one
+// would leave the shrinking bracket or fails to halve it.
 template <scalar T, std::size_t N>
 [[nodiscard]] T refine_root(std::array<T, N> const& c, T lo, T hi) noexcept {
-  T f_lo = horner(c, lo);
-  for (int i = 0; i < std::numeric_limits<T>::digits + 4; ++i) {
-    T const mid = lo + (hi - lo) / T(2);
-    if (!(mid > lo && mid < hi)) {
-      break;
-    }
-    T const f_mid = horner(c, mid);
-    if (f_mid == T(0)) {
-      return mid;
-    }
-    if ((f_mid < T(0)) == (f_lo < T(0))) {
-      lo = mid;
-      f_lo = f_mid;
-    } else {
-      hi = mid;
-    }
+  std::array<T, N - 1> d{};
+  for (std::size_t k = 1; k < N; ++k) {
+    d[k - 1] = T(k) * c[k];
   }
-  return lo + (hi - lo) / T(2);
+  bool const rising = horner(c, lo) < T(0);
+  T t = lo + (hi - lo) / T(2);
+  T width = hi - lo;
+  for (int i = 0; i < 2 * std::numeric_limits<T>::digits; ++i) {
+    T const f = horner(c, t);
+    if (f == T(0)) {
+      return t;
+    }
+    if ((f < T(0)) == rising) {
+      lo = t;
+    } else {
+      hi = t;
+    }
+    T const slope = horner(d, t);
+    T next = slope != T(0) ? t - f / slope : lo;
+    if (!(next > lo && next < hi) || hi - lo > width / T(2)) {
+      next = lo + (hi - lo) / T(2);
+    }
+    width = hi - lo;
+    if (!(next > lo && next < hi) || next == t) {
+      return next == t ? t : lo + (hi - lo) / T(2);
+    }
+    t = next;
+  }
+  return t;
 }
 
 // Calls found(t) for the roots of p (power coefficients c) in [lo, hi],
