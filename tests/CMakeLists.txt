@@ -23,14 +23,16 @@ add_executable(
   catmull_rom_curve_test.cpp
   geometry_test.cpp
   curve_errors_test.cpp
-  hermite_segment_test.cpp)
+  hermite_segment_test.cpp
+  thread_test.cpp)
 if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
   target_link_libraries(crspline_tests PRIVATE Catch2::Catch2WithMain)
 else()
   target_sources(crspline_tests PRIVATE main.cpp)
   target_link_libraries(crspline_tests PRIVATE Catch2::Catch2)
 endif()
-target_link_libraries(crspline_tests PRIVATE crspline::crspline)
+find_package(Threads REQUIRED)
+target_link_libraries(crspline_tests PRIVATE crspline::crspline Threads::Threads)
 target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
