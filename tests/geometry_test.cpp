@@ -408,5 +408,8 @@ TEST_CASE("Straight pieces, inflections and cusps give no NaN", "[geometry]") {
     CHECK(std::isfinite(curve.length()));
   }
   CatmullRomCurve<3, double> const line(sets[0]);
-  CHECK(line.curvature(1.5) <= 1e-12);
+  for (double x = 0; x <= 3; x += 0.125) {
+    CHECK(line.curvature(x) == 0.0);  // parallel derivatives, up to rounding
+    CHECK(line.torsion(x) == 0.0);
+  }
 }

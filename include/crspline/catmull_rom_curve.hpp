@@ -651,8 +651,8 @@ class CatmullRomCurve {
       }
       return detail::evaluate_power<0>(data_.power[j], (x - k0) / h);
     } else {
-      return detail::inverse_power<Order>(h) *
-             detail::evaluate_power<Order>(data_.power[j], (x - k0) / h);
+      return detail::chain_rule<Order>(detail::evaluate_power<Order>(data_.power[j], (x - k0) / h),
+                                       h);
     }
   }
 

@@ -167,6 +167,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return (T(2) * kappa) * slope;
 }
 
+// True when no evaluation of the segment can overflow: for every derivative
+// order, the sum of the coefficients' magnitudes (a bound for every t in
+// [0, 1] and for every Horner step) stays finite after the chain rule.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] bool derivatives_representable(PowerSegment<L, T, Q> const& a, T h) noexcept {
+  for (glm::length_t c = 0; c < L; ++c) {
+    T const m0 = std::fabs(a[0][c]);
+    T const m1 = std::fabs(a[1][c]);
+    T const m2 = std::fabs(a[2][c]);
+    T const m3 = std::fabs(a[3][c]);
+    T const bounds[4] = {m0 + m1 + m2 + m3, m1 + T(2) * m2 + T(3) * m3,
+                         chain_rule<2>(T(2) * m2 + T(6) * m3, h), chain_rule<3>(T(6) * m3, h)};
+    if (!std::isfinite(bounds[0]) || !std::isfinite(chain_rule<1>(bounds[1], h)) ||
+        !std::isfinite(bounds[2]) || !std::isfinite(bounds[3])) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Fills data from input the caller has already checked. Only overflow in
 // the derived quantities can still fail here.
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -192,6 +212,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     }
     data.segments[j] = s;
     data.power[j] = s.to_power();
+    if (!derivatives_representable(data.power[j], h)) {
+      return CurveError{ErrorCode::not_representable, j, 0, 0};
+    }
   }
   data.index = KnotIndex<T>(knots);
   data.box_lo.resize(count);

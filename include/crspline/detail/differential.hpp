@@ -3,19 +3,22 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
 #include "glm_vectors.hpp"
+#include "vec_math.hpp"
 
 namespace crspline::detail {
 
-// v / |v|, or zero for the zero vector.
+// v / |v|, or zero for the zero vector; scaled first so that neither huge
+// nor tiny components overflow or underflow when squared.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] glm::vec<L, T, Q> normalize_or_zero(glm::vec<L, T, Q> const& v) noexcept {
-  T const n2 = glm::dot(v, v);
-  return n2 > T(0) ? v / std::sqrt(n2) : glm::vec<L, T, Q>(T(0));
+  T const n = robust_length(v);
+  return n > T(0) && std::isfinite(n) ? v / n : glm::vec<L, T, Q>(T(0));
 }
 
 // The direction of the first non-zero derivative: the tangent, or at a
@@ -24,34 +27,54 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] glm::vec<L, T, Q> unit_tangent(glm::vec<L, T, Q> const& d1,
                                              glm::vec<L, T, Q> const& d2,
                                              glm::vec<L, T, Q> const& d3) noexcept {
-  if (glm::dot(d1, d1) > T(0)) {
-    return normalize_or_zero(d1);
+  for (glm::vec<L, T, Q> const* d : {&d1, &d2, &d3}) {
+    glm::vec<L, T, Q> const t = normalize_or_zero(*d);
+    if (glm::dot(t, t) > T(0)) {
+      return t;
+    }
   }
-  if (glm::dot(d2, d2) > T(0)) {
-    return normalize_or_zero(d2);
-  }
-  return normalize_or_zero(d3);
+  return glm::vec<L, T, Q>(T(0));
 }
 
+// Below this sine of the angle between d1 and d2 they are parallel up to
+// rounding: the curve is straight there and has no principal normal.
+template <scalar T>
+inline constexpr T parallel_sine = T(64) * std::numeric_limits<T>::epsilon();
+
 // d2 without its part along d1, over |d1|^2: the curvature vector with
-// respect to arc length. Zero where the speed vanishes.
+// respect to arc length. Zero where the speed vanishes and where d2 is
+// parallel to d1 up to rounding.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] glm::vec<L, T, Q> curvature_vector(glm::vec<L, T, Q> const& d1,
                                                  glm::vec<L, T, Q> const& d2) noexcept {
-  T const speed2 = glm::dot(d1, d1);
-  if (!(speed2 > T(0))) {
+  T const speed = robust_length(d1);
+  if (!(speed > T(0)) || !std::isfinite(speed)) {
     return glm::vec<L, T, Q>(T(0));
   }
-  return (d2 - (glm::dot(d2, d1) / speed2) * d1) / speed2;
+  glm::vec<L, T, Q> const t = d1 / speed;
+  glm::vec<L, T, Q> const across = d2 - glm::dot(d2, t) * t;
+  if (!(robust_length(across) > parallel_sine<T> * robust_length(d2))) {
+    return glm::vec<L, T, Q>(T(0));
+  }
+  return (across / speed) / speed;
 }
 
-// (d1 x d2) . d3 / |d1 x d2|^2; zero where the curvature vanishes.
+// (d1 x d2) . d3 / |d1 x d2|^2, from unit vectors so that nothing
+// overflows; zero where the curvature vanishes.
 template <scalar T, glm::qualifier Q>
 [[nodiscard]] T torsion(glm::vec<3, T, Q> const& d1, glm::vec<3, T, Q> const& d2,
                         glm::vec<3, T, Q> const& d3) noexcept {
-  glm::vec<3, T, Q> const b = glm::cross(d1, d2);
+  T const n1 = robust_length(d1);
+  T const n2 = robust_length(d2);
+  if (!(n1 > T(0) && n2 > T(0)) || !std::isfinite(n1) || !std::isfinite(n2)) {
+    return T(0);
+  }
+  glm::vec<3, T, Q> const b = glm::cross(d1 / n1, d2 / n2);  // |b| = sine of the angle
   T const b2 = glm::dot(b, b);
-  return b2 > T(0) ? glm::dot(b, d3) / b2 : T(0);
+  if (!(b2 > parallel_sine<T> * parallel_sine<T>)) {
+    return T(0);
+  }
+  return glm::dot(b, d3) / n1 / n2 / b2;
 }
 
 // A unit vector perpendicular to unit t, chosen from the axis t is least

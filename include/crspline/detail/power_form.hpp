@@ -14,16 +14,17 @@
 
 namespace crspline::detail {
 
-// (1 / h)^Order: the chain-rule factor of an Order-th derivative on an
-// interval of length h. One division, then multiplications.
-template <int Order, scalar T>
-[[nodiscard]] constexpr T inverse_power(T h) noexcept {
+// v times (1 / h)^Order, the chain-rule factor of an Order-th derivative on
+// an interval of length h, applied one factor at a time: (1 / h)^3 alone
+// overflows for intervals below about 1e-13 in float even where the scaled
+// value is small.
+template <int Order, typename V, scalar T>
+[[nodiscard]] constexpr V chain_rule(V v, T h) noexcept {
   T const inverse = T(1) / h;
-  T scale = inverse;
-  for (int k = 1; k < Order; ++k) {
-    scale *= inverse;
+  for (int k = 0; k < Order; ++k) {
+    v = inverse * v;
   }
-  return scale;
+  return v;
 }
 
 // The coefficients of 1, t, t^2, t^3 of one segment.
@@ -63,14 +64,10 @@ class SegmentKernel {
  public:
   SegmentKernel(PowerSegment<L, T, Q> const& a, T k0, T k1) noexcept
       : k0_(k0), inv_h_(T(1) / (k1 - k0)) {
-    T scale(1);
-    if constexpr (Order > 0) {
-      scale = inverse_power<Order>(k1 - k0);
-    }
     for (std::size_t p = 0; p <= top; ++p) {
-      T const f = scale * T(falling_factorial<Order>(static_cast<int>(p) + Order));
+      T const f = T(falling_factorial<Order>(static_cast<int>(p) + Order));
       for (std::size_t d = 0; d < dims; ++d) {
-        c_[p][d] = f * a[p + Order][static_cast<glm::length_t>(d)];
+        c_[p][d] = chain_rule<Order>(f * a[p + Order][static_cast<glm::length_t>(d)], k1 - k0);
       }
     }
   }
