@@ -50,6 +50,7 @@ set_target_properties(crspline PROPERTIES VERIFY_INTERFACE_HEADER_SETS ${PROJECT
 option(CRSPLINE_BUILD_TESTS "Build crspline's tests" ${PROJECT_IS_TOP_LEVEL})
 option(CRSPLINE_BUILD_EXAMPLES "Build crspline's example programs" ${PROJECT_IS_TOP_LEVEL})
 option(CRSPLINE_BUILD_BENCHMARKS "Build crspline's Google Benchmark programs" OFF)
+option(CRSPLINE_BUILD_FUZZERS "Build the libFuzzer target (Clang)" OFF)
 option(CRSPLINE_INSTALL "Generate crspline's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(CRSPLINE_WARNINGS_AS_ERRORS "Treat warnings in crspline's own targets as errors" OFF)
 

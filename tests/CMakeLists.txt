@@ -57,6 +57,8 @@ if(NOT MSVC)
   add_test(NAME crspline_no_exceptions_test COMMAND crspline_no_exceptions_test)
 endif()
 
+add_subdirectory(fuzz)
+
 # Consumers: an installed package through find_package and pkg-config, and
 # the source tree through add_subdirectory and FetchContent.
 if(CRSPLINE_INSTALL)

@@ -351,13 +351,15 @@ class CatmullRomCurve {
   }
 
   /// @brief The curvature |d^2 c / ds^2|: 1 / radius of the osculating circle;
-  /// 0 on straight pieces and where the speed vanishes.
+  /// 0 on straight pieces and where the speed vanishes; near a cusp it
+  /// saturates at the largest finite T instead of overflowing.
   [[nodiscard]] T curvature(T x) const noexcept {
-    vec_type const k = curvature_vector(x);
-    return std::sqrt(glm::dot(k, k));
+    T const k = detail::robust_length(curvature_vector(x));
+    return std::isfinite(k) ? k : std::numeric_limits<T>::max();
   }
 
-  /// @brief The torsion of a 3D curve at x; 0 where the curvature vanishes.
+  /// @brief The torsion of a 3D curve at x; 0 where the curvature vanishes,
+  /// saturated at the largest finite T where it would overflow.
   [[nodiscard]] T torsion(T x) const noexcept requires(L == 3) {
     return detail::torsion(derivative<1>(x), derivative<2>(x), derivative<3>(x));
   }

@@ -56,7 +56,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   if (!(robust_length(across) > parallel_sine<T> * robust_length(d2))) {
     return glm::vec<L, T, Q>(T(0));
   }
-  return (across / speed) / speed;
+  glm::vec<L, T, Q> const k = (across / speed) / speed;
+  // Near a cusp the curvature can exceed what T holds: saturate, keeping
+  // the direction, rather than return infinity.
+  return all_finite(k) ? k : std::numeric_limits<T>::max() * normalize_or_zero(across);
 }
 
 // (d1 x d2) . d3 / |d1 x d2|^2, from unit vectors so that nothing
@@ -74,7 +77,8 @@ template <scalar T, glm::qualifier Q>
   if (!(b2 > parallel_sine<T> * parallel_sine<T>)) {
     return T(0);
   }
-  return glm::dot(b, d3) / n1 / n2 / b2;
+  T const tau = glm::dot(b, d3) / n1 / n2 / b2;
+  return std::isfinite(tau) ? tau : std::copysign(std::numeric_limits<T>::max(), tau);
 }
 
 // A unit vector perpendicular to unit t, chosen from the axis t is least

@@ -27,14 +27,40 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 // Arc length of the segment between local parameters t0 <= t1, to an
-// absolute error of about tolerance.
+// absolute error of about tolerance. The speed is smooth except where it
+// dips to zero (the curve stops and turns back: a kink of |c'|), so the
+// interval is first split at the local minima of the speed, the roots of
+// c' . c''; each piece is then smooth inside and the quadrature's error
+// estimate is reliable.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T segment_length(Coefficients<L, T, Q> const& a, T t0, T t1, T tolerance) noexcept {
   if (!(t1 > t0)) {
     return T(0);
   }
-  // A cusp makes the speed non-smooth; 12 levels bound the work there.
-  return integrate<T>([&](T t) { return speed(a, t); }, t0, t1, tolerance, 12);
+  std::array<glm::vec<L, T, Q>, 3> const d1{a[1], T(2) * a[2], T(3) * a[3]};
+  std::array<glm::vec<L, T, Q>, 2> const d2{T(2) * a[2], T(6) * a[3]};
+  std::array<T, 4> turn{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      turn[i + j] += glm::dot(d1[i], d2[j]);
+    }
+  }
+  std::array<T, 5> cuts{};
+  std::size_t count = 0;
+  cuts[count++] = t0;
+  roots_in_unit_interval(turn, [&](T t) {
+    if (t > cuts[count - 1] && t < t1 && count < cuts.size() - 1) {
+      cuts[count++] = t;
+    }
+  });
+  cuts[count++] = t1;
+  auto const f = [&](T t) { return speed(a, t); };
+  T total(0);
+  for (std::size_t i = 0; i + 1 < count; ++i) {
+    // 12 levels bound the work on what is left non-smooth.
+    total += integrate<T>(f, cuts[i], cuts[i + 1], tolerance / T(count - 1), 12);
+  }
+  return total;
 }
 
 // The segment's exact axis-aligned box: the ends, and on each axis the
