@@ -181,6 +181,7 @@ TEST_CASE("find_segment agrees with a linear scan, even on clustered knots", "[b
     };
     std::vector<double> xs;
     std::uniform_real_distribution<double> inside(k.front(), k.back());
+    xs.reserve(2000 + 3 * k.size());
     for (int i = 0; i < 2000; ++i) {
       xs.push_back(inside(rng));
     }

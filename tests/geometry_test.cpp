@@ -95,6 +95,7 @@ TEST_CASE("Arc length of straight curves is the distance travelled", "[geometry]
   CHECK(std::fabs(two.length() - glm::length(b - a)) <= 1e-12 * glm::length(b - a));
   // Evenly spaced collinear points: the curve runs along the line, monotonically.
   std::vector<glm::dvec2> line;
+  line.reserve(7);
   for (int i = 0; i < 7; ++i) {
     line.emplace_back(2.0 * i, -1.0 * i);
   }
@@ -206,7 +207,7 @@ TEMPLATE_TEST_CASE("sample_by_length spaces points evenly by arc length", "[geom
     CHECK(out.front() == curve.position(curve.t_min()));
     CHECK(out.back() == curve.position(curve.t_max()));
     double const step = double(curve.length()) / double(out.size() - 1);
-    double previous = double(curve.t_min());
+    auto previous = double(curve.t_min());
     for (std::size_t i = 1; i < out.size(); ++i) {
       // The parameter of point i, found independently of the library's solver
       // by the exact closest point (the points are on the curve).

@@ -90,7 +90,7 @@ V de_casteljau(std::array<V, 4> b, T t) {
   for (int level = 3; level > 0; --level) {
     for (int i = 0; i < level; ++i) {
       b[static_cast<std::size_t>(i)] =
-          (T(1) - t) * b[static_cast<std::size_t>(i)] + t * b[static_cast<std::size_t>(i + 1)];
+          (T(1) - t) * b[static_cast<std::size_t>(i)] + t * b[static_cast<std::size_t>(i) + 1];
     }
   }
   return b[0];

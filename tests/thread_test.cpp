@@ -33,6 +33,7 @@ TEST_CASE("A const curve evaluates concurrently with the same results", "[thread
   constexpr int kThreads = 4;
   std::vector<int> mismatches(kThreads, 0);
   std::vector<std::thread> threads;
+  threads.reserve(kThreads);
   for (int id = 0; id < kThreads; ++id) {
     threads.emplace_back([&, id] {
       std::vector<glm::dvec3> out(xs.size());

@@ -54,7 +54,7 @@ template <glm::length_t L, typename T>
 void exercise(FuzzedDataProvider& in) {
   using Curve = crspline::CatmullRomCurve<L, T>;
   using V = glm::vec<L, T>;
-  std::size_t const n = in.ConsumeIntegralInRange<std::size_t>(0, 24);
+  auto const n = in.ConsumeIntegralInRange<std::size_t>(0, 24);
   std::vector<V> points(n);
   for (auto& p : points) {
     for (glm::length_t i = 0; i < L; ++i) {
@@ -72,7 +72,7 @@ void exercise(FuzzedDataProvider& in) {
   bool const keyed = in.ConsumeBool();
   std::vector<T> knots;
   if (keyed) {
-    std::size_t const k = in.ConsumeIntegralInRange<std::size_t>(0, 26);
+    auto const k = in.ConsumeIntegralInRange<std::size_t>(0, 26);
     T x = any_value<T>(in);
     for (std::size_t i = 0; i < k; ++i) {
       knots.push_back(x);
@@ -109,7 +109,7 @@ void exercise(FuzzedDataProvider& in) {
   require(finite(box.min) && finite(box.max), "bounds are finite");
 
   std::vector<T> xs;
-  std::size_t const queries = in.ConsumeIntegralInRange<std::size_t>(1, 16);
+  auto const queries = in.ConsumeIntegralInRange<std::size_t>(1, 16);
   for (std::size_t i = 0; i < queries; ++i) {
     T x = in.ConsumeBool() ? curve.t_min() + (curve.t_max() - curve.t_min()) *
                                                  in.ConsumeProbability<T>()

@@ -58,7 +58,7 @@ class KnotIndex {
     if (bucket.count <= 1) [[likely]] {
       return bucket.first + static_cast<std::size_t>(x >= bucket.knot);
     }
-    auto const first = knots.begin() + static_cast<std::ptrdiff_t>(bucket.first + 1);
+    auto const first = knots.begin() + static_cast<std::ptrdiff_t>(bucket.first) + 1;
     auto const last = first + static_cast<std::ptrdiff_t>(bucket.count);
     return bucket.first + static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
   }
