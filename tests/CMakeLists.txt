@@ -19,6 +19,7 @@ message(STATUS "crspline: testing with Catch2 v${CRSPLINE_CATCH2_MAJOR}")
 
 add_executable(
   crspline_tests
+  accuracy_test.cpp
   batch_test.cpp
   catmull_rom_curve_test.cpp
   geometry_test.cpp

@@ -52,7 +52,14 @@ struct HermiteSegment {
   requires derivative_order<Order>
   [[nodiscard]] CRSPLINE_FUNC constexpr vec_type derivative(T t) const noexcept {
     std::array<T, 4> const w = detail::basis_weights<T, Order>(t);
-    return w[0] * p0 + w[1] * m0 + w[2] * p1 + w[3] * m1;
+    if constexpr (Order == 0) {
+      return w[0] * p0 + w[1] * m0 + w[2] * p1 + w[3] * m1;
+    } else {
+      // The weights of p0 and p1 cancel (w0 = -w2): use the difference,
+      // which is exact for nearby points, instead of cancelling two large
+      // products far from the origin.
+      return w[2] * (p1 - p0) + w[1] * m0 + w[3] * m1;
+    }
   }
 
   /// @brief The four control points of the same curve as a cubic Bezier:
@@ -64,11 +71,17 @@ struct HermiteSegment {
 
   /// @brief The power-form coefficients a0..a3 of c(t) = a0 + a1 t + a2 t^2 + a3 t^3,
   /// the seed's M^-1 applied to (p0, m0, p1, m1). a0 is p0 exactly.
+  ///
+  /// Rows 1 to 3 of M^-1 weigh p0 and p1 oppositely, so they are applied to
+  /// p1 - p0: far from the origin that difference is exact where the two
+  /// products would cancel.
   [[nodiscard]] CRSPLINE_FUNC constexpr std::array<vec_type, 4> to_power() const noexcept {
     constexpr detail::basis_matrix<T> const& m = detail::hermite_matrix<T>;
-    std::array<vec_type, 4> a{};
-    for (std::size_t p = 0; p < 4; ++p) {
-      a[p] = m[p][0] * p0 + m[p][1] * m0 + m[p][2] * p1 + m[p][3] * m1;
+    static_assert(m[1][0] == -m[1][2] && m[2][0] == -m[2][2] && m[3][0] == -m[3][2]);
+    vec_type const chord = p1 - p0;
+    std::array<vec_type, 4> a{p0, vec_type(T(0)), vec_type(T(0)), vec_type(T(0))};
+    for (std::size_t p = 1; p < 4; ++p) {
+      a[p] = m[p][2] * chord + m[p][1] * m0 + m[p][3] * m1;
     }
     return a;
   }

@@ -66,8 +66,8 @@ void exercise(FuzzedDataProvider& in) {
   }
   crspline::CurveOptions<T> options;
   options.kappa = in.ConsumeBool() ? T(0.5) : any_value<T>(in);
-  options.alpha = in.ConsumeBool() ? T(in.ConsumeIntegralInRange<int>(0, 2)) / T(2)
-                                   : any_value<T>(in);
+  options.alpha =
+      in.ConsumeBool() ? T(in.ConsumeIntegralInRange<int>(0, 2)) / T(2) : any_value<T>(in);
   options.closed = in.ConsumeBool();
   bool const keyed = in.ConsumeBool();
   std::vector<T> knots;
@@ -111,9 +111,9 @@ void exercise(FuzzedDataProvider& in) {
   std::vector<T> xs;
   auto const queries = in.ConsumeIntegralInRange<std::size_t>(1, 16);
   for (std::size_t i = 0; i < queries; ++i) {
-    T x = in.ConsumeBool() ? curve.t_min() + (curve.t_max() - curve.t_min()) *
-                                                 in.ConsumeProbability<T>()
-                           : any_value<T>(in);
+    T x = in.ConsumeBool()
+              ? curve.t_min() + (curve.t_max() - curve.t_min()) * in.ConsumeProbability<T>()
+              : any_value<T>(in);
     if (!std::isfinite(x)) {
       x = curve.t_min();
     }
@@ -142,7 +142,8 @@ void exercise(FuzzedDataProvider& in) {
     if constexpr (L == 3) {
       require(std::isfinite(curve.torsion(x)), "torsion is finite");
       auto const f = curve.frenet_frame(x);
-      require(finite(f.tangent) && finite(f.normal) && finite(f.binormal), "Frenet frame is finite");
+      require(finite(f.tangent) && finite(f.normal) && finite(f.binormal),
+              "Frenet frame is finite");
     }
   }
   std::vector<V> out(xs.size());
