@@ -47,6 +47,8 @@ crspline_example_test(resample_points COMMAND $<TARGET_FILE:resample_points> -n 
                       STDIN ${data}/square.csv EXPECT "^0,0\n[^\n]+\n[^\n]+\n[^\n]+\n4,4\n$")
 crspline_example_test(resample_points_3d COMMAND $<TARGET_FILE:resample_points> -n 3 --closed
                       EXIT 0 STDIN ${data}/helix.csv EXPECT "^1,0,0\n[^\n]+\n1,0,0\n$")
+crspline_example_test(resample_points_by_parameter COMMAND $<TARGET_FILE:resample_points> -n 3
+                      --parameter EXIT 0 STDIN ${data}/square.csv EXPECT "^0,0\n4,0\n4,4\n$")
 crspline_example_test(resample_points_coincident COMMAND $<TARGET_FILE:resample_points> EXIT 1
                       STDIN ${data}/coincident.csv EXPECT "<stdin>: crspline::CatmullRomCurve: points 1 and 2 are 0 apart")
 crspline_example_test(resample_points_bad_count COMMAND $<TARGET_FILE:resample_points> -n many

@@ -1,8 +1,9 @@
 // A filter for shell pipelines: reads points (x,y or x,y,z per line) from
 // standard input, fits a Catmull-Rom curve through them and writes COUNT
-// points evenly spaced in the curve parameter, in the same number of columns.
+// points evenly spaced along it by arc length (with --parameter: evenly in
+// the curve parameter), in the same number of columns.
 //
-//   resample_points [-n COUNT] [--alpha A] [--closed] < in.csv > out.csv
+//   resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] < in.csv > out.csv
 #include <crspline/crspline.hpp>
 
 #include <charconv>
@@ -17,7 +18,9 @@
 namespace {
 
 int usage() {
-  std::fprintf(stderr, "usage: resample_points [-n COUNT] [--alpha A] [--closed] < points.csv\n");
+  std::fprintf(stderr,
+               "usage: resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] < "
+               "points.csv\n");
   return 2;
 }
 
@@ -32,6 +35,7 @@ bool parse(std::string const& text, Number& value) {
 int main(int argc, char** argv) {
   std::size_t count = 100;
   crspline::CurveOptions<double> options{.alpha = 0.5};
+  bool by_parameter = false;
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
     if ((arg == "-n" || arg == "--alpha") && i + 1 == argc) {
@@ -52,6 +56,8 @@ int main(int argc, char** argv) {
       }
     } else if (arg == "--closed") {
       options.closed = true;
+    } else if (arg == "--parameter") {
+      by_parameter = true;
     } else {
       std::fprintf(stderr, "resample_points: unknown argument '%s'\n", arg.c_str());
       return usage();
@@ -72,7 +78,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<glm::dvec3> out(count);
-  curve->sample(out);
+  if (by_parameter) {
+    curve->sample(out);
+  } else {
+    curve->sample_by_length(out);
+  }
   for (auto const& p : out) {
     if (table->columns == 3) {
       std::printf("%.17g,%.17g,%.17g\n", p.x, p.y, p.z);
