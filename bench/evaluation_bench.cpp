@@ -78,8 +78,29 @@ void store_only(benchmark::State& state) {
   finish(state, kSamples);
 }
 
-// What a user writes by hand: the uniform Catmull-Rom formula per sample,
-// index from the parameter, end points clamped.
+// What the callers of per-segment functions write: the segment from the
+// parameter of a uniform curve, and its four points with the ends clamped.
+template <typename V>
+struct Neighbours {
+  V const& a;
+  V const& b;
+  V const& c;
+  V const& d;
+  typename V::value_type u;  // the local parameter in [0, 1]
+};
+
+template <typename V>
+Neighbours<V> neighbours(std::vector<V> const& points, typename V::value_type x) {
+  using T = typename V::value_type;
+  auto const n = static_cast<std::ptrdiff_t>(points.size());
+  std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
+  auto const at = [&](std::ptrdiff_t k) -> V const& {
+    return points[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, n - 1))];
+  };
+  return {at(j - 1), at(j), at(j + 1), at(j + 2), x - T(j)};
+}
+
+// What a user writes by hand: the uniform Catmull-Rom formula per sample.
 template <typename V>
 void plain_loop(benchmark::State& state) {
   using T = typename V::value_type;
@@ -89,13 +110,7 @@ void plain_loop(benchmark::State& state) {
   T const step = T(n - 1) / T(kSamples - 1);
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      T const x = T(i) * step;
-      std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
-      T const u = x - T(j);
-      V const& a = points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))];
-      V const& b = points[static_cast<std::size_t>(j)];
-      V const& c = points[static_cast<std::size_t>(j + 1)];
-      V const& d = points[static_cast<std::size_t>(std::min(j + 2, n - 1))];
+      auto const [a, b, c, d, u] = neighbours(points, T(i) * step);
       T const u2 = u * u;
       T const u3 = u2 * u;
       out[i] = T(0.5) * ((T(2) * b) + (c - a) * u + (T(2) * a - T(5) * b + T(4) * c - d) * u2 +
@@ -117,12 +132,8 @@ void glm_catmull_rom(benchmark::State& state) {
   T const step = T(n - 1) / T(kSamples - 1);
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      T const x = T(i) * step;
-      std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
-      out[i] = glm::catmullRom(points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))],
-                               points[static_cast<std::size_t>(j)],
-                               points[static_cast<std::size_t>(j + 1)],
-                               points[static_cast<std::size_t>(std::min(j + 2, n - 1))], x - T(j));
+      auto const [a, b, c, d, u] = neighbours(points, T(i) * step);
+      out[i] = glm::catmullRom(a, b, c, d, u);
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();

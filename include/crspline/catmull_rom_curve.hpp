@@ -301,7 +301,10 @@ class CatmullRomCurve {
   /// exact bounding box is nearer than the best point found so far, found
   /// through a tree of boxes over consecutive segments (O(log n) typical).
   ///
-  /// NaN in q gives NaN members.
+  /// NaN in q gives NaN members. Squared distances must fit in T (coordinates
+  /// below about 1.8e19 in float, 1.3e154 in double) for the answer to be the
+  /// nearest point; beyond that it is still finite, the distance saturating
+  /// at the largest finite T.
   [[nodiscard]] ClosestPoint<L, T, Q> closest(vec_type const& q) const noexcept {
     if (data_.segments.empty() || !detail::all_finite(q)) {
       return {quiet_nan(), vec_type(quiet_nan()), quiet_nan()};
@@ -319,7 +322,8 @@ class CatmullRomCurve {
         });
     T const x = at_local(best_j, best[0]);
     vec_type const point = evaluate_in<0>(best_j, x);
-    return {x, point, detail::robust_length(point - q)};
+    // A distance beyond T's range (coordinates near its maximum) saturates.
+    return {x, point, std::fmin(detail::robust_length(point - q), std::numeric_limits<T>::max())};
   }
 
   /// @brief The exact axis-aligned bounding box of the whole curve (not of
