@@ -226,7 +226,8 @@ class CatmullRomCurve {
       if (reuse && a == T(0) && b == T(1)) {
         return seg;
       }
-      return detail::segment_length(data_.power[j], a, b, tolerance * std::fmax(seg, scale));
+      return detail::segment_length(data_.power[j], data_.minima[j], a, b,
+                                    tolerance * std::fmax(seg, scale));
     };
     if (j0 == j1) {
       return sign * piece(j0, local(j0, x0), local(j0, x1));
@@ -254,8 +255,8 @@ class CatmullRomCurve {
       return t_max();
     }
     std::size_t const j = segment_at_length(s);
-    std::array<T, 2> const found =
-        detail::solve_length(data_.power[j], s - data_.arc[j], length_tolerance(j), T(0), T(0));
+    std::array<T, 2> const found = detail::solve_length(
+        data_.power[j], data_.minima[j], s - data_.arc[j], length_tolerance(j), T(0), T(0));
     return at_local(j, found[0]);
   }
 
@@ -287,8 +288,8 @@ class CatmullRomCurve {
         t = T(0);
         g = T(0);
       }
-      std::array<T, 2> const found =
-          detail::solve_length(data_.power[j], s - data_.arc[j], length_tolerance(j), t, g);
+      std::array<T, 2> const found = detail::solve_length(
+          data_.power[j], data_.minima[j], s - data_.arc[j], length_tolerance(j), t, g);
       t = found[0];
       g = found[1];
       out[i] = evaluate_in<0>(j, at_local(j, t));

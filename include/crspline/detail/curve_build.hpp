@@ -33,6 +33,7 @@ struct CurveData {
   std::vector<PowerSegment<L, T, Q>> power;       // what evaluation reads
   KnotIndex<T> index;                             // knots -> segment
   std::vector<T> arc;                             // arc length up to each knot
+  std::vector<SpeedMinima<T>> minima;             // where each segment's speed dips
   std::vector<glm::vec<L, T, Q>> box_lo;          // exact box of each segment
   std::vector<glm::vec<L, T, Q>> box_hi;
   BoxTree<L, T, Q> boxes;  // over box_lo, box_hi
@@ -225,6 +226,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   data.boxes = BoxTree<L, T, Q>(data.box_lo, data.box_hi);
   // Arc lengths to the default tolerance, relative to each segment's length
   // (or to the mean segment, for segments much shorter than it).
+  data.minima.resize(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    data.minima[j] = speed_minima(data.power[j]);
+  }
   std::vector<T> estimate(count);
   T total(0);
   for (std::size_t j = 0; j < count; ++j) {
@@ -237,7 +242,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   data.arc[0] = T(0);
   for (std::size_t j = 0; j < count; ++j) {
     T const scale = std::fmax(estimate[j], total / T(count));
-    data.arc[j + 1] = data.arc[j] + segment_length(data.power[j], T(0), T(1), tolerance * scale);
+    data.arc[j + 1] =
+        data.arc[j] + segment_length(data.power[j], data.minima[j], T(0), T(1), tolerance * scale);
   }
   if (!std::isfinite(data.arc[count])) {
     return CurveError{ErrorCode::not_representable, count - 1, 0, 0};

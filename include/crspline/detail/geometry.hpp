@@ -26,17 +26,15 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return std::sqrt(glm::dot(d, d));
 }
 
-// Arc length of the segment between local parameters t0 <= t1, to an
-// absolute error of about tolerance. The speed is smooth except where it
-// dips to zero (the curve stops and turns back: a kink of |c'|), so the
-// interval is first split at the local minima of the speed, the roots of
-// c' . c''; each piece is then smooth inside and the quadrature's error
-// estimate is reliable.
+// The local minima of the segment's speed in (0, 1), the roots of
+// c' . c'' (a cubic), in increasing order; unused entries are 2. The speed
+// is smooth except where it dips to zero (the curve stops and turns back:
+// a kink of |c'|), so arc lengths are integrated piecewise between these.
+template <scalar T>
+using SpeedMinima = std::array<T, 3>;
+
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] T segment_length(Coefficients<L, T, Q> const& a, T t0, T t1, T tolerance) noexcept {
-  if (!(t1 > t0)) {
-    return T(0);
-  }
+[[nodiscard]] SpeedMinima<T> speed_minima(Coefficients<L, T, Q> const& a) noexcept {
   std::array<glm::vec<L, T, Q>, 3> const d1{a[1], T(2) * a[2], T(3) * a[3]};
   std::array<glm::vec<L, T, Q>, 2> const d2{T(2) * a[2], T(6) * a[3]};
   std::array<T, 4> turn{};
@@ -45,14 +43,34 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
       turn[i + j] += glm::dot(d1[i], d2[j]);
     }
   }
+  SpeedMinima<T> out{T(2), T(2), T(2)};
+  std::size_t count = 0;
+  roots_in_unit_interval(turn, [&](T t) {
+    if (count < out.size() && t > T(0) && t < T(1) && (count == 0 || t > out[count - 1])) {
+      out[count++] = t;
+    }
+  });
+  return out;
+}
+
+// Arc length of the segment between local parameters t0 <= t1, to an
+// absolute error of about tolerance: adaptive quadrature on each piece
+// between the speed minima, where the integrand is smooth and the
+// quadrature's error estimate reliable.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T segment_length(Coefficients<L, T, Q> const& a, SpeedMinima<T> const& minima, T t0,
+                               T t1, T tolerance) noexcept {
+  if (!(t1 > t0)) {
+    return T(0);
+  }
   std::array<T, 5> cuts{};
   std::size_t count = 0;
   cuts[count++] = t0;
-  roots_in_unit_interval(turn, [&](T t) {
-    if (t > cuts[count - 1] && t < t1 && count < cuts.size() - 1) {
+  for (T t : minima) {
+    if (t > t0 && t < t1) {
       cuts[count++] = t;
     }
-  });
+  }
   cuts[count++] = t1;
   auto const f = [&](T t) { return speed(a, t); };
   T total(0);
@@ -132,7 +150,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // Newton on the exact speed, kept inside a shrinking bracket and replaced by
 // bisection whenever it would leave it or the speed vanishes.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] std::array<T, 2> solve_length(Coefficients<L, T, Q> const& a, T target, T tolerance,
+[[nodiscard]] std::array<T, 2> solve_length(Coefficients<L, T, Q> const& a,
+                                            SpeedMinima<T> const& minima, T target, T tolerance,
                                             T t0, T g0) noexcept {
   T lo = t0;
   T hi = T(1);
@@ -156,8 +175,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     if (!(next > lo && next < hi)) {
       break;  // the bracket is down to adjacent floating-point numbers
     }
-    g += next > t ? segment_length(a, t, next, tolerance / T(4))
-                  : -segment_length(a, next, t, tolerance / T(4));
+    g += next > t ? segment_length(a, minima, t, next, tolerance / T(4))
+                  : -segment_length(a, minima, next, t, tolerance / T(4));
     t = next;
   }
   return {t, g};
