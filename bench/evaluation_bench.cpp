@@ -94,10 +94,10 @@ Neighbours<V> neighbours(std::vector<V> const& points, typename V::value_type x)
   using T = typename V::value_type;
   auto const n = static_cast<std::ptrdiff_t>(points.size());
   std::ptrdiff_t const j = std::min(static_cast<std::ptrdiff_t>(x), n - 2);
-  auto const at = [&](std::ptrdiff_t k) -> V const& {
-    return points[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, n - 1))];
-  };
-  return {at(j - 1), at(j), at(j + 1), at(j + 2), x - T(j)};
+  // Only the outer two can fall off the ends: clamp just those.
+  return {points[static_cast<std::size_t>(std::max<std::ptrdiff_t>(j - 1, 0))],
+          points[static_cast<std::size_t>(j)], points[static_cast<std::size_t>(j + 1)],
+          points[static_cast<std::size_t>(std::min(j + 2, n - 1))], x - T(j)};
 }
 
 // What a user writes by hand: the uniform Catmull-Rom formula per sample.

@@ -224,17 +224,17 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     segment_box(data.power[j], data.box_lo[j], data.box_hi[j]);
   }
   data.boxes = BoxTree<L, T, Q>(data.box_lo, data.box_hi);
-  // Arc lengths to the default tolerance, relative to each segment's length
-  // (or to the mean segment, for segments much shorter than it).
+  // Arc lengths to the default tolerance, relative to each segment's chord
+  // (or to the mean chord, for segments much shorter than it).
   data.minima.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     data.minima[j] = speed_minima(data.power[j]);
   }
+  // The chords give the scale of each segment's length cheaply.
   std::vector<T> estimate(count);
   T total(0);
   for (std::size_t j = 0; j < count; ++j) {
-    estimate[j] =
-        gauss_kronrod<T>([&](T t) { return speed(data.power[j], t); }, T(0), T(1)).kronrod;
+    estimate[j] = robust_length(data.segments[j].p1 - data.segments[j].p0);
     total += estimate[j];
   }
   T const tolerance = default_length_tolerance<T>;

@@ -90,11 +90,12 @@ void segment_box(Coefficients<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
     std::array<T, 4> const p{a[0][c], a[1][c], a[2][c], a[3][c]};
     T low = std::fmin(p[0], horner(p, T(1)));
     T high = std::fmax(p[0], horner(p, T(1)));
-    std::array<T, 3> const derivative{p[1], T(2) * p[2], T(3) * p[3]};
-    roots_in_unit_interval(derivative, [&](T t) {
-      T const v = horner(p, t);
-      low = std::fmin(low, v);
-      high = std::fmax(high, v);
+    quadratic_roots(T(3) * p[3], T(2) * p[2], p[1], [&](T t) {
+      if (t > T(0) && t < T(1)) {
+        T const v = horner(p, t);
+        low = std::fmin(low, v);
+        high = std::fmax(high, v);
+      }
     });
     lo[c] = low;
     hi[c] = high;

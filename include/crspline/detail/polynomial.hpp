@@ -132,6 +132,28 @@ void isolate_roots(std::array<T, N> const& c, std::array<T, N> const& b, T lo, T
   isolate_roots(c, right, mid, hi, depth - 1, found);
 }
 
+// Calls found(t) for the real roots of a t^2 + b t + c, in closed form with
+// the cancellation-free pairing of the two roots; a linear equation when a
+// is zero. Found may get a root twice (a double root) or none.
+template <scalar T, typename Found>
+void quadratic_roots(T a, T b, T c, Found const& found) {
+  if (a == T(0)) {
+    if (b != T(0)) {
+      found(-c / b);
+    }
+    return;
+  }
+  T const discriminant = b * b - T(4) * a * c;
+  if (!(discriminant >= T(0))) {
+    return;
+  }
+  T const q = T(-0.5) * (b + std::copysign(std::sqrt(discriminant), b));
+  found(q / a);
+  if (q != T(0)) {
+    found(c / q);
+  }
+}
+
 // Calls found(t) for every root in [0, 1] of the polynomial with power coefficients c.
 template <scalar T, std::size_t N, typename Found>
 void roots_in_unit_interval(std::array<T, N> const& c, Found const& found) {
