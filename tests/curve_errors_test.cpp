@@ -151,3 +151,26 @@ TEST_CASE("try_create builds the same curve as the constructor", "[errors]") {
   CHECK(keyed->t_max() == 4.0);
   CHECK_FALSE(Curve::try_create(std::vector<V>{{0, 0}}).has_value());  // null error pointer
 }
+
+TEST_CASE("Knots whose span overflows are refused; far queries on a far loop stay finite",
+          "[errors]") {
+  // Found by the fuzzer: each knot finite, their span not (float).
+  std::vector<float> const wide{-3.0e38f, -1.0e38f, 1.0e38f, 3.0e38f};
+  std::vector<glm::vec2> const p{{0, 0}, {1, 1}, {2, 0}, {3, 1}};
+  using FloatCurve = CatmullRomCurve<2, float>;
+  crspline::CurveError error{};
+  CHECK_FALSE(FloatCurve::try_create(wide, p, {}, &error).has_value());
+  CHECK(error.code == ErrorCode::not_representable);
+  // A loop whose knots sit near -3e38: x - t_min overflows for x near +3e38.
+  std::vector<float> const far{-3.0e38f, -2.9e38f, -2.8e38f, -2.7e38f};
+  FloatCurve const loop(far, std::vector<glm::vec2>{{0, 0}, {1, 1}, {2, 0}}, {.closed = true});
+  auto const box = loop.bounds();
+  for (float x : {3.0e38f, 2.5e38f, 1.0e38f, -3.4e38f}) {
+    glm::vec2 const v = loop.position(x);
+    INFO("x " << x << " gives " << crspline::test::str(v));
+    CHECK(std::isfinite(v.x));
+    CHECK(std::isfinite(v.y));
+    CHECK(v.x >= box.min.x);
+    CHECK(v.x <= box.max.x);
+  }
+}

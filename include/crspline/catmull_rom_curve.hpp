@@ -603,9 +603,17 @@ class CatmullRomCurve {
     if (options_.closed) {
       if (!(x >= lo && x <= hi)) {
         T const period = hi - lo;
-        T r = std::fmod(x - lo, period);
-        if (r < T(0)) {
+        T const offset = x - lo;
+        // x - lo overflows for x and lo of opposite signs near T's limit;
+        // both remainders are exact, and their difference lies in (-2P, 2P).
+        T r = std::isfinite(offset) || !std::isfinite(x)
+                  ? std::fmod(offset, period)
+                  : std::fmod(x, period) - std::fmod(lo, period);
+        while (r < T(0)) {
           r += period;
+        }
+        while (r >= period) {
+          r -= period;
         }
         x = std::min(lo + r, hi);
       }

@@ -201,6 +201,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     data.tangents[j] = tangent_at(points, knots, j, options);
   }
   std::size_t const count = knots.size() - 1;
+  // The span sets the period of a loop and the scale of the knot index.
+  if (!std::isfinite(knots.back() - knots.front()) ||
+      !std::isfinite(T(2 * count) / (knots.back() - knots.front()))) {
+    return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
+  }
   data.segments.resize(count);
   data.power.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
