@@ -414,3 +414,38 @@ TEST_CASE("Straight pieces, inflections and cusps give no NaN", "[geometry]") {
     CHECK(line.torsion(x) == 0.0);
   }
 }
+
+TEST_CASE("Root isolation finds every root, also one on a subdivision point", "[geometry]") {
+  auto roots_of = [](std::array<double, 4> const& c) {
+    std::vector<double> found;
+    crspline::detail::roots_in_unit_interval(c, [&](double t) {
+      if (found.empty() || t > found.back() + 1e-9) {
+        found.push_back(t);
+      }
+    });
+    return found;
+  };
+  // (t - a)(t - b)(t - c), with roots where the subdivision splits.
+  for (auto [a, b, c] : {std::array{0.2, 0.5, 0.8}, std::array{0.25, 0.5, 0.75},
+                         std::array{0.1, 0.125, 0.9}, std::array{0.5, 0.6, 0.95}}) {
+    std::array<double, 4> const p{-a * b * c, a * b + a * c + b * c, -(a + b + c), 1.0};
+    auto const found = roots_of(p);
+    INFO("roots " << a << " " << b << " " << c);
+    REQUIRE(found.size() == 3);
+    CHECK(std::fabs(found[0] - a) <= 1e-12);
+    CHECK(std::fabs(found[1] - b) <= 1e-12);
+    CHECK(std::fabs(found[2] - c) <= 1e-12);
+  }
+  // From the fuzzer: c' . c'' of a curve that turns back on itself twice, with
+  // a root at 0.5 whose Horner value at the split has the wrong sign.
+  std::vector<glm::vec3> const pf{{2, 3, 3}, {63.3270264f, 100, -2}};
+  std::vector<glm::dvec3> const pd(pf.begin(), pf.end());
+  CatmullRomCurve<3, double> const curve(pd, {.kappa = -59.3755, .alpha = 1.0});
+  auto const minima = crspline::detail::speed_minima(curve.segment(0).to_power());
+  CHECK(std::fabs(minima[0] - 0.2065824903457685) <= 1e-9);
+  CHECK(std::fabs(minima[1] - 0.5) <= 1e-9);
+  CHECK(std::fabs(minima[2] - 0.7934175096542315) <= 1e-9);
+  double const x = 84.3229218;
+  CHECK(std::fabs(curve.length(0, x) + curve.length(x, curve.t_max()) - curve.length()) <=
+        1e-9 * curve.length());
+}

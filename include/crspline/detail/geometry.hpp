@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -45,8 +46,12 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   }
   SpeedMinima<T> out{T(2), T(2), T(2)};
   std::size_t count = 0;
+  // A root on a subdivision point is reported from both sides, a few ulps
+  // apart: keep it once, or the copies crowd out a later root.
+  T const same = T(1024) * std::numeric_limits<T>::epsilon();
   roots_in_unit_interval(turn, [&](T t) {
-    if (count < out.size() && t > T(0) && t < T(1) && (count == 0 || t > out[count - 1])) {
+    bool const repeat = count > 0 && t <= out[count - 1] + same;
+    if (count < out.size() && t > T(0) && t < T(1) && !repeat) {
       out[count++] = t;
     }
   });

@@ -61,7 +61,7 @@ template <scalar T, std::size_t N>
   return changes;
 }
 
-// The bracketed root of p in [lo, hi] (p(lo) and p(hi) of opposite signs)
+// The bracketed root of p in [lo, hi] (p changes sign once inside)
 // to the last bits of T: Newton steps, replaced by bisection whenever one
 // would leave the shrinking bracket or fails to halve it.
 template <scalar T, std::size_t N>
@@ -70,7 +70,12 @@ template <scalar T, std::size_t N>
   for (std::size_t k = 1; k < N; ++k) {
     d[k - 1] = T(k) * c[k];
   }
-  bool const rising = horner(c, lo) < T(0);
+  // Which way p crosses: from the end whose value is farther from zero. At
+  // a subdivision point that is itself (nearly) a root, Horner's value can
+  // have the wrong sign by rounding, which would send the search there.
+  T const f_lo = horner(c, lo);
+  T const f_hi = horner(c, hi);
+  bool const rising = std::fabs(f_hi) > std::fabs(f_lo) ? f_hi > T(0) : f_lo < T(0);
   T t = lo + (hi - lo) / T(2);
   T width = hi - lo;
   for (int i = 0; i < 2 * std::numeric_limits<T>::digits; ++i) {
