@@ -233,8 +233,13 @@ class CatmullRomCurve {
       return sign * piece(j0, local(j0, x0), local(j0, x1));
     }
     T total = piece(j0, local(j0, x0), T(1)) + piece(j1, T(0), local(j1, x1));
-    for (std::size_t j = j0 + 1; j < j1; ++j) {
-      total += piece(j, T(0), T(1));
+    if (reuse) {
+      // The whole segments between are in the table: no loop over them.
+      total += data_.arc[j1] - data_.arc[j0 + 1];
+    } else {
+      for (std::size_t j = j0 + 1; j < j1; ++j) {
+        total += piece(j, T(0), T(1));
+      }
     }
     return sign * total;
   }
@@ -333,12 +338,8 @@ class CatmullRomCurve {
     if (data_.segments.empty()) {
       return {vec_type(quiet_nan()), vec_type(quiet_nan())};
     }
-    Box<L, T, Q> box{data_.box_lo[0], data_.box_hi[0]};
-    for (std::size_t j = 1; j < data_.segments.size(); ++j) {
-      box.min = glm::min(box.min, data_.box_lo[j]);
-      box.max = glm::max(box.max, data_.box_hi[j]);
-    }
-    return box;
+    // The box tree's root already holds the union of the segments' boxes.
+    return {data_.boxes.lo(), data_.boxes.hi()};
   }
 
   /// @brief The unit tangent at x, from the first derivative; at a point where

@@ -63,6 +63,10 @@ class BoxTree {
     }
   }
 
+  // The box of every segment together (the root's); the tree is not empty.
+  [[nodiscard]] glm::vec<L, T, Q> const& lo() const noexcept { return nodes_.front().lo; }
+  [[nodiscard]] glm::vec<L, T, Q> const& hi() const noexcept { return nodes_.front().hi; }
+
  private:
   struct Node {
     glm::vec<L, T, Q> lo;
