@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.23)
+cmake_minimum_required(VERSION 3.25)
 
 project(
   crspline
@@ -26,20 +26,26 @@ target_sources(
             include/crspline/config.hpp
             include/crspline/crspline.hpp
             include/crspline/error.hpp
-            include/crspline/geometry.hpp
+            include/crspline/frames.hpp
             include/crspline/hermite_segment.hpp
+            include/crspline/measured.hpp
             include/crspline/options.hpp
             include/crspline/version.hpp
-            include/crspline/detail/box_tree.hpp
-            include/crspline/detail/curve_build.hpp
+            include/crspline/detail/arc_length.hpp
+            include/crspline/detail/batch_kernels.hpp
+            include/crspline/detail/catmull_rom.hpp
+            include/crspline/detail/closest_point.hpp
             include/crspline/detail/differential.hpp
-            include/crspline/detail/geometry.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
-            include/crspline/detail/knot_index.hpp
-            include/crspline/detail/polynomial.hpp
+            include/crspline/detail/piecewise_hermite.hpp
+            include/crspline/detail/polynomial_roots.hpp
             include/crspline/detail/power_form.hpp
             include/crspline/detail/quadrature.hpp
+            include/crspline/detail/scaling.hpp
+            include/crspline/detail/segment_boxes.hpp
+            include/crspline/detail/segment_lookup.hpp
+            include/crspline/detail/validation.hpp
             include/crspline/detail/vec_math.hpp)
 
 # Every header must compile on its own: `all_verify_interface_header_sets`.
@@ -51,7 +57,16 @@ option(CRSPLINE_BUILD_TESTS "Build crspline's tests" ${PROJECT_IS_TOP_LEVEL})
 option(CRSPLINE_BUILD_EXAMPLES "Build crspline's example programs" ${PROJECT_IS_TOP_LEVEL})
 option(CRSPLINE_BUILD_BENCHMARKS "Build crspline's Google Benchmark programs" OFF)
 option(CRSPLINE_BUILD_FUZZERS "Build the libFuzzer target (Clang)" OFF)
-option(CRSPLINE_INSTALL "Generate crspline's install rules" ${PROJECT_IS_TOP_LEVEL})
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_SKIP_INSTALL_RULES)
+  set(crspline_install_default ON)
+else()
+  set(crspline_install_default OFF)
+endif()
+option(CRSPLINE_INSTALL "Generate crspline's install rules" ${crspline_install_default})
+if(CRSPLINE_INSTALL AND CMAKE_SKIP_INSTALL_RULES)
+  message(STATUS "crspline: CMAKE_SKIP_INSTALL_RULES is set, so no install rules")
+  set(CRSPLINE_INSTALL OFF)
+endif()
 option(CRSPLINE_WARNINGS_AS_ERRORS "Treat warnings in crspline's own targets as errors" OFF)
 
 if(CRSPLINE_BUILD_TESTS OR CRSPLINE_BUILD_EXAMPLES OR CRSPLINE_BUILD_BENCHMARKS)

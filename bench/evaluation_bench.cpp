@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+// GLM 1.x refuses its gtx/ headers without this (0.9.9 only warns).
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/spline.hpp>
 #if CRSPLINE_BENCH_BOOST
 #  include <boost/math/interpolators/catmull_rom.hpp>

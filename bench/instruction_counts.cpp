@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+// GLM 1.x refuses its gtx/ headers without this (0.9.9 only warns).
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/spline.hpp>
 
 namespace {

@@ -1,24 +1,12 @@
-# GLM is crspline's only dependency. A parent project may already provide
-# glm::glm (add_subdirectory or FetchContent of GLM); otherwise find it.
+# GLM is crspline's only dependency; cmake/crspline-find-glm.cmake finds it
+# the same way here and in the installed package config.
 
-if(NOT TARGET glm::glm)
-  find_package(glm CONFIG QUIET)
+include(${CMAKE_CURRENT_LIST_DIR}/crspline-find-glm.cmake)
+if(NOT CRSPLINE_GLM_FOUND)
+  message(FATAL_ERROR "${CRSPLINE_GLM_NOT_FOUND_MESSAGE}")
 endif()
-
-if(NOT TARGET glm::glm)
-  # Some GLM packages ship headers without a CMake config.
-  find_path(CRSPLINE_GLM_INCLUDE_DIR glm/glm.hpp)
-  if(CRSPLINE_GLM_INCLUDE_DIR)
-    add_library(glm::glm INTERFACE IMPORTED)
-    target_include_directories(glm::glm INTERFACE "${CRSPLINE_GLM_INCLUDE_DIR}")
-  else()
-    message(
-      FATAL_ERROR
-        "crspline needs GLM (0.9.9 or newer) and could not find it. Install it with one of:\n"
-        "  Debian/Ubuntu: apt-get install libglm-dev\n"
-        "  Fedora:        dnf install glm-devel\n"
-        "  Homebrew:      brew install glm\n"
-        "  vcpkg:         vcpkg install glm\n"
-        "or point CMake at it with -Dglm_DIR=<dir containing glmConfig.cmake>.")
-  endif()
+if(glm_VERSION)
+  message(STATUS "crspline: GLM ${glm_VERSION} from ${glm_DIR}")
+else()
+  message(STATUS "crspline: GLM headers from ${CRSPLINE_GLM_INCLUDE_DIR} (no CMake config)")
 endif()

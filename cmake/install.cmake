@@ -30,6 +30,7 @@ write_basic_package_version_file(
 
 install(FILES "${PROJECT_BINARY_DIR}/crspline-config.cmake"
               "${PROJECT_BINARY_DIR}/crspline-config-version.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/crspline-find-glm.cmake"
         DESTINATION "${CRSPLINE_INSTALL_CMAKEDIR}")
 
 configure_file(cmake/crspline.pc.in "${PROJECT_BINARY_DIR}/crspline.pc" @ONLY)

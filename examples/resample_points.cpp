@@ -81,7 +81,14 @@ int main(int argc, char** argv) {
   if (by_parameter) {
     curve->sample(out);
   } else {
-    curve->sample_by_length(out);
+    // Arc-length tables only when spacing by length: the plain curve samples by parameter.
+    auto const measured = crspline::Measured<crspline::CatmullRomCurve<3, double>>::try_create(
+        *curve, &curve_error);
+    if (!measured) {
+      std::fprintf(stderr, "resample_points: <stdin>: %s\n", curve_error.message().c_str());
+      return 1;
+    }
+    measured->sample_by_length(out);
   }
   for (auto const& p : out) {
     if (table->columns == 3) {

@@ -76,6 +76,18 @@ if(CRSPLINE_INSTALL)
       -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} --test-command ${CMAKE_CTEST_COMMAND}
       --output-on-failure)
   set_tests_properties(package_find_package PROPERTIES FIXTURES_REQUIRED crspline_installed)
+  # GLM installed as bare headers, without glmConfig.cmake: the installed
+  # config must find it as crspline's own build does.
+  add_test(
+    NAME package_find_package_glm_headers_only
+    COMMAND
+      ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package
+      ${CMAKE_CURRENT_BINARY_DIR}/consumer-glm-headers-only --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCRSPLINE_CONSUME=find_package -DCMAKE_PREFIX_PATH=${prefix}
+      -DCMAKE_DISABLE_FIND_PACKAGE_glm=TRUE -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  set_tests_properties(package_find_package_glm_headers_only PROPERTIES FIXTURES_REQUIRED
+                                                                        crspline_installed)
   find_program(CRSPLINE_PKG_CONFIG pkg-config)
   if(CRSPLINE_PKG_CONFIG)
     add_test(

@@ -3,6 +3,7 @@
 // transformations. Bounds are multiples of the scalar's epsilon times the
 // data's own scale, as the documentation states them.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/measured.hpp>
 
 #include <cmath>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "test_framework.hpp"
 
@@ -184,7 +186,7 @@ TEST_CASE("Nearly coincident points are fine under centripetal knots (relative t
       CHECK(std::isfinite(curve.derivative(x).x));
       CHECK(std::isfinite(curve.derivative<3>(x).x));
     }
-    CHECK(std::isfinite(curve.length()));
+    CHECK(std::isfinite(crspline::Measured(curve).length()));
   }
   // Only a knot step that vanishes against the knot itself is refused: here
   // sqrt(1e-100) = 1e-50 added to a knot near 1.

@@ -2,6 +2,7 @@
 // message naming what and where, the same report from try_create, and no
 // half-built object left behind.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/measured.hpp>
 
 #include <limits>
 #include <stdexcept>
@@ -164,7 +165,7 @@ TEST_CASE("Knots whose span overflows are refused; far queries on a far loop sta
   // A loop whose knots sit near -3e38: x - t_min overflows for x near +3e38.
   std::vector<float> const far{-3.0e38f, -2.9e38f, -2.8e38f, -2.7e38f};
   FloatCurve const loop(far, std::vector<glm::vec2>{{0, 0}, {1, 1}, {2, 0}}, {.closed = true});
-  auto const box = loop.bounds();
+  auto const box = crspline::Measured(loop).bounds();
   for (float x : {3.0e38f, 2.5e38f, 1.0e38f, -3.4e38f}) {
     glm::vec2 const v = loop.position(x);
     INFO("x " << x << " gives " << crspline::test::str(v));

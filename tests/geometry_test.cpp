@@ -2,6 +2,8 @@
 // length, arc-length parametrization, closest point, bounds, differential
 // geometry and frames.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/frames.hpp>
+#include <crspline/measured.hpp>
 
 #include <cmath>
 #include <limits>
@@ -15,6 +17,7 @@
 
 using crspline::CatmullRomCurve;
 using crspline::CurveOptions;
+using crspline::Measured;
 using crspline::test::near;
 using crspline::test::str;
 
@@ -91,7 +94,7 @@ TEST_CASE("Gauss-Kronrod rules integrate polynomials exactly to their degree", "
 TEST_CASE("Arc length of straight curves is the distance travelled", "[geometry]") {
   glm::dvec3 const a(1, 2, 3);
   glm::dvec3 const b(-2, 6, 15);
-  CatmullRomCurve<3, double> const two{a, b};
+  Measured const two{CatmullRomCurve<3, double>{a, b}};
   CHECK(std::fabs(two.length() - glm::length(b - a)) <= 1e-12 * glm::length(b - a));
   // Evenly spaced collinear points: the curve runs along the line, monotonically.
   std::vector<glm::dvec2> line;
@@ -100,7 +103,7 @@ TEST_CASE("Arc length of straight curves is the distance travelled", "[geometry]
     line.emplace_back(2.0 * i, -1.0 * i);
   }
   for (double alpha : {0.0, 0.5, 1.0}) {
-    CatmullRomCurve<2, double> const curve(line, {.alpha = alpha});
+    Measured const curve{CatmullRomCurve<2, double>(line, {.alpha = alpha})};
     CHECK(std::fabs(curve.length() - 6 * std::sqrt(5.0)) <= 1e-10 * curve.length());
   }
 }
@@ -112,7 +115,7 @@ TEST_CASE("Arc length of a reproduced parabola matches its closed form", "[geome
   for (int i = -4; i <= 4; ++i) {
     p.emplace_back(i * 0.5, (i * 0.5) * (i * 0.5));
   }
-  CatmullRomCurve<2, double> const curve(p);
+  Measured const curve{CatmullRomCurve<2, double>(p)};
   auto const closed_form = [](double x) {
     return x * std::sqrt(1 + 4 * x * x) / 2 + std::asinh(2 * x) / 4;
   };
@@ -127,7 +130,7 @@ TEST_CASE("Arc length of a reproduced parabola matches its closed form", "[geome
   // Curvature of y = x^2 is 2 / (1 + 4x^2)^(3/2).
   for (double u = 1; u < 7; u += 0.25) {  // the interior segments
     double const x = -2 + u * 0.5;
-    CHECK(std::fabs(curve.curvature(u) - 2 / std::pow(1 + 4 * x * x, 1.5)) <= 1e-12);
+    CHECK(std::fabs(crspline::curvature(curve, u) - 2 / std::pow(1 + 4 * x * x, 1.5)) <= 1e-12);
   }
 }
 
@@ -137,11 +140,11 @@ TEMPLATE_TEST_CASE("Arc lengths agree with brute force to the stated tolerance",
   std::mt19937 rng(41);
   auto const p = crspline::test::random_points<3, T>(rng, 12);
   double const tol = std::is_same_v<T, float> ? 1e-5 : 1e-9;
-  std::vector<CatmullRomCurve<3, T>> curves;
-  curves.emplace_back(p);
-  curves.emplace_back(p, CurveOptions<T>{.alpha = T(0.5)});
-  curves.emplace_back(p, CurveOptions<T>{.alpha = T(1), .closed = true});
-  curves.emplace_back(crspline::test::random_knots<T>(rng, 12), p);
+  std::vector<Measured<CatmullRomCurve<3, T>>> curves;
+  curves.emplace_back(CatmullRomCurve<3, T>(p));
+  curves.emplace_back(CatmullRomCurve<3, T>(p, CurveOptions<T>{.alpha = T(0.5)}));
+  curves.emplace_back(CatmullRomCurve<3, T>(p, CurveOptions<T>{.alpha = T(1), .closed = true}));
+  curves.emplace_back(CatmullRomCurve<3, T>(crspline::test::random_knots<T>(rng, 12), p));
   for (auto const& curve : curves) {
     double const total = simpson_length(curve, double(curve.t_min()), double(curve.t_max()));
     INFO("length " << curve.length() << " brute force " << total);
@@ -158,10 +161,10 @@ TEMPLATE_TEST_CASE("Arc lengths agree with brute force to the stated tolerance",
 
 TEST_CASE("A closed curve through points of a circle is nearly the circle", "[geometry]") {
   double const radius = 3.0;
-  CatmullRomCurve<2, double> const curve(circle_points(64, radius), {.alpha = 0.5, .closed = true});
+  Measured const curve{CatmullRomCurve<2, double>(circle_points(64, radius), {.alpha = 0.5, .closed = true})};
   CHECK(std::fabs(curve.length() - 2 * std::numbers::pi * radius) <= 1e-5 * radius);
   for (double x = 0; x < curve.t_max(); x += curve.t_max() / 97) {
-    CHECK(std::fabs(curve.curvature(x) - 1 / radius) <= 1e-2 / radius);
+    CHECK(std::fabs(crspline::curvature(curve, x) - 1 / radius) <= 1e-2 / radius);
   }
   auto const centre = curve.closest(glm::dvec2(0, 0));
   CHECK(std::fabs(centre.distance - radius) <= 1e-5 * radius);
@@ -170,7 +173,7 @@ TEST_CASE("A closed curve through points of a circle is nearly the circle", "[ge
 TEST_CASE("parameter_at_length inverts length", "[geometry]") {
   std::mt19937 rng(42);
   auto const p = crspline::test::random_points<3, double>(rng, 20);
-  CatmullRomCurve<3, double> const curve(p, {.alpha = 0.5});
+  Measured const curve{CatmullRomCurve<3, double>(p, {.alpha = 0.5})};
   double const total = curve.length();
   CHECK(curve.parameter_at_length(0) == curve.t_min());
   CHECK(curve.parameter_at_length(total) == curve.t_max());
@@ -201,7 +204,7 @@ TEMPLATE_TEST_CASE("sample_by_length spaces points evenly by arc length", "[geom
   p[6] = p[5];  // a hold: two coincident points (uniform knots accept it)
   double const tol = std::is_same_v<T, float> ? 2e-4 : 1e-8;
   for (bool closed : {false, true}) {
-    CatmullRomCurve<3, T> const curve(p, {.closed = closed});
+    Measured const curve{CatmullRomCurve<3, T>(p, {.closed = closed})};
     std::vector<glm::vec<3, T>> out(301);
     curve.sample_by_length(out);
     CHECK(out.front() == curve.position(curve.t_min()));
@@ -226,10 +229,10 @@ TEMPLATE_TEST_CASE("sample_by_length spaces points evenly by arc length", "[geom
 TEST_CASE("closest agrees with brute force on thousands of queries", "[geometry]") {
   std::mt19937 rng(44);
   auto const p = crspline::test::random_points<3, double>(rng, 25);
-  std::vector<CatmullRomCurve<3, double>> curves;
-  curves.emplace_back(p, CurveOptions<double>{.alpha = 0.5});
-  curves.emplace_back(p, CurveOptions<double>{.kappa = 0.8, .closed = true});
-  curves.emplace_back(helix_points(30, 3), CurveOptions<double>{.alpha = 0.5});
+  std::vector<Measured<CatmullRomCurve<3, double>>> curves;
+  curves.emplace_back(CatmullRomCurve<3, double>(p, CurveOptions<double>{.alpha = 0.5}));
+  curves.emplace_back(CatmullRomCurve<3, double>(p, CurveOptions<double>{.kappa = 0.8, .closed = true}));
+  curves.emplace_back(CatmullRomCurve<3, double>(helix_points(30, 3), CurveOptions<double>{.alpha = 0.5}));
   for (auto const& curve : curves) {
     // Dense samples: the brute-force reference.
     std::vector<glm::dvec3> dense(200 * curve.segment_count() + 1);
@@ -262,7 +265,7 @@ TEST_CASE("closest agrees with brute force on thousands of queries", "[geometry]
       }
     }
   }
-  CatmullRomCurve<3, double> const curve(p);
+  Measured const curve{CatmullRomCurve<3, double>(p)};
   CHECK(std::isnan(curve.closest(glm::dvec3(std::numeric_limits<double>::quiet_NaN())).distance));
 }
 
@@ -271,7 +274,7 @@ TEMPLATE_TEST_CASE("bounds is the exact box of the curve", "[geometry]", float, 
   std::mt19937 rng(45);
   auto const p = crspline::test::random_points<3, T>(rng, 10);
   for (T alpha : {T(0), T(0.5)}) {
-    CatmullRomCurve<3, T> const curve(p, {.kappa = T(0.9), .alpha = alpha});
+    Measured const curve{CatmullRomCurve<3, T>(p, {.kappa = T(0.9), .alpha = alpha})};
     auto const box = curve.bounds();
     std::vector<glm::vec<3, T>> dense(100000);
     curve.sample(dense);
@@ -294,36 +297,36 @@ TEMPLATE_TEST_CASE("bounds is the exact box of the curve", "[geometry]", float, 
 }
 
 TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
-  CatmullRomCurve<3, double> const helix(helix_points(60, 2), {.alpha = 0.5});
+  Measured const helix{CatmullRomCurve<3, double>(helix_points(60, 2), {.alpha = 0.5})};
   // A circular helix of radius 1 and pitch 0.3 per radian: curvature
   // 1 / (1 + 0.09), torsion 0.3 / (1 + 0.09). The spline is close to it.
   double const x = helix.t_max() / 2;
-  CHECK(std::fabs(helix.curvature(x) - 1 / 1.09) <= 3e-2);
+  CHECK(std::fabs(crspline::curvature(helix, x) - 1 / 1.09) <= 3e-2);
   // Torsion from the third derivative against a second route: the rate at
   // which the Frenet binormal (first and second derivatives only) turns,
   // -dB/ds . N, by central differences inside one segment.
   for (std::size_t j = 5; j < 50; j += 7) {
     double const at = 0.5 * (helix.knots()[j] + helix.knots()[j + 1]);
     double const h = 1e-5 * (helix.knots()[j + 1] - helix.knots()[j]);
-    auto const before = helix.frenet_frame(at - h);
-    auto const after = helix.frenet_frame(at + h);
+    auto const before = crspline::frenet_frame(helix, at - h);
+    auto const after = crspline::frenet_frame(helix, at + h);
     double const ds = helix.length(at - h, at + h, 1e-14);
     double const by_frames =
-        -glm::dot(after.binormal - before.binormal, helix.frenet_frame(at).normal) / ds;
-    INFO("segment " << j << " torsion " << helix.torsion(at) << " from frames " << by_frames);
-    CHECK(std::fabs(helix.torsion(at) - by_frames) <= 1e-5 * (1 + std::fabs(by_frames)));
+        -glm::dot(after.binormal - before.binormal, crspline::frenet_frame(helix, at).normal) / ds;
+    INFO("segment " << j << " torsion " << crspline::torsion(helix, at) << " from frames " << by_frames);
+    CHECK(std::fabs(crspline::torsion(helix, at) - by_frames) <= 1e-5 * (1 + std::fabs(by_frames)));
   }
   // The Frenet frame is orthonormal and its normal is the curvature direction.
-  auto const f = helix.frenet_frame(x);
+  auto const f = crspline::frenet_frame(helix, x);
   CHECK(std::fabs(glm::dot(f.tangent, f.normal)) <= 1e-12);
   CHECK(std::fabs(glm::length(f.normal) - 1) <= 1e-12);
   CHECK(near(f.binormal, glm::cross(f.tangent, f.normal), 1e-15));
-  CHECK(near(f.normal, glm::normalize(helix.curvature_vector(x)), 1e-12));
+  CHECK(near(f.normal, glm::normalize(crspline::curvature_vector(helix, x)), 1e-12));
 
   // Rotation-minimizing frames do not spin about the tangent; Frenet frames
   // on a helix spin at the torsion's rate.
   std::vector<crspline::Frame<double>> rmf(4000);
-  helix.rotation_minimizing_frames(rmf);
+  crspline::rotation_minimizing_frames(helix, rmf);
   double const dx = (helix.t_max() - helix.t_min()) / double(rmf.size() - 1);
   double worst_rmf = 0;
   double least_frenet = std::numeric_limits<double>::infinity();
@@ -334,8 +337,8 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
     CHECK(std::fabs(glm::length(rmf[i].normal) - 1) <= 1e-12);
     worst_rmf = std::max(
         worst_rmf, std::fabs(glm::dot(rmf[i + 1].normal - rmf[i].normal, rmf[i].binormal)) / ds);
-    auto const a = helix.frenet_frame(helix.t_min() + dx * double(i));
-    auto const b = helix.frenet_frame(helix.t_min() + dx * double(i + 1));
+    auto const a = crspline::frenet_frame(helix, helix.t_min() + dx * double(i));
+    auto const b = crspline::frenet_frame(helix, helix.t_min() + dx * double(i + 1));
     least_frenet =
         std::min(least_frenet, std::fabs(glm::dot(b.normal - a.normal, a.binormal)) / ds);
   }
@@ -352,7 +355,7 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
     auto const first = static_cast<std::size_t>(std::ceil((k0 - helix.t_min()) / dx)) + 1;
     auto const last = static_cast<std::size_t>(std::floor((k1 - helix.t_min()) / dx)) - 1;
     auto angle_at = [&](std::size_t i) {
-      auto const frenet = helix.frenet_frame(helix.t_min() + dx * double(i));
+      auto const frenet = crspline::frenet_frame(helix, helix.t_min() + dx * double(i));
       return std::atan2(glm::dot(glm::cross(frenet.normal, rmf[i].normal), frenet.tangent),
                         glm::dot(frenet.normal, rmf[i].normal));
     };
@@ -360,7 +363,7 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
     turned -= 2 * std::numbers::pi * std::round(turned / (2 * std::numbers::pi));
     double const a = helix.t_min() + dx * double(first);
     double const b = helix.t_min() + dx * double(last);
-    auto g = [&](double u) { return helix.torsion(u) * glm::length(helix.derivative(u)); };
+    auto g = [&](double u) { return crspline::torsion(helix, u) * glm::length(helix.derivative(u)); };
     int const n = 200;
     double sum = g(a) + g(b);
     for (int i = 1; i < n; ++i) {
@@ -373,11 +376,11 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
   CHECK(least_frenet >= 0.2);  // about the torsion, 0.275
 
   // A loop's frames meet at the seam.
-  CatmullRomCurve<3, double> const loop(
+  Measured const loop{CatmullRomCurve<3, double>(
       std::vector<glm::dvec3>{{0, 0, 0}, {4, 0, 1}, {4, 3, -1}, {1, 4, 2}, {-1, 2, 0}},
-      {.alpha = 0.5, .closed = true});
+      {.alpha = 0.5, .closed = true})};
   std::vector<crspline::Frame<double>> frames(500);
-  loop.rotation_minimizing_frames(frames);
+  crspline::rotation_minimizing_frames(loop, frames);
   CHECK(near(frames.front().normal, frames.back().normal, 1e-9));
   CHECK(near(frames.front().tangent, frames.back().tangent, 1e-9));
 }
@@ -390,15 +393,15 @@ TEST_CASE("Straight pieces, inflections and cusps give no NaN", "[geometry]") {
       {{0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {3, -1, 0}, {4, 0, 0}},
       {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {1, 0, 0}}};
   for (auto const& p : sets) {
-    CatmullRomCurve<3, double> const curve(p);
+    Measured const curve{CatmullRomCurve<3, double>(p)};
     std::vector<crspline::Frame<double>> frames(64);
-    curve.rotation_minimizing_frames(frames);
+    crspline::rotation_minimizing_frames(curve, frames);
     for (double x = 0; x <= curve.t_max(); x += 1.0 / 64) {
       INFO("x " << x);
-      auto const t = curve.unit_tangent(x);
-      auto const f = curve.frenet_frame(x);
-      CHECK(std::isfinite(curve.curvature(x)));
-      CHECK(std::isfinite(curve.torsion(x)));
+      auto const t = crspline::unit_tangent(curve, x);
+      auto const f = crspline::frenet_frame(curve, x);
+      CHECK(std::isfinite(crspline::curvature(curve, x)));
+      CHECK(std::isfinite(crspline::torsion(curve, x)));
       CHECK(std::isfinite(glm::dot(t, t)));
       CHECK(std::isfinite(glm::dot(f.normal, f.binormal)));
       CHECK(std::fabs(glm::length(f.normal) - 1) <= 1e-12);
@@ -408,10 +411,10 @@ TEST_CASE("Straight pieces, inflections and cusps give no NaN", "[geometry]") {
     }
     CHECK(std::isfinite(curve.length()));
   }
-  CatmullRomCurve<3, double> const line(sets[0]);
+  Measured const line{CatmullRomCurve<3, double>(sets[0])};
   for (double x = 0; x <= 3; x += 0.125) {
-    CHECK(line.curvature(x) == 0.0);  // parallel derivatives, up to rounding
-    CHECK(line.torsion(x) == 0.0);
+    CHECK(crspline::curvature(line, x) == 0.0);  // parallel derivatives, up to rounding
+    CHECK(crspline::torsion(line, x) == 0.0);
   }
 }
 
@@ -440,12 +443,38 @@ TEST_CASE("Root isolation finds every root, also one on a subdivision point", "[
   // a root at 0.5 whose Horner value at the split has the wrong sign.
   std::vector<glm::vec3> const pf{{2, 3, 3}, {63.3270264f, 100, -2}};
   std::vector<glm::dvec3> const pd(pf.begin(), pf.end());
-  CatmullRomCurve<3, double> const curve(pd, {.kappa = -59.3755, .alpha = 1.0});
-  auto const minima = crspline::detail::speed_minima(curve.segment(0).to_power());
+  Measured const curve{CatmullRomCurve<3, double>(pd, {.kappa = -59.3755, .alpha = 1.0})};
+  auto const minima = crspline::detail::speed_minima(crspline::detail::Velocity(curve.segment(0).to_power()));
   CHECK(std::fabs(minima[0] - 0.2065824903457685) <= 1e-9);
   CHECK(std::fabs(minima[1] - 0.5) <= 1e-9);
   CHECK(std::fabs(minima[2] - 0.7934175096542315) <= 1e-9);
   double const x = 84.3229218;
   CHECK(std::fabs(curve.length(0, x) + curve.length(x, curve.t_max()) - curve.length()) <=
         1e-9 * curve.length());
+}
+
+TEST_CASE("closest finds the turnaround of a hold, on the subdivision point", "[geometry]") {
+  // Two holds on a closed uniform loop: each hold segment turns back exactly
+  // at its middle, t = 0.5, where root isolation splits.
+  std::vector<glm::dvec2> const p{{0, 0}, {0, 0}, {10, 0}, {10, 0}};
+  Measured const loop{CatmullRomCurve<2, double>(p, {.closed = true})};
+  auto const found = loop.closest({-2, -0.5});
+  // The hold segment 0 runs from (0,0) out to x = -1.25 at t = 0.5 and back.
+  CHECK(std::fabs(loop.position(0.5).x + 1.25) <= 1e-12);
+  CHECK(found.distance <= std::hypot(0.75, 0.5) + 1e-12);
+  // A grid around the loop against brute force on dense samples.
+  std::vector<glm::dvec2> dense(4000 * loop.segment_count() + 1);
+  loop.sample(dense);
+  int wrong = 0;
+  for (int i = 0; i <= 100; ++i) {
+    for (int k = 0; k <= 100; ++k) {
+      glm::dvec2 const q(-4 + 0.18 * i, -4 + 0.08 * k);
+      double brute = std::numeric_limits<double>::infinity();
+      for (auto const& d : dense) {
+        brute = std::min(brute, glm::length(d - q));
+      }
+      wrong += static_cast<int>(loop.closest(q).distance > brute + 1e-12 * (1 + brute));
+    }
+  }
+  CHECK(wrong == 0);
 }

@@ -2,6 +2,7 @@
 // give what the same call gives on one thread. Under ThreadSanitizer (the
 // tsan preset) this also proves evaluation writes no shared state.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/measured.hpp>
 
 #include <random>
 #include <thread>
@@ -12,7 +13,8 @@
 TEST_CASE("A const curve evaluates concurrently with the same results", "[threads]") {
   std::mt19937 rng(51);
   auto const p = crspline::test::random_points<3, double>(rng, 200);
-  crspline::CatmullRomCurve<3, double> const curve(p, {.alpha = 0.5, .closed = true});
+  crspline::Measured const curve{
+      crspline::CatmullRomCurve<3, double>(p, {.alpha = 0.5, .closed = true})};
   std::vector<double> xs(2000);
   std::uniform_real_distribution<double> u(-10, curve.t_max() + 10);
   for (double& x : xs) {

@@ -6,6 +6,8 @@
 #include "concepts.hpp"           // IWYU pragma: export
 #include "config.hpp"             // IWYU pragma: export
 #include "error.hpp"              // IWYU pragma: export
+#include "frames.hpp"             // IWYU pragma: export
 #include "hermite_segment.hpp"    // IWYU pragma: export
+#include "measured.hpp"           // IWYU pragma: export
 #include "options.hpp"            // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

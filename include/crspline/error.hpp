@@ -26,6 +26,9 @@ enum class ErrorCode {
   zero_knot_interval,    ///< alpha > 0 and points index, index + 1 coincide (or are too close to
                          ///< give a representable knot step)
   not_representable,     ///< the tangents or knots overflow the scalar type
+  knot_precision_lost,   ///< uniform knots (alpha = 0): knot index would round to knot
+                         ///< index - 1, past 2^digits points of the scalar type
+  length_not_representable,  ///< `Measured`: the curve's arc length overflows the scalar type
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -33,9 +36,15 @@ enum class ErrorCode {
 /// Returned by the `try_create` functions and carried by `InvalidCurveError`;
 /// `message()` is the same text in both.
 struct CurveError {
-  ErrorCode code{};       ///< the rule broken
-  std::size_t index = 0;  ///< the point, knot or interval concerned (0 for options)
-  std::size_t count = 0;  ///< for counts: what was given; for points: the component
+  ErrorCode code{};  ///< the rule broken
+  /// @brief The point, knot or segment concerned (0 for options); for the count
+  /// errors (`too_few_points`, `too_many_points`, `knot_count_mismatch`) the
+  /// count required: the minimum, the maximum or the exact number.
+  std::size_t index = 0;
+  /// @brief For the count errors: the count given. For `point_not_finite`: the
+  /// component (0 = x). For `zero_knot_interval`: the second point. For
+  /// `knot_precision_lost`: the scalar type's significand bits.
+  std::size_t count = 0;
   double value = 0;       ///< the offending value, where there is one
 
   /// @brief A one-line description that says what is wrong and where.
@@ -89,6 +98,18 @@ struct CurveError {
                       "alpha > 0",
                       prefix, index, count, value);
         break;
+      case ErrorCode::knot_precision_lost:
+        std::snprintf(buffer, sizeof buffer,
+                      "%suniform knot %zu would round to knot %zu (%.17g): past 2^%zu points the "
+                      "knots 0, 1, 2, ... are not exact in this scalar type (use double)",
+                      prefix, index, index - 1, value, count);
+        break;
+      case ErrorCode::length_not_representable:
+        std::snprintf(buffer, sizeof buffer,
+                      "crspline::Measured: the arc length up to segment %zu overflows the scalar "
+                      "type",
+                      index);
+        break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,
                       "%ssegment %zu overflows the scalar type (coordinates or knots too large)",
@@ -131,7 +152,7 @@ namespace detail {
                                              std::size_t out) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer,
-                "crspline::CatmullRomCurve::%s: %zu parameters but room for %zu results", function,
+                "crspline::%s: %zu parameters but room for %zu results", function,
                 in, out);
 #if CRSPLINE_HAS_EXCEPTIONS
   throw std::invalid_argument(buffer);

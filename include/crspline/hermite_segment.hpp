@@ -4,11 +4,13 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include "concepts.hpp"
 #include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/hermite_basis.hpp"
+#include "detail/power_form.hpp"
 
 namespace crspline {
 
@@ -38,6 +40,12 @@ struct HermiteSegment {
   vec_type p1;  ///< position at t = 1
   vec_type m1;  ///< derivative dc/dt at t = 1
 
+  /// @brief Where the segment's parameter starts: 0.
+  [[nodiscard]] CRSPLINE_FUNC constexpr T t_min() const noexcept { return T(0); }
+
+  /// @brief Where the segment's parameter ends: 1.
+  [[nodiscard]] CRSPLINE_FUNC constexpr T t_max() const noexcept { return T(1); }
+
   /// @brief The position c(t).
   /// @param t local parameter; the cubic is defined for any t, the segment is [0, 1]
   /// @return p0 exactly at t = 0 and p1 exactly at t = 1
@@ -51,6 +59,12 @@ struct HermiteSegment {
   template <int Order = 1>
   requires derivative_order<Order>
   [[nodiscard]] CRSPLINE_FUNC constexpr vec_type derivative(T t) const noexcept {
+    if constexpr (Order == 3) {
+      // The third derivative does not depend on t: pass NaN on by hand.
+      if (t != t) {
+        return vec_type(std::numeric_limits<T>::quiet_NaN());
+      }
+    }
     std::array<T, 4> const w = detail::basis_weights<T, Order>(t);
     if constexpr (Order == 0) {
       return w[0] * p0 + w[1] * m0 + w[2] * p1 + w[3] * m1;
@@ -60,6 +74,12 @@ struct HermiteSegment {
       // products far from the origin.
       return w[2] * (p1 - p0) + w[1] * m0 + w[3] * m1;
     }
+  }
+
+  /// @brief The position and the derivatives of orders 1 to 3 at t: the same
+  /// values as `derivative<0..3>(t)`.
+  [[nodiscard]] CRSPLINE_FUNC constexpr std::array<vec_type, 4> derivatives(T t) const noexcept {
+    return {derivative<0>(t), derivative<1>(t), derivative<2>(t), derivative<3>(t)};
   }
 
   /// @brief The four control points of the same curve as a cubic Bezier:
@@ -76,14 +96,7 @@ struct HermiteSegment {
   /// p1 - p0: far from the origin that difference is exact where the two
   /// products would cancel.
   [[nodiscard]] CRSPLINE_FUNC constexpr std::array<vec_type, 4> to_power() const noexcept {
-    constexpr detail::basis_matrix<T> const& m = detail::hermite_matrix<T>;
-    static_assert(m[1][0] == -m[1][2] && m[2][0] == -m[2][2] && m[3][0] == -m[3][2]);
-    vec_type const chord = p1 - p0;
-    std::array<vec_type, 4> a{p0, vec_type(T(0)), vec_type(T(0)), vec_type(T(0))};
-    for (std::size_t p = 1; p < 4; ++p) {
-      a[p] = m[p][2] * chord + m[p][1] * m0 + m[p][3] * m1;
-    }
-    return a;
+    return detail::hermite_to_power(p0, m0, p1, m1);
   }
 
   /// @brief The piece of this curve between t0 and t1, re-parametrized on [0, 1]:

@@ -98,7 +98,13 @@ void exercise(FuzzedDataProvider& in) {
   if (!made) {
     return;
   }
-  Curve const& curve = *made;
+  auto const measured = crspline::Measured<Curve>::try_create(*made, &error);
+  if (!measured) {
+    require(error.code == crspline::ErrorCode::length_not_representable,
+            "Measured refuses only a length that overflows");
+    return;
+  }
+  crspline::Measured<Curve> const& curve = *measured;
 
   for (std::size_t j = 0; j < points.size(); ++j) {
     require(curve.position(curve.knots()[j]) == points[j], "the curve passes through point j");
@@ -122,8 +128,8 @@ void exercise(FuzzedDataProvider& in) {
     require(finite(curve.derivative(x)), "first derivative is finite");
     require(finite(curve.template derivative<2>(x)), "second derivative is finite");
     require(finite(curve.template derivative<3>(x)), "third derivative is finite");
-    require(finite(curve.unit_tangent(x)), "unit tangent is finite");
-    require(std::isfinite(curve.curvature(x)), "curvature is finite");
+    require(finite(crspline::unit_tangent(curve, x)), "unit tangent is finite");
+    require(std::isfinite(crspline::curvature(curve, x)), "curvature is finite");
     T const a = curve.length(curve.t_min(), x);
     T const b = curve.length(x, curve.t_max());
     require(std::isfinite(a) && std::isfinite(b), "partial lengths are finite");
@@ -140,8 +146,8 @@ void exercise(FuzzedDataProvider& in) {
     require(std::isfinite(near.parameter) && finite(near.point) && std::isfinite(near.distance),
             "closest is finite");
     if constexpr (L == 3) {
-      require(std::isfinite(curve.torsion(x)), "torsion is finite");
-      auto const f = curve.frenet_frame(x);
+      require(std::isfinite(crspline::torsion(curve, x)), "torsion is finite");
+      auto const f = crspline::frenet_frame(curve, x);
       require(finite(f.tangent) && finite(f.normal) && finite(f.binormal),
               "Frenet frame is finite");
     }
@@ -162,7 +168,7 @@ void exercise(FuzzedDataProvider& in) {
   }
   if constexpr (L == 3) {
     std::vector<crspline::Frame<T>> frames(in.ConsumeIntegralInRange<std::size_t>(0, 12));
-    curve.rotation_minimizing_frames(frames);
+    crspline::rotation_minimizing_frames(curve, frames);
     for (auto const& f : frames) {
       require(finite(f.normal) && finite(f.tangent), "rotation-minimizing frames are finite");
     }

@@ -1,7 +1,7 @@
 # A tiny consumer of crspline, built by ctest --build-and-test in three ways:
 # CRSPLINE_CONSUME = find_package (from an installed prefix), add_subdirectory
 # or fetchcontent (both from CRSPLINE_SOURCE_DIR).
-cmake_minimum_required(VERSION 3.23)
+cmake_minimum_required(VERSION 3.25)
 project(crspline_consumer LANGUAGES CXX)
 
 set(CRSPLINE_CONSUME "find_package" CACHE STRING "How to bring crspline in")

@@ -1,8 +1,10 @@
 /// @file
-/// @brief O(1)-expected lookup of the segment that holds a parameter.
+/// @brief The parameter domain (clamp or wrap) and the O(1)-expected lookup of the segment
+/// that holds a parameter.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -12,6 +14,32 @@
 #include "../concepts.hpp"
 
 namespace crspline::detail {
+
+// Clamps (open) or wraps (closed) x into [lo, hi]. Written so that NaN
+// passes through untouched.
+template <scalar T>
+[[nodiscard]] T into_domain(T x, T lo, T hi, bool closed) noexcept {
+  if (closed) {
+    if (!(x >= lo && x <= hi)) {
+      T const period = hi - lo;
+      T const offset = x - lo;
+      // x - lo overflows for x and lo of opposite signs near T's limit;
+      // both remainders are exact, and their difference lies in (-2P, 2P).
+      T r = std::isfinite(offset) || !std::isfinite(x)
+                ? std::fmod(offset, period)
+                : std::fmod(x, period) - std::fmod(lo, period);
+      while (r < T(0)) {
+        r += period;
+      }
+      while (r >= period) {
+        r -= period;
+      }
+      x = std::min(lo + r, hi);
+    }
+    return x;
+  }
+  return x < lo ? lo : (x > hi ? hi : x);
+}
 
 // A uniform grid of buckets over [k0, kn], two per segment. A parameter x
 // falls in bucket floor((x - k0) * scale); interior knots are put in buckets

@@ -134,6 +134,11 @@ void isolate_roots(std::array<T, N> const& c, std::array<T, N> const& b, T lo, T
     }
   }
   isolate_roots(c, left, lo, mid, depth - 1, found);
+  // A root exactly on the split ends both halves in a zero coefficient,
+  // which neither half's sign count sees: report it here, in order.
+  if (left[N - 1] == T(0)) {
+    found(mid);
+  }
   isolate_roots(c, right, mid, hi, depth - 1, found);
 }
 

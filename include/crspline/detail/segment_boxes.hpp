@@ -1,8 +1,9 @@
 /// @file
-/// @brief A bounding-box tree over consecutive segments, for closest-point queries.
+/// @brief Exact boxes of segments, distances to boxes, and a box tree over consecutive segments.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -10,9 +11,51 @@
 #include <glm/common.hpp>
 
 #include "../concepts.hpp"
-#include "geometry.hpp"
+#include "polynomial_roots.hpp"
+#include "power_form.hpp"
+#include "scaling.hpp"
 
 namespace crspline::detail {
+
+// The segment's exact axis-aligned box: the ends, and on each axis the
+// extrema where that coordinate's derivative a1 + 2 a2 t + 3 a3 t^2 vanishes.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void segment_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
+                 glm::vec<L, T, Q>& hi) noexcept {
+  for (glm::length_t c = 0; c < L; ++c) {
+    std::array<T, 4> const p{a[0][c], a[1][c], a[2][c], a[3][c]};
+    T low = std::fmin(p[0], horner(p, T(1)));
+    T high = std::fmax(p[0], horner(p, T(1)));
+    // The roots do not change when all three coefficients are scaled, and
+    // scaled they can be squared without overflow or underflow.
+    T const largest = std::fmax(std::fmax(std::fabs(p[1]), std::fabs(T(2) * p[2])),
+                                std::fabs(T(3) * p[3]));
+    T const s = PowerOfTwo<T>::for_magnitude(largest).factor;
+    quadratic_roots(T(3) * p[3] * s, T(2) * p[2] * s, p[1] * s, [&](T t) {
+      if (t > T(0) && t < T(1)) {
+        T const v = horner(p, t);
+        low = std::fmin(low, v);
+        high = std::fmax(high, v);
+      }
+    });
+    lo[c] = low;
+    hi[c] = high;
+  }
+}
+
+// Squared distance from q to the box [lo, hi], everything multiplied by a
+// power of two s first (so that nothing overflows): a lower bound for
+// every point inside it, in the same scaled units.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T box_distance2(glm::vec<L, T, Q> const& lo, glm::vec<L, T, Q> const& hi,
+                              glm::vec<L, T, Q> const& q, T s) noexcept {
+  T sum(0);
+  for (glm::length_t c = 0; c < L; ++c) {
+    T const d = std::fmax(std::fmax(lo[c] * s - q[c] * s, q[c] * s - hi[c] * s), T(0));
+    sum += d * d;
+  }
+  return sum;
+}
 
 // Consecutive segments of a curve lie near each other, so halving the
 // segment range gives a useful hierarchy without sorting anything: each node
@@ -25,15 +68,16 @@ class BoxTree {
   BoxTree() = default;
 
   BoxTree(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi) {
-    nodes_.reserve(2 * lo.size());
+    nodes_.reserve(node_count(static_cast<std::uint32_t>(lo.size())));
     build(lo, hi, 0, static_cast<std::uint32_t>(lo.size()));
   }
 
-  // Calls visit(j) for the segments j whose box is nearer q (squared
-  // distance) than best(), which visit may lower; nearest subtrees first.
+  // Calls visit(j) for the segments j whose box is nearer q than best(),
+  // which visit may lower; nearest subtrees first. Distances are squared and
+  // in coordinates multiplied by the power of two s.
   template <typename Best, typename Visit>
   void query(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi,
-             glm::vec<L, T, Q> const& q, Best const& best, Visit const& visit) const noexcept {
+             glm::vec<L, T, Q> const& q, T s, Best const& best, Visit const& visit) const noexcept {
     if (nodes_.empty()) {
       return;
     }
@@ -44,19 +88,19 @@ class BoxTree {
     stack[top++] = 0;
     while (top > 0) {
       Node const& node = nodes_[stack[--top]];
-      if (!(box_distance2(node.lo, node.hi, q) < best())) {
+      if (!(box_distance2(node.lo, node.hi, q, s) < best())) {
         continue;
       }
       if (node.left == 0) {
         for (std::uint32_t j = node.begin; j < node.end; ++j) {
-          if (box_distance2(lo[j], hi[j], q) < best()) {
+          if (box_distance2(lo[j], hi[j], q, s) < best()) {
             visit(j);
           }
         }
         continue;
       }
-      T const dl = box_distance2(nodes_[node.left].lo, nodes_[node.left].hi, q);
-      T const dr = box_distance2(nodes_[node.right].lo, nodes_[node.right].hi, q);
+      T const dl = box_distance2(nodes_[node.left].lo, nodes_[node.left].hi, q, s);
+      T const dr = box_distance2(nodes_[node.right].lo, nodes_[node.right].hi, q, s);
       // Push the farther child first, so the nearer one is searched first.
       stack[top++] = dl < dr ? node.right : node.left;
       stack[top++] = dl < dr ? node.left : node.right;
@@ -78,6 +122,15 @@ class BoxTree {
   };
 
   static constexpr std::uint32_t leaf_size = 4;
+
+  // How many nodes build() makes for a range of the given size; halving
+  // gives at most two distinct sizes per level, so this is cheap.
+  [[nodiscard]] static std::size_t node_count(std::uint32_t size) noexcept {
+    if (size <= leaf_size) {
+      return 1;
+    }
+    return 1 + node_count(size / 2) + node_count(size - size / 2);
+  }
 
   std::uint32_t build(std::vector<glm::vec<L, T, Q>> const& lo,
                       std::vector<glm::vec<L, T, Q>> const& hi, std::uint32_t begin,

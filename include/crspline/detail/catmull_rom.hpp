@@ -1,0 +1,106 @@
+/// @file
+/// @brief The Catmull-Rom rules: knots from the points (uniform, centripetal, chordal) and
+/// tangents from the neighbours.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "../concepts.hpp"
+#include "../error.hpp"
+#include "../options.hpp"
+#include "glm_vectors.hpp"
+#include "vec_math.hpp"
+
+namespace crspline::detail {
+
+// Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha, with the closing
+// interval appended for a loop.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> make_knots(std::span<glm::vec<L, T, Q> const> points,
+                                                   CurveOptions<T> const& options,
+                                                   std::vector<T>& knots) {
+  std::size_t const n = points.size();
+  std::size_t const intervals = options.closed ? n : n - 1;
+  knots.resize(intervals + 1);
+  knots[0] = T(0);
+  for (std::size_t j = 0; j < intervals; ++j) {
+    std::size_t const next = j + 1 == n ? 0 : j + 1;
+    T step(1);
+    if (options.alpha != T(0)) {
+      T const distance = robust_length(points[next] - points[j]);
+      if (!std::isfinite(distance)) {
+        return CurveError{ErrorCode::not_representable, j, 0, 0};
+      }
+      step = std::pow(distance, options.alpha);
+      if (!(step > T(0))) {
+        return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+      }
+    }
+    knots[j + 1] = knots[j] + step;
+    if (!std::isfinite(knots[j + 1])) {
+      return CurveError{ErrorCode::not_representable, j, 0, 0};
+    }
+    if (!(knots[j + 1] > knots[j])) {
+      // The step is positive but lost against the size of the knot so far.
+      if (options.alpha == T(0)) {
+        return CurveError{ErrorCode::knot_precision_lost, j + 1,
+                          static_cast<std::size_t>(std::numeric_limits<T>::digits),
+                          static_cast<double>(knots[j])};
+      }
+      return CurveError{ErrorCode::zero_knot_interval, j, next,
+                        static_cast<double>(robust_length(points[next] - points[j]))};
+    }
+  }
+  return std::nullopt;
+}
+
+// The Catmull-Rom tangent rule: the derivative with respect to the curve
+// parameter at point j. Interior points (every point of a loop) use
+// neighbours a, c at intervals h0 before and h1 after; the open ends use the
+// seed's end rule kappa (p1 - p0) / (x1 - x0).
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> catmull_rom_tangent(std::span<glm::vec<L, T, Q> const> points,
+                                           std::span<T const> knots, std::size_t j,
+                                           CurveOptions<T> const& options) noexcept {
+  std::size_t const n = points.size();
+  T const kappa = options.kappa;
+  if (!options.closed && j == 0) {
+    return (kappa / (knots[1] - knots[0])) * (points[1] - points[0]);
+  }
+  if (!options.closed && j == n - 1) {
+    return (kappa / (knots[n - 1] - knots[n - 2])) * (points[n - 1] - points[n - 2]);
+  }
+  std::size_t const prev = j == 0 ? n - 1 : j - 1;
+  std::size_t const next = j + 1 == n ? 0 : j + 1;
+  // For a loop the interval before point 0 is the closing one, knots[n-1]..knots[n].
+  T const h0 = j == 0 ? knots[n] - knots[n - 1] : knots[j] - knots[j - 1];
+  T const h1 = knots[j + 1] - knots[j];
+  glm::vec<L, T, Q> const& a = points[prev];
+  glm::vec<L, T, Q> const& b = points[j];
+  glm::vec<L, T, Q> const& c = points[next];
+  if (options.alpha == T(0)) {
+    // The seed's 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)).
+    return (T(2) * kappa / (h0 + h1)) * (c - a);
+  }
+  // Barry-Goldman / Yuksel: slope at t(j) of the parabola through a, b, c.
+  glm::vec<L, T, Q> const slope =
+      (h1 / (h0 + h1)) * ((b - a) / h0) + (h0 / (h0 + h1)) * ((c - b) / h1);
+  return (T(2) * kappa) * slope;
+}
+
+// Every tangent of the curve by the rule above.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T const> knots,
+                          CurveOptions<T> const& options, std::vector<glm::vec<L, T, Q>>& out) {
+  out.resize(points.size());
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    out[j] = catmull_rom_tangent(points, knots, j, options);
+  }
+}
+
+}  // namespace crspline::detail

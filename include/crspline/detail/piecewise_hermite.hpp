@@ -1,0 +1,249 @@
+/// @file
+/// @brief The evaluation core every curve kind shares: points, tangents and knots of a
+/// piecewise cubic Hermite curve, the segment lookup, single-point and batch evaluation.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "../concepts.hpp"
+#include "../error.hpp"
+#include "batch_kernels.hpp"
+#include "glm_vectors.hpp"
+#include "power_form.hpp"
+#include "segment_lookup.hpp"
+#include "vec_math.hpp"
+
+namespace crspline::detail {
+
+// A piecewise cubic Hermite curve: segment j runs from points[j] to
+// points[j + 1] (to points[0] for the closing segment of a loop) over
+// [knots[j], knots[j + 1]], with derivatives tangents[j] and tangents[j + 1]
+// with respect to the curve parameter. The curve kinds differ only in how
+// they choose the tangents (and knots); this is all evaluation reads. A
+// segment's power form is rebuilt from these on each call: it is a dozen
+// operations, and storing it would double the memory a curve holds.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct PiecewiseHermite {
+  using vec_type = glm::vec<L, T, Q>;
+
+  std::vector<vec_type> points;
+  std::vector<T> knots;  // points.size() (+1 when closed)
+  std::vector<vec_type> tangents;
+  KnotIndex<T> index;
+  bool closed = false;
+
+  struct Location {
+    std::size_t index;  // segment
+    T x;                // the parameter, clamped or wrapped into the domain
+  };
+
+  static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
+
+  // Checks what the tangents derive (finite, every derivative order
+  // representable on every segment) and builds the segment lookup. Points,
+  // knots and tangents are set; the caller has validated points and knots.
+  [[nodiscard]] std::optional<CurveError> finish() {
+    std::size_t const count = knots.size() - 1;
+    // The span sets the period of a loop and the scale of the knot index.
+    if (!std::isfinite(knots.back() - knots.front()) ||
+        !std::isfinite(T(2 * count) / (knots.back() - knots.front()))) {
+      return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      std::array<vec_type, 4> const c = controls(j);
+      if (!all_finite(c[1]) || !all_finite(c[3]) || !all_finite(tangents[j])) {
+        return CurveError{ErrorCode::not_representable, j, 0, 0};
+      }
+      if (!derivatives_representable(hermite_to_power(c[0], c[1], c[2], c[3]),
+                                     knots[j + 1] - knots[j])) {
+        return CurveError{ErrorCode::not_representable, j, 0, 0};
+      }
+    }
+    index = KnotIndex<T>(knots);
+    return std::nullopt;
+  }
+
+  [[nodiscard]] std::size_t segment_count() const noexcept {
+    return knots.empty() ? 0 : knots.size() - 1;
+  }
+
+  [[nodiscard]] T t_min() const noexcept { return knots.empty() ? quiet_nan() : knots.front(); }
+  [[nodiscard]] T t_max() const noexcept { return knots.empty() ? quiet_nan() : knots.back(); }
+
+  // Segment j's Hermite controls on its unit parameter, p0, m0, p1, m1: the
+  // tangents times the knot interval (the seed's chain rule). j is clamped
+  // to the last segment; there must be one.
+  [[nodiscard]] std::array<vec_type, 4> controls(std::size_t j) const noexcept {
+    j = std::min(j, knots.size() - 2);
+    std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
+    T const h = knots[j + 1] - knots[j];
+    return {points[j], h * tangents[j], points[next], h * tangents[next]};
+  }
+
+  [[nodiscard]] PowerSegment<L, T, Q> power(std::size_t j) const noexcept {
+    std::array<vec_type, 4> const c = controls(j);
+    return hermite_to_power(c[0], c[1], c[2], c[3]);
+  }
+
+  [[nodiscard]] T into_domain(T x) const noexcept {
+    return detail::into_domain(x, knots.front(), knots.back(), closed);
+  }
+
+  [[nodiscard]] Location locate(T x) const noexcept {
+    T const inside = into_domain(x);
+    return Location{index.find(knots, inside), inside};
+  }
+
+  // Segment j's value at parameter x (already in the domain): the unit
+  // derivative divided by h^Order, the seed's chain rule. Power form is
+  // exact at t = 0; t = 1 only happens at t_max, where the end point is
+  // returned as given so that the curve passes exactly through it. The third
+  // derivative does not depend on x, so NaN is passed on by hand.
+  template <int Order>
+  [[nodiscard]] vec_type evaluate_in(std::size_t j, T x) const noexcept {
+    T const k0 = knots[j];
+    T const k1 = knots[j + 1];
+    T const h = k1 - k0;
+    if constexpr (Order == 0) {
+      if (x == k1) [[unlikely]] {
+        return points[j + 1 == points.size() ? 0 : j + 1];
+      }
+      return evaluate_power<0>(power(j), (x - k0) / h);
+    } else {
+      if constexpr (Order == 3) {
+        if (std::isnan(x)) [[unlikely]] {
+          return vec_type(quiet_nan());
+        }
+      }
+      return chain_rule<Order>(evaluate_power<Order>(power(j), (x - k0) / h), h);
+    }
+  }
+
+  template <int Order>
+  [[nodiscard]] vec_type derivative(T x) const noexcept {
+    if (knots.empty()) {
+      return vec_type(quiet_nan());
+    }
+    Location const at = locate(x);
+    return evaluate_in<Order>(at.index, at.x);
+  }
+
+  // Position and derivatives 1 to 3 at x from one lookup and one power form.
+  [[nodiscard]] std::array<vec_type, 4> derivatives(T x) const noexcept {
+    if (knots.empty() || std::isnan(x)) {
+      vec_type const nan(quiet_nan());
+      return {nan, nan, nan, nan};
+    }
+    Location const at = locate(x);
+    std::size_t const j = at.index;
+    T const k0 = knots[j];
+    T const k1 = knots[j + 1];
+    T const h = k1 - k0;
+    PowerSegment<L, T, Q> const a = power(j);
+    T const t = (at.x - k0) / h;
+    return {at.x == k1 ? points[j + 1 == points.size() ? 0 : j + 1] : evaluate_power<0>(a, t),
+            chain_rule<1>(evaluate_power<1>(a, t), h), chain_rule<2>(evaluate_power<2>(a, t), h),
+            chain_rule<3>(evaluate_power<3>(a, t), h)};
+  }
+
+  template <int Order>
+  void sample(std::span<vec_type> out) const noexcept {
+    std::size_t const n = out.size();
+    if (n == 0) {
+      return;
+    }
+    if (knots.empty() || n == 1) {
+      out[0] = derivative<Order>(t_min());
+      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    std::span<T const> const k(knots);
+    T const lo = k.front();
+    T const hi = k.back();
+    T const step = (hi - lo) / T(n - 1);
+    auto const at = [&](std::size_t i) { return lo + T(i) * step; };
+    std::size_t const inner = n - 1;  // the last sample is set exactly at hi below
+    std::size_t const last = segment_count() - 1;
+    std::size_t begin = 0;
+    for (std::size_t j = 0; j <= last && begin < inner; ++j) {
+      std::size_t end = inner;
+      if (j < last) {
+        // First sample at or past knot j + 1, from an estimate corrected
+        // with the same arithmetic `at` uses.
+        T const knot = k[j + 1];
+        T const guess = std::ceil((knot - lo) / step);
+        end = guess >= T(inner) ? inner : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
+        end = std::max(end, begin);
+        while (end > begin && at(end - 1) >= knot) {
+          --end;
+        }
+        while (end < inner && at(end) < knot) {
+          ++end;
+        }
+      }
+      if (end > begin) {
+        evaluate_segment<Order>(power(j), k[j], k[j + 1], lo, step, begin, end, out.data());
+      }
+      begin = end;
+    }
+    out[n - 1] = evaluate_in<Order>(last, hi);
+  }
+
+  template <int Order>
+  void evaluate(std::span<T const> xs, std::span<vec_type> out) const noexcept {
+    if (knots.empty()) {
+      std::fill(out.begin(), out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    std::span<T const> const k(knots);
+    std::size_t const last = segment_count() - 1;
+    T const* const x_in = xs.data();
+    std::size_t const n = xs.size();
+    // Sorted input keeps a cursor on the current segment and evaluates each
+    // run of parameters inside one segment with the vectorized kernel. On
+    // scattered input a cursor only chains one lookup to the next, so a
+    // running score of cursor misses switches to independent lookups.
+    constexpr int threshold = 32;
+    int misses = 0;
+    std::size_t j = 0;
+    std::size_t i = 0;
+    while (i < n) {
+      T const raw = x_in[i];
+      T const x = into_domain(raw);
+      std::size_t next = j;
+      bool const scattered = misses > threshold;
+      if (scattered) {
+        next = index.find(k, x);
+      } else if (!(x >= k[j] && (x < k[j + 1] || j == last))) {
+        bool const step = j < last && x >= k[j + 1] && (j + 1 == last || x < k[j + 2]);
+        next = step ? j + 1 : index.find(k, x);
+      }
+      bool const hit = next == j || next == j + 1;
+      misses = hit ? std::max(misses - 1, 0) : std::min(misses + 1, 2 * threshold);
+      j = next;
+      // A run: parameters already in the domain, inside [k[j], end), where
+      // end excludes t_max so that the end point stays exact.
+      T const run_end = k[j + 1];
+      std::size_t e = i;
+      if (!scattered && x == raw && x < run_end) {
+        e = run_length(x_in, i, n, k[j], run_end);
+      }
+      if (e > i) {
+        evaluate_run<Order>(power(j), k[j], run_end, x_in + i, e - i, out.data() + i);
+        i = e;
+      } else {
+        out[i] = evaluate_in<Order>(j, x);
+        ++i;
+      }
+    }
+  }
+};
+
+}  // namespace crspline::detail

@@ -1,0 +1,80 @@
+/// @file
+/// @brief Validation of curve input: options, point counts, finite points, increasing knots.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+
+#include "../concepts.hpp"
+#include "../error.hpp"
+#include "../options.hpp"
+#include "glm_vectors.hpp"
+#include "vec_math.hpp"
+
+namespace crspline::detail {
+
+template <scalar T>
+[[nodiscard]] std::optional<CurveError> check_options(CurveOptions<T> const& options,
+                                                      bool explicit_knots) noexcept {
+  if (!std::isfinite(options.kappa)) {
+    return CurveError{ErrorCode::kappa_not_finite, 0, 0, static_cast<double>(options.kappa)};
+  }
+  if (!(options.alpha >= T(0) && options.alpha <= T(1))) {
+    return CurveError{ErrorCode::alpha_out_of_range, 0, 0, static_cast<double>(options.alpha)};
+  }
+  if (explicit_knots && options.alpha != T(0)) {
+    return CurveError{ErrorCode::alpha_with_knots, 0, 0, static_cast<double>(options.alpha)};
+  }
+  return std::nullopt;
+}
+
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> check_points(std::span<glm::vec<L, T, Q> const> points,
+                                                     bool closed) noexcept {
+  std::size_t const needed = closed ? 3 : 2;
+  if (points.size() < needed) {
+    return CurveError{ErrorCode::too_few_points, needed, points.size(), 0};
+  }
+  // The segment index stores 32-bit segment numbers.
+  std::size_t const most = std::numeric_limits<std::uint32_t>::max() - 1;
+  if (points.size() > most) {
+    return CurveError{ErrorCode::too_many_points, most, points.size(), 0};
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    glm::length_t const c = first_non_finite(points[i]);
+    if (c != L) {
+      return CurveError{ErrorCode::point_not_finite, i, static_cast<std::size_t>(c),
+                        static_cast<double>(points[i][c])};
+    }
+  }
+  return std::nullopt;
+}
+
+template <scalar T>
+[[nodiscard]] std::optional<CurveError> check_knots(std::span<T const> knots, std::size_t points,
+                                                    bool closed) noexcept {
+  std::size_t const expected = closed ? points + 1 : points;
+  if (knots.size() != expected) {
+    return CurveError{ErrorCode::knot_count_mismatch, expected, knots.size(), 0};
+  }
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i])) {
+      return CurveError{ErrorCode::knot_not_finite, i, 0, static_cast<double>(knots[i])};
+    }
+    if (i > 0) {
+      if (!(knots[i] > knots[i - 1])) {
+        return CurveError{ErrorCode::knots_not_increasing, i, 0, static_cast<double>(knots[i])};
+      }
+      if (!std::isfinite(knots[i] - knots[i - 1])) {
+        return CurveError{ErrorCode::not_representable, i - 1, 0, 0};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace crspline::detail

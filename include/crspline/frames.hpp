@@ -1,0 +1,290 @@
+/// @file
+/// @brief Differential geometry and frames as free functions over any `curve`: unit tangent,
+/// curvature, torsion, Frenet frame and rotation-minimizing frames.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include "concepts.hpp"
+#include "detail/differential.hpp"
+#include "detail/glm_vectors.hpp"
+#include "detail/vec_math.hpp"
+#include "error.hpp"
+
+namespace crspline {
+
+/// @brief An orthonormal frame on a 3D curve: tangent, normal, binormal = tangent x normal.
+/// @tparam T floating-point scalar type
+/// @tparam Q GLM qualifier
+template <scalar T, glm::qualifier Q = glm::defaultp>
+struct Frame {
+  glm::vec<3, T, Q> tangent;   ///< unit tangent, the direction of motion
+  glm::vec<3, T, Q> normal;    ///< unit normal, perpendicular to the tangent
+  glm::vec<3, T, Q> binormal;  ///< tangent x normal
+};
+
+/// @brief A `curve` in three dimensions: torsion and frames need a cross product.
+template <typename C>
+concept curve3 = curve<C> && detail::vec_traits<typename C::vec_type>::length == 3;
+
+/// @brief The `Frame` type of a 3D curve type C.
+template <curve3 C>
+using frame_type =
+    Frame<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>;
+
+namespace detail {
+
+// Position and derivatives 1 to 3 at x: one lookup where the curve offers
+// them together, four calls otherwise.
+template <curve C>
+[[nodiscard]] std::array<typename C::vec_type, 4> jet(C const& c,
+                                                       typename C::value_type x) noexcept {
+  if constexpr (requires { c.derivatives(x); }) {
+    return c.derivatives(x);
+  } else {
+    return {c.template derivative<0>(x), c.template derivative<1>(x),
+            c.template derivative<2>(x), c.template derivative<3>(x)};
+  }
+}
+
+template <curve C>
+[[nodiscard]] std::size_t segments_of(C const& c) noexcept {
+  if constexpr (requires { c.segment_count(); }) {
+    return std::max<std::size_t>(c.segment_count(), 1);
+  } else {
+    return 1;
+  }
+}
+
+template <curve C>
+[[nodiscard]] bool closed_curve(C const& c) noexcept {
+  if constexpr (requires { c.closed(); }) {
+    return c.closed();
+  } else {
+    return false;
+  }
+}
+
+template <curve3 C>
+[[nodiscard]] frame_type<C> frenet_from_jet(std::array<typename C::vec_type, 4> const& d) noexcept {
+  using V = typename C::vec_type;
+  using T = typename C::value_type;
+  if (!all_finite(d[1]) || !all_finite(d[2]) || !all_finite(d[3])) {
+    V const nan(std::numeric_limits<T>::quiet_NaN());
+    return {nan, nan, nan};
+  }
+  V const t = unit_tangent(d[1], d[2], d[3]);
+  V n = normalize_or_zero(curvature_vector(d[1], d[2]));
+  if (!(glm::dot(n, n) > T(0))) {
+    n = any_perpendicular(t);
+  }
+  return {t, n, glm::cross(t, n)};
+}
+
+// How many double-reflection steps to take from x0 to x1: at least 32 per
+// segment, in proportion to the share of the parameter range covered.
+template <curve C>
+[[nodiscard]] std::size_t step_count(C const& c, typename C::value_type x0,
+                                     typename C::value_type x1) noexcept {
+  using T = typename C::value_type;
+  T const wanted =
+      std::ceil(T(32) * T(segments_of(c)) * std::fabs(x1 - x0) / (c.t_max() - c.t_min()));
+  return wanted >= T(1) && wanted < T(1 << 24) ? static_cast<std::size_t>(wanted) : 1;
+}
+
+// Rotation-minimizing frames at count parameters x_at(0) <= ... <=
+// x_at(count - 1), by double reflection, step_count steps between
+// consecutive ones; out[i] receives frame i. Returns the distance travelled
+// (the polyline through the steps).
+template <curve3 C, typename At, glm::qualifier Q>
+typename C::value_type walk_frames(C const& c, At const& x_at,
+                                   std::span<Frame<typename C::value_type, Q>> out) noexcept {
+  using V = typename C::vec_type;
+  using T = typename C::value_type;
+  std::array<V, 4> d = jet(c, x_at(0));
+  auto const first = frenet_from_jet<C>(d);
+  out[0] = {first.tangent, first.normal, first.binormal};
+  V x_prev = d[0];
+  V t_prev = first.tangent;
+  V r = first.normal;
+  T distance(0);
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    T const x0 = x_at(i - 1);
+    T const x1 = x_at(i);
+    std::size_t const steps = step_count(c, x0, x1);
+    for (std::size_t k = 1; k <= steps; ++k) {
+      T const x = k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps));
+      d = jet(c, x);
+      V const t = unit_tangent(d[1], d[2], d[3]);
+      r = double_reflection(x_prev, t_prev, r, d[0], t);
+      distance += robust_length(d[0] - x_prev);
+      x_prev = d[0];
+      t_prev = t;
+    }
+    out[i] = {t_prev, r, glm::cross(t_prev, r)};
+  }
+  return distance;
+}
+
+// On a loop walked from t_min to t_max the last normal differs from the
+// first by a rotation about the (shared) tangent; undo it gradually, in
+// proportion to the distance travelled, which a second pass over the same
+// steps recomputes (positions only) so that nothing is allocated.
+template <curve3 C, typename At, glm::qualifier Q>
+void spread_seam_twist(C const& c, At const& x_at, typename C::value_type total,
+                       std::span<Frame<typename C::value_type, Q>> out) noexcept {
+  using V = typename C::vec_type;
+  using T = typename C::value_type;
+  std::size_t const n = out.size();
+  Frame<T, Q> const& first = out[0];
+  V const& r_end = out[n - 1].normal;
+  T const angle = std::atan2(glm::dot(glm::cross(r_end, first.normal), first.tangent),
+                             glm::dot(r_end, first.normal));
+  V x_prev = c.template derivative<0>(x_at(0));
+  T distance(0);
+  for (std::size_t i = 1; i < n; ++i) {
+    T const x0 = x_at(i - 1);
+    T const x1 = x_at(i);
+    std::size_t const steps = step_count(c, x0, x1);
+    for (std::size_t k = 1; k <= steps; ++k) {
+      T const x = k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps));
+      V const p = c.template derivative<0>(x);
+      distance += robust_length(p - x_prev);
+      x_prev = p;
+    }
+    T const fraction = total > T(0) ? distance / total : T(i) / T(n - 1);
+    T const a = angle * fraction;
+    Frame<T, Q>& f = out[i];
+    V const normal = std::cos(a) * f.normal + std::sin(a) * f.binormal;
+    f.normal = normal;
+    f.binormal = glm::cross(f.tangent, normal);
+  }
+}
+
+}  // namespace detail
+
+/// @brief The unit tangent of c at x, from the first derivative; at a point
+/// where the speed vanishes (a cusp), the direction of the first non-zero
+/// higher derivative; zero only on a constant curve. NaN for NaN x.
+/// @tparam C a `curve`: `HermiteSegment`, `CatmullRomCurve`, `Measured`, ...
+template <curve C>
+[[nodiscard]] typename C::vec_type unit_tangent(C const& c, typename C::value_type x) noexcept {
+  std::array<typename C::vec_type, 4> const d = detail::jet(c, x);
+  if (!detail::all_finite(d[1])) {
+    return typename C::vec_type(std::numeric_limits<typename C::value_type>::quiet_NaN());
+  }
+  return detail::unit_tangent(d[1], d[2], d[3]);
+}
+
+/// @brief The curvature vector d^2 c / ds^2 of c at x, with respect to arc
+/// length: the second derivative without its tangential part, over the
+/// squared speed. Zero on straight pieces and where the speed vanishes; NaN
+/// for NaN x. The same at the same point whatever the parametrization.
+/// @tparam C a `curve`
+template <curve C>
+[[nodiscard]] typename C::vec_type curvature_vector(C const& c,
+                                                    typename C::value_type x) noexcept {
+  std::array<typename C::vec_type, 4> const d = detail::jet(c, x);
+  if (!detail::all_finite(d[1]) || !detail::all_finite(d[2])) {
+    return typename C::vec_type(std::numeric_limits<typename C::value_type>::quiet_NaN());
+  }
+  return detail::curvature_vector(d[1], d[2]);
+}
+
+/// @brief The curvature |d^2 c / ds^2| of c at x: 0 on straight pieces and
+/// where the speed vanishes; near a cusp it saturates at the largest finite T
+/// instead of overflowing. NaN for NaN x.
+/// @tparam C a `curve`
+template <curve C>
+[[nodiscard]] typename C::value_type curvature(C const& c, typename C::value_type x) noexcept {
+  using T = typename C::value_type;
+  T const k = detail::robust_length(curvature_vector(c, x));
+  return std::isnan(k) || std::isfinite(k) ? k : std::numeric_limits<T>::max();
+}
+
+/// @brief The torsion of a 3D curve c at x; 0 where the curvature vanishes,
+/// saturated at the largest finite T where it would overflow, NaN for NaN x.
+/// @tparam C a `curve` in three dimensions
+template <curve3 C>
+[[nodiscard]] typename C::value_type torsion(C const& c, typename C::value_type x) noexcept {
+  std::array<typename C::vec_type, 4> const d = detail::jet(c, x);
+  if (!detail::all_finite(d[1]) || !detail::all_finite(d[2]) || !detail::all_finite(d[3])) {
+    return std::numeric_limits<typename C::value_type>::quiet_NaN();
+  }
+  return detail::torsion(d[1], d[2], d[3]);
+}
+
+/// @brief The Frenet frame of a 3D curve c at x: unit tangent, principal
+/// normal, binormal. NaN members for NaN x.
+///
+/// Where the curvature vanishes (straight pieces, inflections) the normal is
+/// undefined; a fixed perpendicular of the tangent is used instead.
+/// @tparam C a `curve` in three dimensions
+template <curve3 C>
+[[nodiscard]] frame_type<C> frenet_frame(C const& c, typename C::value_type x) noexcept {
+  return detail::frenet_from_jet<C>(detail::jet(c, x));
+}
+
+/// @brief Rotation-minimizing frames of a 3D curve at out.size() parameters
+/// evenly spaced from t_min() to t_max() (like `sample`), by double reflection.
+///
+/// The first normal is the Frenet normal at t_min() (a fixed perpendicular
+/// where that is undefined). Between output frames the reflections take at
+/// least 32 steps per segment, so accuracy does not depend on out.size(). On
+/// a loop (`closed()`) the twist left at the seam is spread over the frames in
+/// proportion to the distance travelled, so the last frame meets the first.
+/// Allocation-free; NaN frames on a moved-from curve.
+/// @tparam C a `curve` in three dimensions
+template <curve3 C>
+void rotation_minimizing_frames(C const& c, std::span<frame_type<C>> out) noexcept {
+  using T = typename C::value_type;
+  std::size_t const n = out.size();
+  if (n == 0) {
+    return;
+  }
+  T const lo = c.t_min();
+  T const hi = c.t_max();
+  T const dx = (hi - lo) / T(n > 1 ? n - 1 : 1);
+  auto const x_at = [&](std::size_t i) { return i + 1 == n && n > 1 ? hi : lo + T(i) * dx; };
+  T const total = detail::walk_frames(c, x_at, out);
+  if (detail::closed_curve(c) && n > 1) {
+    detail::spread_seam_twist(c, x_at, total, out);
+  }
+}
+
+/// @brief Rotation-minimizing frames of a 3D curve at the caller's parameters
+/// xs (sorted, increasing), for example a camera's frame times or arc-length
+/// positions: out[i] is the frame at xs[i].
+///
+/// The same construction as the evenly spaced overload: the first normal is
+/// the Frenet normal at xs[0], at least 32 double-reflection steps per
+/// segment lie between consecutive frames. On a loop sampled from t_min() to
+/// t_max() exactly (xs.front() == t_min(), xs.back() == t_max()) the seam's
+/// twist is spread so that the last frame meets the first. Allocation-free.
+/// @tparam C a `curve` in three dimensions
+/// @throws std::invalid_argument if xs and out differ in size, before writing anything
+template <curve3 C>
+void rotation_minimizing_frames(C const& c, std::span<typename C::value_type const> xs,
+                                std::span<frame_type<C>> out) {
+  if (xs.size() != out.size()) {
+    detail::raise_size_mismatch("rotation_minimizing_frames", xs.size(), out.size());
+  }
+  if (xs.empty()) {
+    return;
+  }
+  auto const x_at = [&](std::size_t i) { return xs[i]; };
+  auto const total = detail::walk_frames(c, x_at, out);
+  if (detail::closed_curve(c) && xs.size() > 1 && xs.front() == c.t_min() &&
+      xs.back() == c.t_max()) {
+    detail::spread_seam_twist(c, x_at, total, out);
+  }
+}
+
+}  // namespace crspline
