@@ -17,9 +17,16 @@ find_path(CRSPLINE_BOOST_MATH_INCLUDE_DIR boost/math/interpolators/catmull_rom.h
 add_executable(crspline_bench evaluation_bench.cpp)
 target_link_libraries(crspline_bench PRIVATE crspline::crspline benchmark::benchmark)
 crspline_target_warnings(crspline_bench)
+
+add_executable(crspline_construction_bench construction_bench.cpp)
+target_link_libraries(crspline_construction_bench PRIVATE crspline::crspline benchmark::benchmark)
+crspline_target_warnings(crspline_construction_bench)
+
 if(CRSPLINE_BOOST_MATH_INCLUDE_DIR)
-  target_include_directories(crspline_bench SYSTEM PRIVATE "${CRSPLINE_BOOST_MATH_INCLUDE_DIR}")
-  target_compile_definitions(crspline_bench PRIVATE CRSPLINE_BENCH_BOOST=1)
+  foreach(target crspline_bench crspline_construction_bench)
+    target_include_directories(${target} SYSTEM PRIVATE "${CRSPLINE_BOOST_MATH_INCLUDE_DIR}")
+    target_compile_definitions(${target} PRIVATE CRSPLINE_BENCH_BOOST=1)
+  endforeach()
 else()
   message(STATUS "crspline: Boost.Math not found, benchmarks run without it")
 endif()
@@ -33,6 +40,7 @@ check_cxx_compiler_flag(-march=native CRSPLINE_HAS_MARCH_NATIVE)
 if(CRSPLINE_HAS_MARCH_NATIVE)
   target_compile_options(crspline_bench PRIVATE -O3 -march=native)
   target_compile_options(crspline_geometry_bench PRIVATE -O3 -march=native)
+  target_compile_options(crspline_construction_bench PRIVATE -O3 -march=native)
 endif()
 
 # A smoke run (a handful of iterations each: it checks that every benchmark
@@ -41,7 +49,8 @@ add_custom_target(
   bench_smoke
   COMMAND crspline_bench --benchmark_min_time=0.0001 --benchmark_format=console
   COMMAND crspline_geometry_bench --benchmark_min_time=0.0001 --benchmark_format=console
-  DEPENDS crspline_bench crspline_geometry_bench
+  COMMAND crspline_construction_bench --benchmark_min_time=0.0001 --benchmark_format=console
+  DEPENDS crspline_bench crspline_geometry_bench crspline_construction_bench
   USES_TERMINAL)
 
 # For callgrind instruction counts; AVX2 + FMA, which valgrind decodes.

@@ -234,18 +234,6 @@ void crspline_single_point(benchmark::State& state, typename V::value_type alpha
   finish(state, kSamples);
 }
 
-// Construction: points per second, centripetal (the costliest knots).
-template <typename V>
-void crspline_construct(benchmark::State& state) {
-  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
-  using T = typename V::value_type;
-  for (auto _ : state) {
-    crspline::CatmullRomCurve<V::length(), T> curve(points, {.alpha = T(0.5)});
-    benchmark::DoNotOptimize(curve.segment_count());
-  }
-  finish(state, points.size());
-}
-
 template <typename V>
 void register_all(char const* name) {
   using T = typename V::value_type;
@@ -283,8 +271,6 @@ void register_all(char const* name) {
   sizes(benchmark::RegisterBenchmark(
       ("single_point_random_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_single_point<V>(s, T(0.5), true); }));
-  sizes(benchmark::RegisterBenchmark(("construct_centripetal" + suffix).c_str(),
-                                     crspline_construct<V>));
 }
 
 }  // namespace

@@ -19,7 +19,7 @@
 
 namespace {
 
-using Curve = crspline::CatmullRomCurve<3, double>;
+using Curve = crspline::Measured<crspline::CatmullRomCurve<3, double>>;
 constexpr std::size_t kPoints = 1000;
 constexpr std::size_t kSamples = 100'000;
 constexpr std::size_t kQueries = 10'000;
@@ -34,7 +34,7 @@ Curve const& curve() {
       at += glm::dvec3(step(rng), step(rng), step(rng));
       q = at;
     }
-    return Curve(p, {.alpha = 0.5});
+    return Curve(crspline::CatmullRomCurve<3, double>(p, {.alpha = 0.5}));
   }();
   return c;
 }

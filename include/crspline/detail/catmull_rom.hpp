@@ -28,6 +28,13 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::size_t const intervals = options.closed ? n : n - 1;
   knots.resize(intervals + 1);
   knots[0] = T(0);
+  if (options.alpha == T(0) && intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
+    // Uniform knots 0, 1, 2, ...: exact integers in T this far, as the sums below give.
+    for (std::size_t j = 1; j <= intervals; ++j) {
+      knots[j] = T(j);
+    }
+    return std::nullopt;
+  }
   for (std::size_t j = 0; j < intervals; ++j) {
     std::size_t const next = j + 1 == n ? 0 : j + 1;
     T step(1);
@@ -93,14 +100,35 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return (T(2) * kappa) * slope;
 }
 
-// Every tangent of the curve by the rule above.
+// Every tangent of the curve by the rule above. The interior loop repeats
+// the rule's arithmetic operation for operation (the values are the same)
+// without its branches for the ends and the seam of a loop.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T const> knots,
                           CurveOptions<T> const& options, std::vector<glm::vec<L, T, Q>>& out) {
-  out.resize(points.size());
-  for (std::size_t j = 0; j < points.size(); ++j) {
-    out[j] = catmull_rom_tangent(points, knots, j, options);
+  std::size_t const n = points.size();
+  out.resize(n);
+  T const kappa = options.kappa;
+  if (options.alpha == T(0)) {
+    for (std::size_t j = 1; j + 1 < n; ++j) {
+      T const h0 = knots[j] - knots[j - 1];
+      T const h1 = knots[j + 1] - knots[j];
+      out[j] = (T(2) * kappa / (h0 + h1)) * (points[j + 1] - points[j - 1]);
+    }
+  } else {
+    for (std::size_t j = 1; j + 1 < n; ++j) {
+      T const h0 = knots[j] - knots[j - 1];
+      T const h1 = knots[j + 1] - knots[j];
+      glm::vec<L, T, Q> const& a = points[j - 1];
+      glm::vec<L, T, Q> const& b = points[j];
+      glm::vec<L, T, Q> const& c = points[j + 1];
+      glm::vec<L, T, Q> const slope =
+          (h1 / (h0 + h1)) * ((b - a) / h0) + (h0 / (h0 + h1)) * ((c - b) / h1);
+      out[j] = (T(2) * kappa) * slope;
+    }
   }
+  out[0] = catmull_rom_tangent(points, knots, 0, options);
+  out[n - 1] = catmull_rom_tangent(points, knots, n - 1, options);
 }
 
 }  // namespace crspline::detail

@@ -26,9 +26,10 @@ namespace crspline::detail {
 // points[j + 1] (to points[0] for the closing segment of a loop) over
 // [knots[j], knots[j + 1]], with derivatives tangents[j] and tangents[j + 1]
 // with respect to the curve parameter. The curve kinds differ only in how
-// they choose the tangents (and knots); this is all evaluation reads. A
-// segment's power form is rebuilt from these on each call: it is a dozen
-// operations, and storing it would double the memory a curve holds.
+// they choose the tangents (and knots); this is all evaluation reads. Of a
+// segment's power form a0 + a1 t + a2 t^2 + a3 t^3, a0 is the point and a1
+// the tangent times the interval; only a2 and a3 are stored, so a segment
+// costs 76 bytes in all for vec3 float (with the lookup's two buckets).
 template <glm::length_t L, scalar T, glm::qualifier Q>
 struct PiecewiseHermite {
   using vec_type = glm::vec<L, T, Q>;
@@ -36,6 +37,7 @@ struct PiecewiseHermite {
   std::vector<vec_type> points;
   std::vector<T> knots;  // points.size() (+1 when closed)
   std::vector<vec_type> tangents;
+  std::vector<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
   KnotIndex<T> index;
   bool closed = false;
 
@@ -56,6 +58,46 @@ struct PiecewiseHermite {
         !std::isfinite(T(2 * count) / (knots.back() - knots.front()))) {
       return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
     }
+    if (!fits_everywhere()) {
+      if (auto e = check_each_segment()) {
+        return e;
+      }
+    }
+    upper.resize(count);
+    for (std::size_t j = 0; j < count; ++j) {
+      std::array<vec_type, 4> const c = controls(j);
+      PowerSegment<L, T, Q> const a = hermite_to_power(c[0], c[1], c[2], c[3]);
+      upper[j] = {a[1], a[2], a[3]};
+    }
+    index = KnotIndex<T>(knots);
+    return std::nullopt;
+  }
+
+  // A bound from four branch-free reductions that, when finite, shows every
+  // segment passes check_each_segment: the power coefficients are at most
+  // 6 (P + M) in magnitude (points up to P, Hermite tangents h t up to M)
+  // and their derivative bounds at most 36 (P + M) / h^3; 64 leaves room
+  // for rounding.
+  [[nodiscard]] bool fits_everywhere() const noexcept {
+    static_assert(sizeof(vec_type) == L * sizeof(T));
+    T const p = largest_magnitude(&points[0][0], points.size() * L);
+    T const t = largest_magnitude(&tangents[0][0], tangents.size() * L);
+    T h_min = std::numeric_limits<T>::infinity();
+    T h_max(0);
+    for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
+      T const h = knots[j + 1] - knots[j];
+      h_min = h < h_min ? h : h_min;
+      h_max = h > h_max ? h : h_max;
+    }
+    T const m = h_max * t;
+    T const f = std::max(T(1), T(1) / h_min);
+    T const bound = T(64) * (p + m) * f * f * f;
+    return std::isfinite(bound) && bound < std::numeric_limits<T>::max() / T(2);
+  }
+
+  // The exact test, segment by segment, naming the first that fails.
+  [[nodiscard]] std::optional<CurveError> check_each_segment() const noexcept {
+    std::size_t const count = knots.size() - 1;
     for (std::size_t j = 0; j < count; ++j) {
       std::array<vec_type, 4> const c = controls(j);
       if (!all_finite(c[1]) || !all_finite(c[3]) || !all_finite(tangents[j])) {
@@ -66,7 +108,6 @@ struct PiecewiseHermite {
         return CurveError{ErrorCode::not_representable, j, 0, 0};
       }
     }
-    index = KnotIndex<T>(knots);
     return std::nullopt;
   }
 
@@ -87,9 +128,9 @@ struct PiecewiseHermite {
     return {points[j], h * tangents[j], points[next], h * tangents[next]};
   }
 
+  // The same coefficients as hermite_to_power(controls(j)), read back.
   [[nodiscard]] PowerSegment<L, T, Q> power(std::size_t j) const noexcept {
-    std::array<vec_type, 4> const c = controls(j);
-    return hermite_to_power(c[0], c[1], c[2], c[3]);
+    return {points[j], upper[j][0], upper[j][1], upper[j][2]};
   }
 
   [[nodiscard]] T into_domain(T x) const noexcept {
@@ -115,14 +156,14 @@ struct PiecewiseHermite {
       if (x == k1) [[unlikely]] {
         return points[j + 1 == points.size() ? 0 : j + 1];
       }
-      return evaluate_power<0>(power(j), (x - k0) / h);
+      return evaluate_power<0>(points[j], upper[j], (x - k0) / h);
     } else {
       if constexpr (Order == 3) {
         if (std::isnan(x)) [[unlikely]] {
           return vec_type(quiet_nan());
         }
       }
-      return chain_rule<Order>(evaluate_power<Order>(power(j), (x - k0) / h), h);
+      return chain_rule<Order>(evaluate_power<Order>(points[j], upper[j], (x - k0) / h), h);
     }
   }
 

@@ -74,6 +74,21 @@ requires derivative_order<Order>
   return v;
 }
 
+// The same, with a0 and a1..a3 stored apart (a curve keeps a0 as its
+// point): the same operations on the same values, without assembling a copy.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+requires derivative_order<Order>
+[[nodiscard]] constexpr glm::vec<L, T, Q> evaluate_power(
+    glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> const& upper, T t) noexcept {
+  constexpr auto top = static_cast<std::size_t>(3 - Order);
+  glm::vec<L, T, Q> v = T(falling_factorial<Order>(3)) * upper[2];
+  for (std::size_t p = top; p-- > 0;) {
+    std::size_t const k = p + Order;
+    v = v * t + T(falling_factorial<Order>(static_cast<int>(k))) * (k == 0 ? a0 : upper[k - 1]);
+  }
+  return v;
+}
+
 // True when no evaluation of the segment can overflow: for every derivative
 // order, the sum of the coefficients' magnitudes (a bound for every t in
 // [0, 1] and for every Horner step) stays finite after the chain rule.

@@ -15,30 +15,36 @@
 
 namespace crspline::detail {
 
-// Clamps (open) or wraps (closed) x into [lo, hi]. Written so that NaN
-// passes through untouched.
+// Clamps (open) or wraps (closed) x outside [lo, hi] into it; NaN passes
+// through untouched. Kept out of line: it is the rare path.
 template <scalar T>
-[[nodiscard]] T into_domain(T x, T lo, T hi, bool closed) noexcept {
+[[nodiscard]] [[gnu::noinline]] T outside_domain(T x, T lo, T hi, bool closed) noexcept {
   if (closed) {
-    if (!(x >= lo && x <= hi)) {
-      T const period = hi - lo;
-      T const offset = x - lo;
-      // x - lo overflows for x and lo of opposite signs near T's limit;
-      // both remainders are exact, and their difference lies in (-2P, 2P).
-      T r = std::isfinite(offset) || !std::isfinite(x)
-                ? std::fmod(offset, period)
-                : std::fmod(x, period) - std::fmod(lo, period);
-      while (r < T(0)) {
-        r += period;
-      }
-      while (r >= period) {
-        r -= period;
-      }
-      x = std::min(lo + r, hi);
+    T const period = hi - lo;
+    T const offset = x - lo;
+    // x - lo overflows for x and lo of opposite signs near T's limit;
+    // both remainders are exact, and their difference lies in (-2P, 2P).
+    T r = std::isfinite(offset) || !std::isfinite(x)
+              ? std::fmod(offset, period)
+              : std::fmod(x, period) - std::fmod(lo, period);
+    while (r < T(0)) {
+      r += period;
     }
-    return x;
+    while (r >= period) {
+      r -= period;
+    }
+    return std::min(lo + r, hi);
   }
   return x < lo ? lo : (x > hi ? hi : x);
+}
+
+// x clamped (open) or wrapped (closed) into [lo, hi]; NaN stays NaN.
+template <scalar T>
+[[nodiscard]] T into_domain(T x, T lo, T hi, bool closed) noexcept {
+  if (x >= lo && x <= hi) [[likely]] {
+    return x;
+  }
+  return outside_domain(x, lo, hi, closed);
 }
 
 // A uniform grid of buckets over [k0, kn], two per segment. A parameter x
@@ -47,8 +53,10 @@ template <scalar T>
 // every knot in an earlier bucket is below x and every knot in a later one
 // above it: the bucket alone bounds the answer exactly. A bucket holding one
 // knot (the common case) keeps a copy of it, and the lookup is one multiply,
-// one load and one comparison, without touching the knot array; a bucket
-// holding several (clustered knots) binary-searches just those.
+// two adjacent loads and one comparison, without touching the knot array; a
+// bucket holding several (clustered knots) binary-searches just those. A
+// bucket's knot count is the difference of its and the next bucket's first
+// segment (a sentinel ends the grid), so a bucket takes 8 bytes for float.
 template <scalar T>
 class KnotIndex {
  public:
@@ -59,20 +67,26 @@ class KnotIndex {
     std::size_t const count = 2 * segments;
     lo_ = knots.front();
     scale_ = T(count) / (knots.back() - knots.front());
-    buckets_.assign(count, Bucket{std::numeric_limits<T>::infinity(), 0, 0});
+    buckets_.resize(count + 1);
     // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
+    // Each knot's bucket is computed once; buckets between knots are empty.
     std::size_t i = 1;
+    std::size_t next = i < segments ? bucket_of(knots[i]) : count;
     for (std::size_t b = 0; b < count; ++b) {
-      buckets_[b].first = static_cast<std::uint32_t>(i - 1);
-      std::size_t const start = i;
-      while (i < segments && bucket_of(knots[i]) == b) {
-        ++i;
+      Bucket& bucket = buckets_[b];
+      bucket.first = static_cast<std::uint32_t>(i - 1);
+      bucket.knot = std::numeric_limits<T>::infinity();
+      if (next != b) {
+        continue;  // empty: x is never >= the knot
       }
-      buckets_[b].count = static_cast<std::uint32_t>(i - start);
-      if (i > start) {
-        buckets_[b].knot = knots[start];
+      bucket.knot = knots[i];
+      while (next == b) {
+        ++i;
+        next = i < segments ? bucket_of(knots[i]) : count;
       }
     }
+    buckets_[count] = Bucket{std::numeric_limits<T>::infinity(),
+                             static_cast<std::uint32_t>(segments - 1)};
   }
 
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
@@ -82,12 +96,14 @@ class KnotIndex {
     if (!(u >= T(0))) {
       return 0;
     }
-    Bucket const& bucket = buckets_[bucket_index(u)];
-    if (bucket.count <= 1) [[likely]] {
+    std::size_t const b = bucket_index(u);
+    Bucket const& bucket = buckets_[b];
+    std::uint32_t const held = buckets_[b + 1].first - bucket.first;
+    if (held <= 1) [[likely]] {
       return bucket.first + static_cast<std::size_t>(x >= bucket.knot);
     }
     auto const first = knots.begin() + static_cast<std::ptrdiff_t>(bucket.first) + 1;
-    auto const last = first + static_cast<std::ptrdiff_t>(bucket.count);
+    auto const last = first + static_cast<std::ptrdiff_t>(held);
     return bucket.first + static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
   }
 
@@ -95,11 +111,10 @@ class KnotIndex {
   struct Bucket {
     T knot;               // the first interior knot in the bucket (+inf if none)
     std::uint32_t first;  // the segment just before the bucket's knots
-    std::uint32_t count;  // how many interior knots the bucket holds
   };
 
   [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
-    std::size_t const count = buckets_.size();
+    std::size_t const count = buckets_.size() - 1;
     return u < T(count) ? static_cast<std::size_t>(u) : count - 1;
   }
 

@@ -44,6 +44,12 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   if (points.size() > most) {
     return CurveError{ErrorCode::too_many_points, most, points.size(), 0};
   }
+  // One branch-free pass over every coordinate first; only a failure looks
+  // for the point and component to name.
+  static_assert(sizeof(glm::vec<L, T, Q>) == L * sizeof(T));
+  if (std::isfinite(largest_magnitude(&points[0][0], points.size() * L))) {
+    return std::nullopt;
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     glm::length_t const c = first_non_finite(points[i]);
     if (c != L) {

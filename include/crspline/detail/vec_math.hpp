@@ -2,7 +2,12 @@
 /// @brief Small vector helpers shared by the construction code.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 
 #include "../concepts.hpp"
 #include "glm_vectors.hpp"
@@ -25,6 +30,36 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return first_non_finite(v) == L;
 }
 
+// The largest magnitude among count scalars: infinity or NaN when one of
+// them is not finite, so one isfinite() on the result checks them all. For
+// float and double it compares the bits with the sign cleared, which orders
+// like the magnitudes (and puts infinities and NaNs above every finite
+// value): an integer maximum, which vectorizes where a floating-point one
+// may not.
+template <scalar T>
+[[nodiscard]] T largest_magnitude(T const* v, std::size_t count) noexcept {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+    constexpr Bits magnitude = ~Bits(0) >> 1;
+    Bits largest = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      Bits const b = std::bit_cast<Bits>(v[i]) & magnitude;
+      largest = b > largest ? b : largest;
+    }
+    return std::bit_cast<T>(largest);
+  } else {
+    T largest(0);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!std::isfinite(v[i])) {
+        return std::numeric_limits<T>::infinity();
+      }
+      T const a = std::fabs(v[i]);
+      largest = a > largest ? a : largest;
+    }
+    return largest;
+  }
+}
+
 // Euclidean length scaled by the largest component, so that neither squaring
 // huge coordinates overflows nor squaring tiny ones underflows to zero
 // (glm::length does both).
@@ -32,7 +67,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T robust_length(glm::vec<L, T, Q> const& v) noexcept {
   T largest(0);
   for (glm::length_t i = 0; i < L; ++i) {
-    largest = std::fmax(largest, std::fabs(v[i]));
+    // Not std::fmax, which is a library call; NaN components are skipped alike.
+    T const a = std::fabs(v[i]);
+    largest = a > largest ? a : largest;
   }
   if (largest == T(0) || !std::isfinite(largest)) {
     return largest;

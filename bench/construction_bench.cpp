@@ -1,0 +1,147 @@
+// Construction: what building a curve costs, beside Boost.Math's catmull_rom
+// constructor on the same points in the same run. vec3 float, centripetal
+// knots (alpha = 0.5, the costliest), a random walk of N points; every
+// curve copies the points, as Boost.Math's does when the caller keeps theirs.
+// Reported: points per second (items_per_second) and, from a counting global
+// operator new, the heap bytes the built object holds per segment.
+#include <crspline/catmull_rom_curve.hpp>
+#include <crspline/measured.hpp>
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#if CRSPLINE_BENCH_BOOST
+#  include <boost/math/interpolators/catmull_rom.hpp>
+#endif
+
+namespace {
+
+// Bytes currently allocated through operator new (the counting replacement below).
+std::atomic<std::int64_t> heap_bytes{0};
+
+}  // namespace
+
+// The replaced global allocation functions: each block carries its size in a
+// header, so that delete can subtract it.
+void* operator new(std::size_t size) {
+  constexpr std::size_t header = alignof(std::max_align_t);
+  void* const block = std::malloc(size + header);
+  if (block == nullptr) {
+    throw std::bad_alloc();
+  }
+  *static_cast<std::size_t*>(block) = size;
+  heap_bytes += static_cast<std::int64_t>(size);
+  return static_cast<char*>(block) + header;
+}
+
+void operator delete(void* p) noexcept {
+  if (p == nullptr) {
+    return;
+  }
+  constexpr std::size_t header = alignof(std::max_align_t);
+  void* const block = static_cast<char*>(p) - header;
+  heap_bytes -= static_cast<std::int64_t>(*static_cast<std::size_t*>(block));
+  std::free(block);
+}
+
+void operator delete(void* p, std::size_t /*size*/) noexcept { operator delete(p); }
+
+namespace {
+
+using V = glm::vec3;
+using Curve = crspline::CatmullRomCurve<3, float>;
+
+std::vector<V> make_points(std::size_t n) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<float> step(-1, 1);
+  std::vector<V> points(n);
+  V p(0);
+  for (auto& q : points) {
+    // No drift: the walk stays near the origin, where float is fine enough
+    // that consecutive points do not coincide even at a million of them.
+    for (glm::length_t c = 0; c < 3; ++c) {
+      p[c] += step(rng);
+    }
+    q = p;
+  }
+  return points;
+}
+
+void finish(benchmark::State& state, std::size_t points, std::int64_t held) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(points));
+  state.counters["heap_bytes_per_segment"] =
+      static_cast<double>(held) / static_cast<double>(points - 1);
+}
+
+// Heap bytes held by what make() returns, counted once outside the timing.
+template <typename Make>
+std::int64_t held_by(Make const& make) {
+  std::int64_t const before = heap_bytes.load();
+  auto const object = make();
+  std::int64_t const held = heap_bytes.load() - before;
+  benchmark::DoNotOptimize(&object);
+  return held;
+}
+
+void crspline_build(benchmark::State& state) {
+  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] { return Curve(points, {.alpha = 0.5f}); };
+  for (auto _ : state) {
+    Curve const curve = make();
+    benchmark::DoNotOptimize(curve.segment_count());
+  }
+  finish(state, points.size(), held_by(make));
+}
+
+// The curve and its geometry tables together: what length() and closest() cost up front.
+void measured_build(benchmark::State& state) {
+  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] { return crspline::Measured(Curve(points, {.alpha = 0.5f})); };
+  for (auto _ : state) {
+    auto const measured = make();
+    benchmark::DoNotOptimize(measured.length());
+  }
+  finish(state, points.size(), held_by(make));
+}
+
+#if CRSPLINE_BENCH_BOOST
+void boost_build(benchmark::State& state) {
+  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] {
+    std::vector<std::array<float, 3>> copy(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      copy[i] = {points[i].x, points[i].y, points[i].z};
+    }
+    return boost::math::catmull_rom<std::array<float, 3>>(std::move(copy), false, 0.5f);
+  };
+  for (auto _ : state) {
+    auto const curve = make();
+    benchmark::DoNotOptimize(curve.max_parameter());
+  }
+  finish(state, points.size(), held_by(make));
+}
+#endif
+
+void sizes(benchmark::internal::Benchmark* b) {
+  b->Arg(1024)->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(crspline_build)->Apply(sizes);
+BENCHMARK(measured_build)->Apply(sizes);
+#if CRSPLINE_BENCH_BOOST
+BENCHMARK(boost_build)->Apply(sizes);
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();
