@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "../concepts.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
@@ -17,6 +19,26 @@
 #include "vec_math.hpp"
 
 namespace crspline::detail {
+
+// |d|^alpha, the knot step from a point to the next. From the squared
+// distance where that is a normal number: two square roots for centripetal
+// knots, one for chordal ones (each correctly rounded, and several times
+// cheaper than pow), pow(d . d, alpha / 2) otherwise. From the scaled
+// length where squaring would overflow or underflow.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T knot_step(glm::vec<L, T, Q> const& d, T alpha) noexcept {
+  T const d2 = glm::dot(d, d);
+  if (d2 >= std::numeric_limits<T>::min() && d2 <= std::numeric_limits<T>::max()) [[likely]] {
+    if (alpha == T(0.5)) {
+      return std::sqrt(std::sqrt(d2));
+    }
+    if (alpha == T(1)) {
+      return std::sqrt(d2);
+    }
+    return std::pow(d2, alpha / T(2));
+  }
+  return std::pow(robust_length(d), alpha);
+}
 
 // Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha, with the closing
 // interval appended for a loop.
@@ -39,12 +61,12 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     std::size_t const next = j + 1 == n ? 0 : j + 1;
     T step(1);
     if (options.alpha != T(0)) {
-      T const distance = robust_length(points[next] - points[j]);
-      if (!std::isfinite(distance)) {
-        return CurveError{ErrorCode::not_representable, j, 0, 0};
-      }
-      step = std::pow(distance, options.alpha);
-      if (!(step > T(0))) {
+      step = knot_step(points[next] - points[j], options.alpha);
+      if (!(step > T(0)) || !std::isfinite(step)) {
+        T const distance = robust_length(points[next] - points[j]);
+        if (!std::isfinite(distance)) {
+          return CurveError{ErrorCode::not_representable, j, 0, 0};
+        }
         return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
       }
     }

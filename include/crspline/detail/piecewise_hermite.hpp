@@ -64,10 +64,16 @@ struct PiecewiseHermite {
       }
     }
     upper.resize(count);
+    std::size_t const n = points.size();
     for (std::size_t j = 0; j < count; ++j) {
-      std::array<vec_type, 4> const c = controls(j);
-      PowerSegment<L, T, Q> const a = hermite_to_power(c[0], c[1], c[2], c[3]);
-      upper[j] = {a[1], a[2], a[3]};
+      std::size_t const next = j + 1 == n ? 0 : j + 1;
+      T const h = knots[j + 1] - knots[j];
+      PowerSegment<L, T, Q> const a =
+          hermite_to_power(points[j], h * tangents[j], points[next], h * tangents[next]);
+      std::array<vec_type, 3>& u = upper[j];
+      for (std::size_t k = 0; k < 3; ++k) {
+        u[k] = a[k + 1];
+      }
     }
     index = KnotIndex<T>(knots);
     return std::nullopt;
