@@ -15,6 +15,7 @@
 #include "power_form.hpp"
 #include "quadrature.hpp"
 #include "scaling.hpp"
+#include "vec_math.hpp"
 
 namespace crspline::detail {
 
@@ -33,7 +34,7 @@ struct Velocity {
     T largest(0);
     for (glm::vec<L, T, Q> const& v : d) {
       for (glm::length_t c = 0; c < L; ++c) {
-        largest = std::fmax(largest, std::fabs(v[c]));
+        largest = larger(largest, std::fabs(v[c]));
       }
     }
     scale = PowerOfTwo<T>::for_magnitude(largest);
@@ -50,14 +51,41 @@ struct Velocity {
 };
 
 // The local minima of the segment's speed in (0, 1), the roots of
-// c' . c'' (a cubic), in increasing order; unused entries are 2. The speed
+// c' . c'' (a cubic), in increasing order; unused entries are 2 (all of
+// them where the speed stays well above zero: see speed_stays_up). The speed
 // is smooth except where it dips to zero (the curve stops and turns back:
 // a kink of |c'|), so arc lengths are integrated piecewise between these.
 template <scalar T>
 using SpeedMinima = std::array<T, 3>;
 
+// True when the speed is bounded away from zero over the whole segment:
+// |c'|^2 (degree 4) in Bernstein form lies within the hull of its
+// coefficients, so a smallest coefficient above 1/64 of the largest bounds
+// the speed below by 1/8 of its largest value. The speed is then smooth
+// enough that arc lengths need no split, and no roots are sought.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] bool speed_stays_up(Velocity<L, T, Q> const& v) noexcept {
+  std::array<T, 5> q{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      q[i + j] += glm::dot(v.d[i], v.d[j]);
+    }
+  }
+  std::array<T, 5> const b = to_bernstein(q);
+  T low = b[0];
+  T high = b[0];
+  for (T c : b) {
+    low = smaller(low, c);
+    high = larger(high, c);
+  }
+  return low > high / T(64);
+}
+
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] SpeedMinima<T> speed_minima(Velocity<L, T, Q> const& v) noexcept {
+  if (speed_stays_up(v)) {
+    return {T(2), T(2), T(2)};
+  }
   std::array<glm::vec<L, T, Q>, 2> const d2{v.d[1], T(2) * v.d[2]};
   std::array<T, 4> turn{};
   for (std::size_t i = 0; i < 3; ++i) {

@@ -22,7 +22,9 @@ struct PowerOfTwo {
   T inverse = T(1);  // 2^e: multiply a scaled length by it to get the true one
 
   [[nodiscard]] static PowerOfTwo for_magnitude(T m) noexcept {
-    if (!(m > T(0)) || !std::isfinite(m)) {
+    // No scaling inside a wide band around 1, where squares of sums of a
+    // few such numbers stay normal: the common case, kept cheap.
+    if ((m >= T(0x1p-30) && m <= T(0x1p30)) || !(m > T(0)) || !std::isfinite(m)) {
       return {};
     }
     constexpr int lowest = std::numeric_limits<T>::min_exponent;   // 2^(lowest - 1): min normal

@@ -14,6 +14,7 @@
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 #include "scaling.hpp"
+#include "vec_math.hpp"
 
 namespace crspline::detail {
 
@@ -24,18 +25,18 @@ void segment_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
                  glm::vec<L, T, Q>& hi) noexcept {
   for (glm::length_t c = 0; c < L; ++c) {
     std::array<T, 4> const p{a[0][c], a[1][c], a[2][c], a[3][c]};
-    T low = std::fmin(p[0], horner(p, T(1)));
-    T high = std::fmax(p[0], horner(p, T(1)));
+    T low = smaller(p[0], horner(p, T(1)));
+    T high = larger(p[0], horner(p, T(1)));
     // The roots do not change when all three coefficients are scaled, and
     // scaled they can be squared without overflow or underflow.
-    T const largest = std::fmax(std::fmax(std::fabs(p[1]), std::fabs(T(2) * p[2])),
-                                std::fabs(T(3) * p[3]));
+    T const largest =
+        larger(larger(std::fabs(p[1]), std::fabs(T(2) * p[2])), std::fabs(T(3) * p[3]));
     T const s = PowerOfTwo<T>::for_magnitude(largest).factor;
     quadratic_roots(T(3) * p[3] * s, T(2) * p[2] * s, p[1] * s, [&](T t) {
       if (t > T(0) && t < T(1)) {
         T const v = horner(p, t);
-        low = std::fmin(low, v);
-        high = std::fmax(high, v);
+        low = smaller(low, v);
+        high = larger(high, v);
       }
     });
     lo[c] = low;
@@ -51,7 +52,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                               glm::vec<L, T, Q> const& q, T s) noexcept {
   T sum(0);
   for (glm::length_t c = 0; c < L; ++c) {
-    T const d = std::fmax(std::fmax(lo[c] * s - q[c] * s, q[c] * s - hi[c] * s), T(0));
+    T const d = larger(larger(lo[c] * s - q[c] * s, q[c] * s - hi[c] * s), T(0));
     sum += d * d;
   }
   return sum;

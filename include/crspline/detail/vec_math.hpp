@@ -14,6 +14,18 @@
 
 namespace crspline::detail {
 
+// The larger and the smaller of two numbers, one instruction each where
+// std::fmax and std::fmin are library calls. For numbers only: with a NaN
+// they return one of the arguments.
+template <scalar T>
+[[nodiscard]] constexpr T larger(T a, T b) noexcept {
+  return a < b ? b : a;
+}
+template <scalar T>
+[[nodiscard]] constexpr T smaller(T a, T b) noexcept {
+  return b < a ? b : a;
+}
+
 // The index of the first non-finite component, or L when all are finite.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] constexpr glm::length_t first_non_finite(glm::vec<L, T, Q> const& v) noexcept {
