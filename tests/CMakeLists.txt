@@ -25,6 +25,8 @@ add_executable(
   geometry_test.cpp
   curve_errors_test.cpp
   hermite_segment_test.cpp
+  frames_test.cpp
+  measured_test.cpp
   thread_test.cpp)
 if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
   target_link_libraries(crspline_tests PRIVATE Catch2::Catch2WithMain)
@@ -37,6 +39,10 @@ target_link_libraries(crspline_tests PRIVATE crspline::crspline Threads::Threads
 target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
+
+# detail/ never includes a public class header; the umbrella has every header.
+add_test(NAME detail_layering COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include/crspline
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
 
 # static_assert-only tests: building this library is running them.
 add_library(crspline_static_tests OBJECT static/curve_static.cpp static/segment_static.cpp

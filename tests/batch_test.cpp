@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -105,9 +106,13 @@ TEST_CASE("sample includes both ends exactly", "[batch]") {
     CHECK(out.front() == curve.points().front());
     CHECK(out.back() == (curve.closed() ? curve.points().front() : curve.points().back()));
   }
-  std::vector<glm::vec3> none;
-  every_kind<3, float>(rng, 4).front().sample(none);  // an empty span is fine
-  CHECK(none.empty());
+  // An empty span writes nothing; one element is the start.
+  auto const curve = every_kind<3, float>(rng, 4).front();
+  std::vector<glm::vec3> one{glm::vec3(-1)};
+  curve.sample(std::span<glm::vec3>(one.data(), 0));
+  CHECK(one[0] == glm::vec3(-1));
+  curve.sample(one);
+  CHECK(one[0] == curve.points().front());
 }
 
 TEMPLATE_TEST_CASE("evaluate matches the single-point functions, sorted and shuffled", "[batch]",

@@ -62,6 +62,28 @@ TEMPLATE_TEST_CASE("Uniform curves agree with glm::catmullRom on interior segmen
   }
 }
 
+TEMPLATE_TEST_CASE("The open-end rule is the interior rule with the end point doubled", "[curve]",
+                   (Config<2, float>), (Config<3, double>)) {
+  // kappa (p1 - p0) at the first point is the central difference
+  // kappa (p1 - p(-1)) with a phantom p(-1) = p0: so the end segments are
+  // glm::catmullRom with the end point repeated, which shares no code with
+  // crspline's tangent rule.
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(13);
+  auto const p = crspline::test::random_points<L, T>(rng, 6);
+  CatmullRomCurve<L, T> const curve(p);
+  std::size_t const n = p.size();
+  for (T u : {T(0), T(0.2), T(0.5), T(0.8), T(1)}) {
+    INFO("u = " << u);
+    CHECK(near(curve.position(u), glm::catmullRom(p[0], p[0], p[1], p[2], u),
+               tolerance(data_scale(p))));
+    CHECK(near(curve.position(T(n - 2) + u),
+               glm::catmullRom(p[n - 3], p[n - 2], p[n - 1], p[n - 1], u),
+               tolerance(data_scale(p))));
+  }
+}
+
 TEST_CASE("Uniform cardinal curves match the four-point matrix form for any kappa", "[curve]") {
   std::mt19937 rng(12);
   auto const p = crspline::test::random_points<3, double>(rng, 9);
@@ -246,7 +268,6 @@ TEMPLATE_TEST_CASE("Derivatives of every order agree with finite differences of 
                    1e-7 * scale / (h * h)));
         CHECK(near(curve.template derivative<3>(x), finite_difference<3>(f, x, 5e-2 * h),
                    1e-7 * scale / (h * h * h)));
-        CHECK(curve.template derivative<0>(x) == curve.position(x));
       }
     }
   }

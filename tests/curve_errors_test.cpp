@@ -175,3 +175,17 @@ TEST_CASE("Knots whose span overflows are refused; far queries on a far loop sta
     CHECK(v.x <= box.max.x);
   }
 }
+
+TEST_CASE("Uniform float knots past 2^24 are refused as knots losing precision", "[errors]") {
+  // 0, 1, 2, ... are exact in float up to 2^24; knot 2^24 + 1 would round
+  // to 2^24. The message says so instead of blaming alpha > 0.
+  std::size_t const n = (std::size_t(1) << 24) + 2;
+  std::vector<glm::vec1> const p(n, glm::vec1(0.0f));
+  crspline::CurveError error{};
+  auto const curve = CatmullRomCurve<1, float>::try_create(p, {}, &error);
+  CHECK_FALSE(curve.has_value());
+  CHECK(error.code == ErrorCode::knot_precision_lost);
+  CHECK(error.index == (std::size_t(1) << 24) + 1);
+  CHECK(error.message().find("2^24") != std::string::npos);
+  CHECK(error.message().find("alpha") == std::string::npos);
+}

@@ -212,10 +212,10 @@ TEMPLATE_TEST_CASE("sample_by_length spaces points evenly by arc length", "[geom
     double const step = double(curve.length()) / double(out.size() - 1);
     auto previous = double(curve.t_min());
     for (std::size_t i = 1; i < out.size(); ++i) {
-      // The parameter of point i, found independently of the library's solver
-      // by the exact closest point (the points are on the curve).
-      T const s = curve.length() * T(i) / T(out.size() - 1);
-      T const x = curve.parameter_at_length(s);
+      // The parameter of point i, found independently of the library's
+      // length solver by the exact closest point (the points are on the
+      // curve); the last is the end, which on a loop is also the start.
+      T const x = i + 1 == out.size() ? curve.t_max() : curve.closest(out[i]).parameter;
       INFO("closed " << closed << " i " << i << " got " << str(out[i]) << " want "
                      << str(curve.position(x)));
       CHECK(near(out[i], curve.position(x), T(tol * double(curve.length()))));

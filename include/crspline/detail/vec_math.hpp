@@ -84,7 +84,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     largest = a > largest ? a : largest;
   }
   if (largest == T(0) || !std::isfinite(largest)) {
-    return largest;
+    // Zero, infinity, or NaN when a component is NaN (the loop skipped it).
+    return all_finite(v) || !std::isfinite(largest) ? largest
+                                                    : std::numeric_limits<T>::quiet_NaN();
   }
   T sum(0);
   for (glm::length_t i = 0; i < L; ++i) {
