@@ -40,6 +40,23 @@ target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLI
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 
+# The README's API tour must compile and run as pasted.
+file(READ ${PROJECT_SOURCE_DIR}/README.md crspline_readme)
+string(REGEX MATCH "```cpp\n([^`]*)```" crspline_readme_tour "${crspline_readme}")
+if(NOT crspline_readme_tour)
+  message(FATAL_ERROR "README.md has no ```cpp block for tests/readme_tour.cpp")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme/readme_tour.inc "${CMAKE_MATCH_1}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+add_executable(crspline_readme_tour readme_tour.cpp)
+target_include_directories(crspline_readme_tour PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/readme)
+target_link_libraries(crspline_readme_tour PRIVATE crspline::crspline)
+crspline_target_warnings(crspline_readme_tour)
+# The tour names results it does not use again.
+target_compile_options(crspline_readme_tour PRIVATE -Wno-unused-variable
+                                                    -Wno-unused-but-set-variable)
+add_test(NAME readme_tour COMMAND crspline_readme_tour)
+
 # detail/ never includes a public class header; the umbrella has every header.
 add_test(NAME detail_layering COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include/crspline
                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)

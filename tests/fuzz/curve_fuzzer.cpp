@@ -6,16 +6,25 @@
 //   - a valid curve passes exactly through its points at its knots;
 //   - every result for a finite query is finite;
 //   - lengths are non-negative and additive over a split.
+// Oracles, each an independent computation of the same answer:
+//   - closest() is no farther than a dense search refined locally;
+//   - length() agrees with composite Gauss-Legendre on a fine grid;
+//   - parameter_at_length() inverts length();
+//   - evaluate() and sample() agree with position();
+//   - bounds() contains a dense sampling of the curve.
 // Any violation aborts, which libFuzzer reports as a crash.
 #include <crspline/crspline.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <fuzzer/FuzzedDataProvider.h>
 
 namespace {
@@ -35,6 +44,66 @@ bool finite(glm::vec<L, T> const& v) {
     }
   }
   return true;
+}
+
+template <glm::length_t L, typename T>
+T largest(glm::vec<L, T> const& v) {
+  T m(0);
+  for (glm::length_t i = 0; i < L; ++i) {
+    m = std::max(m, std::fabs(v[i]));
+  }
+  return m;
+}
+
+// The dense reference: k points per segment at evenly spaced local
+// parameters, written out by evaluating each segment's own Hermite form.
+template <typename Curve>
+std::vector<typename Curve::vec_type> dense(Curve const& curve, std::size_t k) {
+  std::vector<typename Curve::vec_type> out;
+  for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+    auto const s = curve.segment(j);
+    for (std::size_t i = 0; i < k; ++i) {
+      out.push_back(s.position(typename Curve::value_type(i) / typename Curve::value_type(k)));
+    }
+  }
+  out.push_back(curve.position(curve.t_max()));
+  return out;
+}
+
+// The arc length by composite 3-point Gauss-Legendre on `panels` equal
+// panels per segment, in double, from each segment's Hermite form (not the
+// library's power form, scaling or adaptive quadrature). Where the speed dips
+// sharply (the curve nearly stops and turns back) a fixed grid converges
+// slowly; the change from one grid to one twice as fine bounds its error.
+template <typename Curve>
+double gauss_length(Curve const& curve, std::size_t panels) {
+  constexpr glm::length_t L = Curve::vec_type::length();
+  double const node = std::sqrt(0.6);
+  double total = 0;
+  for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+    auto const s = curve.segment(j);
+    // Moved to the origin and scaled to its size, so that squares stay in
+    // range (the speed depends on neither); scaled back below.
+    double const size = std::max({largest(glm::vec<L, double>(s.m0)),
+                                  largest(glm::vec<L, double>(s.m1)),
+                                  largest(glm::vec<L, double>(s.p1) - glm::vec<L, double>(s.p0)),
+                                  1e-300});
+    crspline::HermiteSegment<L, double> const d{
+        glm::vec<L, double>(0), glm::vec<L, double>(s.m0) / size,
+        (glm::vec<L, double>(s.p1) - glm::vec<L, double>(s.p0)) / size,
+        glm::vec<L, double>(s.m1) / size};
+    double piece = 0;
+    double const h = 1.0 / double(panels);
+    for (std::size_t i = 0; i < panels; ++i) {
+      double const mid = (double(i) + 0.5) * h;
+      double const w = h / 2;
+      piece += w * (5.0 / 9.0) * glm::length(d.derivative(mid - node * w)) +
+               w * (8.0 / 9.0) * glm::length(d.derivative(mid)) +
+               w * (5.0 / 9.0) * glm::length(d.derivative(mid + node * w));
+    }
+    total += piece * size;
+  }
+  return total;
 }
 
 template <typename T>
@@ -113,6 +182,39 @@ void exercise(FuzzedDataProvider& in) {
   require(std::isfinite(total) && total >= T(0), "length() is finite and non-negative");
   auto const box = curve.bounds();
   require(finite(box.min) && finite(box.max), "bounds are finite");
+  T const eps = std::numeric_limits<T>::epsilon();
+  T const extent = std::max(largest(box.min), largest(box.max));
+  auto const reference = dense(curve, 64);
+  for (auto const& p : reference) {
+    for (glm::length_t c = 0; c < L; ++c) {
+      T const slack = T(16) * eps * extent;
+      require(p[c] >= box.min[c] - slack && p[c] <= box.max[c] + slack,
+              "bounds contain a dense sampling");
+    }
+  }
+  // Chord sums lose digits to rounding only when the curve is small against
+  // its position; skip the length oracle there.
+  if (total > T(1e3) * eps * extent) {
+    double const coarse = gauss_length(curve, 1024);
+    double const reference_length = gauss_length(curve, 2048);
+    double const tolerance = (std::is_same_v<T, float> ? 1e-4 : 1e-7) * reference_length +
+                             2 * std::fabs(reference_length - coarse);
+    if (!(std::fabs(double(total) - reference_length) <= tolerance)) {
+      std::fprintf(stderr, "length %.17g, reference %.17g, %zu segments of dimension %d\n",
+                   double(total), reference_length, curve.segment_count(), int(L));
+      for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+        std::fprintf(stderr, "segment %zu: ", j);
+        for (auto const& v : curve.segment(j).to_power()) {
+          for (glm::length_t c = 0; c < L; ++c) {
+            std::fprintf(stderr, "%.17g ", double(v[c]));
+          }
+          std::fprintf(stderr, "| ");
+        }
+        std::fprintf(stderr, "\n");
+      }
+      require(false, "length agrees with composite Gauss-Legendre on a fine grid");
+    }
+  }
 
   std::vector<T> xs;
   auto const queries = in.ConsumeIntegralInRange<std::size_t>(1, 16);
@@ -137,7 +239,10 @@ void exercise(FuzzedDataProvider& in) {
     T const slack = T(1e-4) * total + T(1e3) * std::numeric_limits<T>::min();
     require(std::fabs(a + b - total) <= slack, "length is additive over a split");
     T const s = in.ConsumeProbability<T>() * total;
-    require(std::isfinite(curve.parameter_at_length(s)), "parameter_at_length is finite");
+    T const at = curve.parameter_at_length(s);
+    require(std::isfinite(at), "parameter_at_length is finite");
+    require(std::fabs(curve.length(curve.t_min(), at) - s) <= T(1e-3) * total + slack,
+            "parameter_at_length inverts length");
     V q;
     for (glm::length_t i2 = 0; i2 < L; ++i2) {
       q[i2] = in.ConsumeFloatingPointInRange<T>(T(-200), T(200));
@@ -145,6 +250,33 @@ void exercise(FuzzedDataProvider& in) {
     auto const near = curve.closest(q);
     require(std::isfinite(near.parameter) && finite(near.point) && std::isfinite(near.distance),
             "closest is finite");
+    // The dense search, refined by golden sections around its best sample:
+    // an upper bound on the true distance, found without root finding.
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < reference.size(); ++k) {
+      if (glm::length(reference[k] - q) < glm::length(reference[best] - q)) {
+        best = k;
+      }
+    }
+    std::size_t const j = std::min(best / 64, curve.segment_count() - 1);
+    auto const segment = curve.segment(j);
+    T lo = best == reference.size() - 1 ? T(1) - T(1) / T(64) : T(best % 64) / T(64) - T(1) / T(64);
+    T hi = lo + T(2) / T(64);
+    lo = std::max(lo, T(0));
+    hi = std::min(hi, T(1));
+    for (int k = 0; k < 60; ++k) {
+      T const left = lo + (hi - lo) * T(0.381966);
+      T const right = lo + (hi - lo) * T(0.618034);
+      if (glm::length(segment.position(left) - q) < glm::length(segment.position(right) - q)) {
+        hi = right;
+      } else {
+        lo = left;
+      }
+    }
+    T const refined = std::min(glm::length(reference[best] - q),
+                               glm::length(segment.position((lo + hi) / T(2)) - q));
+    T const reach = T(64) * eps * (extent + largest(q));
+    require(near.distance <= refined + reach, "closest is no farther than a refined dense search");
     if constexpr (L == 3) {
       require(std::isfinite(crspline::torsion(curve, x)), "torsion is finite");
       auto const f = crspline::frenet_frame(curve, x);
@@ -154,13 +286,22 @@ void exercise(FuzzedDataProvider& in) {
   }
   std::vector<V> out(xs.size());
   curve.evaluate(xs, out);
-  for (auto const& v : out) {
-    require(finite(v), "evaluate is finite");
+  // Batch kernels fold the chain rule into the coefficients: equal to the
+  // single-point values up to rounding of the data's scale.
+  T const same = T(64) * eps * (extent + T(1));
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    require(finite(out[k]), "evaluate is finite");
+    require(largest(out[k] - curve.position(xs[k])) <= same, "evaluate agrees with position");
   }
   std::vector<V> samples(in.ConsumeIntegralInRange<std::size_t>(0, 40));
   curve.sample(samples);
-  for (auto const& v : samples) {
-    require(finite(v), "sample is finite");
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    require(finite(samples[k]), "sample is finite");
+    T const step = samples.size() > 1
+                       ? (curve.t_max() - curve.t_min()) / T(samples.size() - 1)
+                       : T(0);
+    T const x = k + 1 == samples.size() && k > 0 ? curve.t_max() : curve.t_min() + T(k) * step;
+    require(largest(samples[k] - curve.position(x)) <= same, "sample agrees with position");
   }
   curve.sample_by_length(samples);
   for (auto const& v : samples) {
