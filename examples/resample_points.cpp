@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
     curve->sample(out);
   } else {
     // Arc-length tables only when spacing by length: the plain curve samples by parameter.
-    auto const measured = crspline::Measured<crspline::CatmullRomCurve<3, double>>::try_create(
-        *curve, &curve_error);
+    auto const measured =
+        crspline::Measured<crspline::CatmullRomCurve<3, double>>::try_create(*curve, &curve_error);
     if (!measured) {
       std::fprintf(stderr, "resample_points: <stdin>: %s\n", curve_error.message().c_str());
       return 1;

@@ -32,6 +32,14 @@ static_assert(!crspline::piecewise_curve<crspline::HermiteSegment<3, double>>);
 static_assert(!crspline::curve<glm::dvec3>);
 static_assert(crspline::curve3<Curve> && !crspline::curve3<CatmullRomCurve<2, double>>);
 
+// A curve in the state a move leaves behind (moving it on keeps that state).
+Curve moved_from(Curve copy) {
+  Curve const taken(std::move(copy));
+  (void)taken;
+  // NOLINTNEXTLINE(bugprone-use-after-move): the moved-from state is what is wanted
+  return copy;  // cppcheck-suppress accessMoved
+}
+
 std::vector<glm::dvec3> const& wiggle() {
   static std::vector<glm::dvec3> const p{{0, 0, 0},  {1, 2, 0.5}, {3, 1, 1},  {4, 4, 2},
                                          {6, 3, -1}, {7, 5, 0},   {9, 4, 1.5}};
@@ -40,8 +48,7 @@ std::vector<glm::dvec3> const& wiggle() {
 
 }  // namespace
 
-TEST_CASE("Frame functions on a segment equal those at the same point of its curve",
-          "[frames]") {
+TEST_CASE("Frame functions on a segment equal those at the same point of its curve", "[frames]") {
   Curve const curve(wiggle(), {.alpha = 0.5});
   for (std::size_t j = 0; j < curve.segment_count(); ++j) {
     auto const segment = curve.segment(j);
@@ -138,7 +145,7 @@ TEST_CASE("Evenly spaced frames equal frames at the same parameters given, also 
 
 TEST_CASE("Frame functions give NaN for NaN and on a moved-from curve", "[frames]") {
   double const nan = std::numeric_limits<double>::quiet_NaN();
-  Curve curve(wiggle());
+  Curve const curve(wiggle());
   auto const segment = curve.segment(2);
   for (double x : {nan}) {
     CHECK(std::isnan(crspline::unit_tangent(curve, x).x));
@@ -150,14 +157,12 @@ TEST_CASE("Frame functions give NaN for NaN and on a moved-from curve", "[frames
     CHECK(std::isnan(crspline::torsion(segment, x)));
     CHECK(std::isnan(crspline::frenet_frame(segment, x).tangent.x));
   }
-  Curve const taken(std::move(curve));
-  CHECK(std::isfinite(crspline::curvature(taken, 1.5)));
-  // NOLINTBEGIN(bugprone-use-after-move): the moved-from state is what is tested
-  CHECK(std::isnan(crspline::unit_tangent(curve, 1.0).x));
-  CHECK(std::isnan(crspline::curvature(curve, 1.0)));
-  CHECK(std::isnan(crspline::frenet_frame(curve, 1.0).binormal.x));
+  Curve const empty = moved_from(curve);
+  CHECK(std::isfinite(crspline::curvature(curve, 1.5)));
+  CHECK(std::isnan(crspline::unit_tangent(empty, 1.0).x));
+  CHECK(std::isnan(crspline::curvature(empty, 1.0)));
+  CHECK(std::isnan(crspline::frenet_frame(empty, 1.0).binormal.x));
   std::vector<Frame<double>> frames(4);
-  crspline::rotation_minimizing_frames(curve, frames);
+  crspline::rotation_minimizing_frames(empty, frames);
   CHECK(std::isnan(frames[0].normal.x));
-  // NOLINTEND(bugprone-use-after-move)
 }

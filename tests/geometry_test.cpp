@@ -5,6 +5,7 @@
 #include <crspline/frames.hpp>
 #include <crspline/measured.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -161,7 +162,8 @@ TEMPLATE_TEST_CASE("Arc lengths agree with brute force to the stated tolerance",
 
 TEST_CASE("A closed curve through points of a circle is nearly the circle", "[geometry]") {
   double const radius = 3.0;
-  Measured const curve{CatmullRomCurve<2, double>(circle_points(64, radius), {.alpha = 0.5, .closed = true})};
+  Measured const curve{
+      CatmullRomCurve<2, double>(circle_points(64, radius), {.alpha = 0.5, .closed = true})};
   CHECK(std::fabs(curve.length() - 2 * std::numbers::pi * radius) <= 1e-5 * radius);
   for (double x = 0; x < curve.t_max(); x += curve.t_max() / 97) {
     CHECK(std::fabs(crspline::curvature(curve, x) - 1 / radius) <= 1e-2 / radius);
@@ -231,8 +233,10 @@ TEST_CASE("closest agrees with brute force on thousands of queries", "[geometry]
   auto const p = crspline::test::random_points<3, double>(rng, 25);
   std::vector<Measured<CatmullRomCurve<3, double>>> curves;
   curves.emplace_back(CatmullRomCurve<3, double>(p, CurveOptions<double>{.alpha = 0.5}));
-  curves.emplace_back(CatmullRomCurve<3, double>(p, CurveOptions<double>{.kappa = 0.8, .closed = true}));
-  curves.emplace_back(CatmullRomCurve<3, double>(helix_points(30, 3), CurveOptions<double>{.alpha = 0.5}));
+  curves.emplace_back(
+      CatmullRomCurve<3, double>(p, CurveOptions<double>{.kappa = 0.8, .closed = true}));
+  curves.emplace_back(
+      CatmullRomCurve<3, double>(helix_points(30, 3), CurveOptions<double>{.alpha = 0.5}));
   for (auto const& curve : curves) {
     // Dense samples: the brute-force reference.
     std::vector<glm::dvec3> dense(200 * curve.segment_count() + 1);
@@ -313,7 +317,8 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
     double const ds = helix.length(at - h, at + h, 1e-14);
     double const by_frames =
         -glm::dot(after.binormal - before.binormal, crspline::frenet_frame(helix, at).normal) / ds;
-    INFO("segment " << j << " torsion " << crspline::torsion(helix, at) << " from frames " << by_frames);
+    INFO("segment " << j << " torsion " << crspline::torsion(helix, at) << " from frames "
+                    << by_frames);
     CHECK(std::fabs(crspline::torsion(helix, at) - by_frames) <= 1e-5 * (1 + std::fabs(by_frames)));
   }
   // The Frenet frame is orthonormal and its normal is the curvature direction.
@@ -363,7 +368,9 @@ TEST_CASE("Torsion and frames follow their definitions", "[geometry]") {
     turned -= 2 * std::numbers::pi * std::round(turned / (2 * std::numbers::pi));
     double const a = helix.t_min() + dx * double(first);
     double const b = helix.t_min() + dx * double(last);
-    auto g = [&](double u) { return crspline::torsion(helix, u) * glm::length(helix.derivative(u)); };
+    auto g = [&](double u) {
+      return crspline::torsion(helix, u) * glm::length(helix.derivative(u));
+    };
     int const n = 200;
     double sum = g(a) + g(b);
     for (int i = 1; i < n; ++i) {
@@ -444,7 +451,8 @@ TEST_CASE("Root isolation finds every root, also one on a subdivision point", "[
   std::vector<glm::vec3> const pf{{2, 3, 3}, {63.3270264f, 100, -2}};
   std::vector<glm::dvec3> const pd(pf.begin(), pf.end());
   Measured const curve{CatmullRomCurve<3, double>(pd, {.kappa = -59.3755, .alpha = 1.0})};
-  auto const minima = crspline::detail::speed_minima(crspline::detail::Velocity(curve.segment(0).to_power()));
+  auto const minima =
+      crspline::detail::speed_minima(crspline::detail::Velocity(curve.segment(0).to_power()));
   CHECK(std::fabs(minima[0] - 0.2065824903457685) <= 1e-9);
   CHECK(std::fabs(minima[1] - 0.5) <= 1e-9);
   CHECK(std::fabs(minima[2] - 0.7934175096542315) <= 1e-9);
@@ -477,4 +485,32 @@ TEST_CASE("closest finds the turnaround of a hold, on the subdivision point", "[
     }
   }
   CHECK(wrong == 0);
+}
+
+TEMPLATE_TEST_CASE("closest on a polyline traced with zero tangents (kappa = 0)", "[geometry]",
+                   float, double) {
+  // With kappa = 0 every segment is its chord, run with zero speed at both
+  // ends: the curve is the polyline through the points, and the nearest
+  // point is the closed-form nearest point on the nearest chord. The speed
+  // vanishing at both ends makes both ends roots of the closest-point
+  // polynomial, which must not hide the root between them.
+  using T = TestType;
+  using V = glm::vec<3, T>;
+  std::mt19937 rng(47);
+  auto const p = crspline::test::random_points<3, T>(rng, 8);
+  Measured const curve{CatmullRomCurve<3, T>(p, {.kappa = T(0)})};
+  std::uniform_real_distribution<T> coord(T(-30), T(30));
+  T const scale = T(100);
+  for (int k = 0; k < 2000; ++k) {
+    V const q(coord(rng), coord(rng), coord(rng));
+    T best = std::numeric_limits<T>::infinity();
+    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+      V const d = p[j + 1] - p[j];
+      T const u = std::clamp(glm::dot(q - p[j], d) / glm::dot(d, d), T(0), T(1));
+      best = std::min(best, glm::length(p[j] + u * d - q));
+    }
+    auto const found = curve.closest(q);
+    INFO("query " << str(q) << " found " << found.distance << " closed form " << best);
+    CHECK(std::fabs(found.distance - best) <= T(64) * std::numeric_limits<T>::epsilon() * scale);
+  }
 }

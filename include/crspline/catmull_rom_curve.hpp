@@ -220,9 +220,7 @@ class CatmullRomCurve {
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   template <int Order = 0>
   requires derivative_order<Order>
-  void sample(std::span<vec_type> out) const noexcept {
-    core_.template sample<Order>(out);
-  }
+  void sample(std::span<vec_type> out) const noexcept { core_.template sample<Order>(out); }
 
   /// @brief Writes the value at each parameter of xs into out.
   ///

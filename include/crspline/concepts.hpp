@@ -56,7 +56,8 @@ concept curve = requires(C const& c, typename C::value_type x) {
 /// segment on its unit parameter with `to_power()`), `knots()` (segment i
 /// spans knots()[i] to knots()[i + 1]), `find_segment(x)` and `closed()`.
 template <typename C>
-concept piecewise_curve = curve<C> && requires(C const& c, typename C::value_type x, std::size_t i) {
+concept piecewise_curve = curve<C> &&
+    requires(C const& c, typename C::value_type x, std::size_t i) {
   { c.segment_count() } -> std::convertible_to<std::size_t>;
   { c.segment(i).to_power() } -> std::convertible_to<std::array<typename C::vec_type, 4>>;
   { c.knots() } -> std::convertible_to<std::span<typename C::value_type const>>;

@@ -45,7 +45,7 @@ struct CurveError {
   /// component (0 = x). For `zero_knot_interval`: the second point. For
   /// `knot_precision_lost`: the scalar type's significand bits.
   std::size_t count = 0;
-  double value = 0;       ///< the offending value, where there is one
+  double value = 0;  ///< the offending value, where there is one
 
   /// @brief A one-line description that says what is wrong and where.
   [[nodiscard]] std::string message() const {
@@ -151,9 +151,8 @@ namespace detail {
 [[noreturn]] inline void raise_size_mismatch(char const* function, std::size_t in,
                                              std::size_t out) {
   char buffer[160];
-  std::snprintf(buffer, sizeof buffer,
-                "crspline::%s: %zu parameters but room for %zu results", function,
-                in, out);
+  std::snprintf(buffer, sizeof buffer, "crspline::%s: %zu parameters but room for %zu results",
+                function, in, out);
 #if CRSPLINE_HAS_EXCEPTIONS
   throw std::invalid_argument(buffer);
 #else

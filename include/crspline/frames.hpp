@@ -45,12 +45,12 @@ namespace detail {
 // them together, four calls otherwise.
 template <curve C>
 [[nodiscard]] std::array<typename C::vec_type, 4> jet(C const& c,
-                                                       typename C::value_type x) noexcept {
+                                                      typename C::value_type x) noexcept {
   if constexpr (requires { c.derivatives(x); }) {
     return c.derivatives(x);
   } else {
-    return {c.template derivative<0>(x), c.template derivative<1>(x),
-            c.template derivative<2>(x), c.template derivative<3>(x)};
+    return {c.template derivative<0>(x), c.template derivative<1>(x), c.template derivative<2>(x),
+            c.template derivative<3>(x)};
   }
 }
 
@@ -189,8 +189,7 @@ template <curve C>
 /// for NaN x. The same at the same point whatever the parametrization.
 /// @tparam C a `curve`
 template <curve C>
-[[nodiscard]] typename C::vec_type curvature_vector(C const& c,
-                                                    typename C::value_type x) noexcept {
+[[nodiscard]] typename C::vec_type curvature_vector(C const& c, typename C::value_type x) noexcept {
   std::array<typename C::vec_type, 4> const d = detail::jet(c, x);
   if (!detail::all_finite(d[1]) || !detail::all_finite(d[2])) {
     return typename C::vec_type(std::numeric_limits<typename C::value_type>::quiet_NaN());

@@ -187,8 +187,8 @@ class Measured : public Curve {
       return this->t_max();
     }
     std::size_t const j = segment_at_length(s);
-    std::array<T, 2> const found = detail::solve_length(velocity(j), minima_[j], s - arc_[j],
-                                                        length_tolerance(j), T(0), T(0));
+    std::array<T, 2> const found =
+        detail::solve_length(velocity(j), minima_[j], s - arc_[j], length_tolerance(j), T(0), T(0));
     return at_local(j, found[0]);
   }
 
@@ -358,11 +358,11 @@ class Measured : public Curve {
     return default_length_tolerance<T> * std::fmax(seg, arc_.back() / T(segments()));
   }
 
-  std::vector<T> arc_;                            // arc length up to each knot
-  std::vector<detail::SpeedMinima<T>> minima_;    // where each segment's speed dips
-  std::vector<vec_type> box_lo_;                  // exact box of each segment
+  std::vector<T> arc_;                          // arc length up to each knot
+  std::vector<detail::SpeedMinima<T>> minima_;  // where each segment's speed dips
+  std::vector<vec_type> box_lo_;                // exact box of each segment
   std::vector<vec_type> box_hi_;
-  detail::BoxTree<L, T, Q> tree_;                 // over box_lo_, box_hi_
+  detail::BoxTree<L, T, Q> tree_;  // over box_lo_, box_hi_
 };
 
 /// @brief `crspline::Measured m(curve)` measures a copy of the curve,

@@ -24,8 +24,8 @@
 #include <type_traits>
 #include <vector>
 
-#include <glm/geometric.hpp>
 #include <fuzzer/FuzzedDataProvider.h>
+#include <glm/geometric.hpp>
 
 namespace {
 
@@ -84,10 +84,9 @@ double gauss_length(Curve const& curve, std::size_t panels) {
     auto const s = curve.segment(j);
     // Moved to the origin and scaled to its size, so that squares stay in
     // range (the speed depends on neither); scaled back below.
-    double const size = std::max({largest(glm::vec<L, double>(s.m0)),
-                                  largest(glm::vec<L, double>(s.m1)),
-                                  largest(glm::vec<L, double>(s.p1) - glm::vec<L, double>(s.p0)),
-                                  1e-300});
+    double const size =
+        std::max({largest(glm::vec<L, double>(s.m0)), largest(glm::vec<L, double>(s.m1)),
+                  largest(glm::vec<L, double>(s.p1) - glm::vec<L, double>(s.p0)), 1e-300});
     crspline::HermiteSegment<L, double> const d{
         glm::vec<L, double>(0), glm::vec<L, double>(s.m0) / size,
         (glm::vec<L, double>(s.p1) - glm::vec<L, double>(s.p0)) / size,
@@ -276,7 +275,26 @@ void exercise(FuzzedDataProvider& in) {
     T const refined = std::min(glm::length(reference[best] - q),
                                glm::length(segment.position((lo + hi) / T(2)) - q));
     T const reach = T(64) * eps * (extent + largest(q));
-    require(near.distance <= refined + reach, "closest is no farther than a refined dense search");
+    if (!(near.distance <= refined + reach)) {
+      std::fprintf(stderr, "closest %.17g at %.17g, search %.17g at segment %zu, q %s\n",
+                   double(near.distance), double(near.parameter), double(refined), j,
+                   std::to_string(double(q[0])).c_str());
+      for (glm::length_t c = 0; c < L; ++c) {
+        std::fprintf(stderr, "q[%d] = %.9g\n", int(c), double(q[c]));
+      }
+      for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+        auto const seg = curve.segment(k);
+        std::fprintf(stderr, "knot %.9g\n", double(curve.knots()[k]));
+        for (auto const& v : {seg.p0, seg.m0, seg.p1, seg.m1}) {
+          for (glm::length_t c = 0; c < L; ++c) {
+            std::fprintf(stderr, "%.9g ", double(v[c]));
+          }
+          std::fprintf(stderr, "| ");
+        }
+        std::fprintf(stderr, "\n");
+      }
+      require(false, "closest is no farther than a refined dense search");
+    }
     if constexpr (L == 3) {
       require(std::isfinite(crspline::torsion(curve, x)), "torsion is finite");
       auto const f = crspline::frenet_frame(curve, x);
@@ -297,9 +315,8 @@ void exercise(FuzzedDataProvider& in) {
   curve.sample(samples);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     require(finite(samples[k]), "sample is finite");
-    T const step = samples.size() > 1
-                       ? (curve.t_max() - curve.t_min()) / T(samples.size() - 1)
-                       : T(0);
+    T const step =
+        samples.size() > 1 ? (curve.t_max() - curve.t_min()) / T(samples.size() - 1) : T(0);
     T const x = k + 1 == samples.size() && k > 0 ? curve.t_max() : curve.t_min() + T(k) * step;
     require(largest(samples[k] - curve.position(x)) <= same, "sample agrees with position");
   }

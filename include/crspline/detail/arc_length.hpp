@@ -29,8 +29,7 @@ struct Velocity {
   std::array<glm::vec<L, T, Q>, 3> d;
   PowerOfTwo<T> scale;
 
-  explicit Velocity(PowerSegment<L, T, Q> const& a) noexcept
-      : d{a[1], T(2) * a[2], T(3) * a[3]} {
+  explicit Velocity(PowerSegment<L, T, Q> const& a) noexcept : d{a[1], T(2) * a[2], T(3) * a[3]} {
     T largest(0);
     for (glm::vec<L, T, Q> const& v : d) {
       for (glm::length_t c = 0; c < L; ++c) {
@@ -112,8 +111,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // between the speed minima, where the integrand is smooth and the
 // quadrature's error estimate reliable.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] T segment_length(Velocity<L, T, Q> const& v, SpeedMinima<T> const& minima, T t0,
-                               T t1, T tolerance) noexcept {
+[[nodiscard]] T segment_length(Velocity<L, T, Q> const& v, SpeedMinima<T> const& minima, T t0, T t1,
+                               T tolerance) noexcept {
   if (!(t1 > t0)) {
     return T(0);
   }

@@ -50,7 +50,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::size_t const intervals = options.closed ? n : n - 1;
   knots.resize(intervals + 1);
   knots[0] = T(0);
-  if (options.alpha == T(0) && intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
+  if (options.alpha == T(0) &&
+      intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
     // Uniform knots 0, 1, 2, ...: exact integers in T this far, as the sums below give.
     for (std::size_t j = 1; j <= intervals; ++j) {
       knots[j] = T(j);
@@ -94,8 +95,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // seed's end rule kappa (p1 - p0) / (x1 - x0).
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] glm::vec<L, T, Q> catmull_rom_tangent(std::span<glm::vec<L, T, Q> const> points,
-                                           std::span<T const> knots, std::size_t j,
-                                           CurveOptions<T> const& options) noexcept {
+                                                    std::span<T const> knots, std::size_t j,
+                                                    CurveOptions<T> const& options) noexcept {
   std::size_t const n = points.size();
   T const kappa = options.kappa;
   if (!options.closed && j == 0) {

@@ -61,21 +61,29 @@ template <scalar T, std::size_t N>
   return changes;
 }
 
-// The bracketed root of p in [lo, hi] (p changes sign once inside)
-// to the last bits of T: Newton steps, replaced by bisection whenever one
-// would leave the shrinking bracket or fails to halve it.
+// The bracketed root of p in [lo, hi] (p changes sign once inside; b its
+// Bernstein coefficients there) to the last bits of T: Newton steps,
+// replaced by bisection whenever one would leave the shrinking bracket or
+// fails to halve it.
 template <scalar T, std::size_t N>
-[[nodiscard]] T refine_root(std::array<T, N> const& c, T lo, T hi) noexcept {
+[[nodiscard]] T refine_root(std::array<T, N> const& c, std::array<T, N> const& b, T lo,
+                            T hi) noexcept {
   std::array<T, N - 1> d{};
   for (std::size_t k = 1; k < N; ++k) {
     d[k - 1] = T(k) * c[k];
   }
-  // Which way p crosses: from the end whose value is farther from zero. At
-  // a subdivision point that is itself (nearly) a root, Horner's value can
-  // have the wrong sign by rounding, which would send the search there.
-  T const f_lo = horner(c, lo);
-  T const f_hi = horner(c, hi);
-  bool const rising = std::fabs(f_hi) > std::fabs(f_lo) ? f_hi > T(0) : f_lo < T(0);
+  // Which way p crosses: just right of lo p has the sign of the first
+  // non-zero Bernstein coefficient. The values at the ends can say nothing
+  // (an end that is itself a root, as where a segment's speed vanishes) or
+  // the wrong thing (Horner's rounding at a subdivision point that is nearly
+  // a root), either of which would send the search to an end.
+  bool rising = false;
+  for (T v : b) {
+    if (v != T(0)) {
+      rising = v < T(0);
+      break;
+    }
+  }
   T t = lo + (hi - lo) / T(2);
   T width = hi - lo;
   for (int i = 0; i < 2 * std::numeric_limits<T>::digits; ++i) {
@@ -115,7 +123,7 @@ void isolate_roots(std::array<T, N> const& c, std::array<T, N> const& b, T lo, T
     return;
   }
   if (changes == 1) {
-    found(refine_root(c, lo, hi));
+    found(refine_root(c, b, lo, hi));
     return;
   }
   T const mid = lo + (hi - lo) / T(2);

@@ -49,7 +49,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return a;
 }
 
-
 // p! / (p - Order)!: what differentiating t^p Order times leaves in front.
 template <int Order>
 [[nodiscard]] constexpr int falling_factorial(int p) noexcept {

@@ -24,9 +24,8 @@ template <scalar T>
     T const offset = x - lo;
     // x - lo overflows for x and lo of opposite signs near T's limit;
     // both remainders are exact, and their difference lies in (-2P, 2P).
-    T r = std::isfinite(offset) || !std::isfinite(x)
-              ? std::fmod(offset, period)
-              : std::fmod(x, period) - std::fmod(lo, period);
+    T r = std::isfinite(offset) || !std::isfinite(x) ? std::fmod(offset, period)
+                                                     : std::fmod(x, period) - std::fmod(lo, period);
     while (r < T(0)) {
       r += period;
     }
@@ -85,8 +84,8 @@ class KnotIndex {
         next = i < segments ? bucket_of(knots[i]) : count;
       }
     }
-    buckets_[count] = Bucket{std::numeric_limits<T>::infinity(),
-                             static_cast<std::uint32_t>(segments - 1)};
+    buckets_[count] =
+        Bucket{std::numeric_limits<T>::infinity(), static_cast<std::uint32_t>(segments - 1)};
   }
 
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last

@@ -85,8 +85,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   }
   if (largest == T(0) || !std::isfinite(largest)) {
     // Zero, infinity, or NaN when a component is NaN (the loop skipped it).
-    return all_finite(v) || !std::isfinite(largest) ? largest
-                                                    : std::numeric_limits<T>::quiet_NaN();
+    return all_finite(v) || !std::isfinite(largest) ? largest : std::numeric_limits<T>::quiet_NaN();
   }
   T sum(0);
   for (glm::length_t i = 0; i < L; ++i) {
