@@ -36,7 +36,7 @@ static_assert(crspline::curve3<Curve> && !crspline::curve3<CatmullRomCurve<2, do
 Curve moved_from(Curve copy) {
   Curve const taken(std::move(copy));
   (void)taken;
-  // NOLINTNEXTLINE(bugprone-use-after-move): the moved-from state is what is wanted
+  // NOLINTNEXTLINE(bugprone-use-after-move,clang-analyzer-cplusplus.Move): wanted here
   return copy;  // cppcheck-suppress accessMoved
 }
 

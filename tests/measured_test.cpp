@@ -96,6 +96,7 @@ TEST_CASE("A length beyond the scalar's range is refused by Measured, not by the
   // Back and forth 40 times over 1e37 in float: the curve and its
   // derivatives are fine, its length (4e38) is not.
   std::vector<glm::vec2> p;
+  p.reserve(41);
   for (int i = 0; i <= 40; ++i) {
     p.emplace_back(i % 2 == 0 ? 0.0f : 1e37f, 0.0f);
   }
@@ -117,6 +118,7 @@ TEST_CASE("A length beyond the scalar's range is refused by Measured, not by the
 TEST_CASE("length() raises NaN, negative and tiny tolerances to the minimum, quickly",
           "[measured]") {
   std::vector<glm::dvec3> p;
+  p.reserve(1000);
   for (int i = 0; i < 1000; ++i) {
     p.emplace_back(std::cos(0.1 * i) * 10, std::sin(0.13 * i) * 10, 0.01 * i);
   }

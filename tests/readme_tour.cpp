@@ -5,7 +5,15 @@
 
 #include <vector>
 
+#include <cstdio>
+#include <exception>
+
 int main() {
+  try {
 #include "readme_tour.inc"
+  } catch (std::exception const& e) {
+    std::fprintf(stderr, "README tour: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

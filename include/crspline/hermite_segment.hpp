@@ -61,7 +61,7 @@ struct HermiteSegment {
   [[nodiscard]] CRSPLINE_FUNC constexpr vec_type derivative(T t) const noexcept {
     if constexpr (Order == 3) {
       // The third derivative does not depend on t: pass NaN on by hand.
-      if (t != t) {
+      if (t != t) {  // NOLINT(misc-redundant-expression): constexpr NaN test (isnan is not)
         return vec_type(std::numeric_limits<T>::quiet_NaN());
       }
     }

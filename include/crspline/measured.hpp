@@ -282,7 +282,7 @@ class Measured : public Curve {
 
  private:
   struct Unchecked {};
-  Measured(Curve&& curve, Unchecked) : Curve(std::move(curve)) {}
+  Measured(Curve&& curve, [[maybe_unused]] Unchecked tag) : Curve(std::move(curve)) {}
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
 

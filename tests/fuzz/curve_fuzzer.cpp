@@ -183,6 +183,13 @@ void exercise(FuzzedDataProvider& in) {
   require(finite(box.min) && finite(box.max), "bounds are finite");
   T const eps = std::numeric_limits<T>::epsilon();
   T const extent = std::max(largest(box.min), largest(box.max));
+  // S of docs/accuracy.md: rounding is relative to the segments' data, the
+  // unit-parameter tangents included, which can dwarf the points.
+  T data_scale = extent;
+  for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+    auto const s = curve.segment(j);
+    data_scale = std::max({data_scale, largest(s.m0), largest(s.m1)});
+  }
   auto const reference = dense(curve, 64);
   for (auto const& p : reference) {
     for (glm::length_t c = 0; c < L; ++c) {
@@ -274,7 +281,7 @@ void exercise(FuzzedDataProvider& in) {
     }
     T const refined = std::min(glm::length(reference[best] - q),
                                glm::length(segment.position((lo + hi) / T(2)) - q));
-    T const reach = T(64) * eps * (extent + largest(q));
+    T const reach = T(64) * eps * (data_scale + largest(q));
     if (!(near.distance <= refined + reach)) {
       std::fprintf(stderr, "closest %.17g at %.17g, search %.17g at segment %zu, q %s\n",
                    double(near.distance), double(near.parameter), double(refined), j,
@@ -306,7 +313,7 @@ void exercise(FuzzedDataProvider& in) {
   curve.evaluate(xs, out);
   // Batch kernels fold the chain rule into the coefficients: equal to the
   // single-point values up to rounding of the data's scale.
-  T const same = T(64) * eps * (extent + T(1));
+  T const same = T(64) * eps * (data_scale + T(1));
   for (std::size_t k = 0; k < xs.size(); ++k) {
     require(finite(out[k]), "evaluate is finite");
     require(largest(out[k] - curve.position(xs[k])) <= same, "evaluate agrees with position");

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
@@ -18,31 +19,36 @@ namespace crspline::detail {
 // (c(t) - q) . c'(t), the derivative of half the squared distance. Both the
 // segment and q are multiplied by the power of two s first, so that the
 // products neither overflow nor underflow; the distance is in those units.
+// Float segments are solved in double: the quintic's coefficients cancel
+// heavily where tangents are long against the points, and float's rounding
+// of them moves the root far more than float's rounding of the answer.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::array<T, 2> closest_on_segment(PowerSegment<L, T, Q> const& a,
                                                   glm::vec<L, T, Q> const& q, T s) noexcept {
-  std::array<glm::vec<L, T, Q>, 4> c{a[0] * s - q * s, a[1] * s, a[2] * s, a[3] * s};
-  std::array<glm::vec<L, T, Q>, 3> const d{c[1], T(2) * c[2], T(3) * c[3]};
-  std::array<T, 6> f{};
+  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  using V = glm::vec<L, W, Q>;
+  std::array<V, 4> const c{V(a[0] * s - q * s), V(a[1] * s), V(a[2] * s), V(a[3] * s)};
+  std::array<V, 3> const d{c[1], W(2) * c[2], W(3) * c[3]};
+  std::array<W, 6> f{};
   for (std::size_t i = 0; i < 4; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
       f[i + j] += glm::dot(c[i], d[j]);
     }
   }
-  auto const distance2 = [&](T t) {
-    glm::vec<L, T, Q> const r = ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
+  auto const distance2 = [&](W t) {
+    V const r = ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
     return glm::dot(r, r);
   };
-  std::array<T, 2> best{T(0), distance2(T(0))};
-  auto const consider = [&](T t) {
-    T const d2 = distance2(t);
+  std::array<W, 2> best{W(0), distance2(W(0))};
+  auto const consider = [&](W t) {
+    W const d2 = distance2(t);
     if (d2 < best[1]) {
       best = {t, d2};
     }
   };
-  consider(T(1));
+  consider(W(1));
   roots_in_unit_interval(f, consider);
-  return best;
+  return {static_cast<T>(best[0]), static_cast<T>(best[1])};
 }
 
 }  // namespace crspline::detail
