@@ -2,6 +2,7 @@
 """Turns crspline_bench's JSON output into the Markdown of bench/README.md.
 
     python3 bench/make_table.py bench/results/latest.json
+    python3 bench/make_table.py --construction bench/results/construction.json
 
 Uses the median of the repetitions of every benchmark and divides it by the
 store-only kernel, by GLM's per-segment loop and by Boost.Math's catmull_rom
@@ -16,7 +17,7 @@ from collections import defaultdict
 ORDER = ["store_only", "plain_loop", "glm_catmull_rom", "boost_sequential", "boost_random",
          "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
          "evaluate_sorted_centripetal", "evaluate_random_centripetal",
-         "single_point_uniform", "single_point_random_centripetal", "construct_centripetal"]
+         "single_point_uniform", "single_point_random_centripetal"]
 VECTORS = ["vec3", "dvec3", "vec2", "dvec2", "vec4", "dvec4"]
 
 
@@ -92,7 +93,39 @@ def print_targets(table):
     print()
 
 
+def print_construction(path):
+    """crspline_construction_bench: build rates beside Boost.Math's, heap per segment, and
+    how the cost per point grows from the smallest N to the largest."""
+    with open(path) as f:
+        data = json.load(f)
+    rate = defaultdict(dict)
+    heap = defaultdict(dict)
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        kind, n = b.get("run_name", b["name"]).split("/")
+        rate[kind][int(n)] = b["items_per_second"]
+        heap[kind][int(n)] = b.get("heap_bytes_per_segment", 0)
+    sizes = sorted(rate["boost_build"])
+    print("| build | N | M points/s | ÷ Boost.Math | heap bytes per segment |")
+    print("| --- | ---: | ---: | ---: | ---: |")
+    for kind in ["boost_build", "crspline_build", "measured_build"]:
+        for n in sizes:
+            ratio = rate[kind][n] / rate["boost_build"][n]
+            print(f"| {kind} | {n:,} | {rate[kind][n] / 1e6:,.2f} | {ratio:.3f} | "
+                  f"{heap[kind][n]:.1f} |")
+    print()
+    print("| cost per point, N = {:,} ÷ N = {:,} | growth |".format(sizes[-1], sizes[0]))
+    print("| --- | ---: |")
+    for kind in ["boost_build", "crspline_build", "measured_build"]:
+        print(f"| {kind} | {rate[kind][sizes[0]] / rate[kind][sizes[-1]]:.2f}x |")
+    print()
+
+
 def main():
+    if sys.argv[1] == "--construction":
+        print_construction(sys.argv[2])
+        return
     context, table = load(sys.argv[1])
     print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
           f"run {context.get('date', '')}\n")

@@ -186,10 +186,15 @@ void exercise(FuzzedDataProvider& in) {
   // S of docs/accuracy.md: rounding is relative to the segments' data, the
   // unit-parameter tangents included, which can dwarf the points.
   T data_scale = extent;
+  T speed_scale(0);  // bounds |dc/dx|: the unit-parameter data over the interval
   for (std::size_t j = 0; j < curve.segment_count(); ++j) {
     auto const s = curve.segment(j);
     data_scale = std::max({data_scale, largest(s.m0), largest(s.m1)});
+    T const h = curve.knots()[j + 1] - curve.knots()[j];
+    speed_scale = std::max(
+        speed_scale, T(4) * std::max({largest(s.m0), largest(s.m1), largest(s.p1 - s.p0)}) / h);
   }
+  T const knot_scale = std::max(std::fabs(curve.t_min()), std::fabs(curve.t_max()));
   auto const reference = dense(curve, 64);
   for (auto const& p : reference) {
     for (glm::length_t c = 0; c < L; ++c) {
@@ -247,8 +252,14 @@ void exercise(FuzzedDataProvider& in) {
     T const s = in.ConsumeProbability<T>() * total;
     T const at = curve.parameter_at_length(s);
     require(std::isfinite(at), "parameter_at_length is finite");
-    require(std::fabs(curve.length(curve.t_min(), at) - s) <= T(1e-3) * total + slack,
-            "parameter_at_length inverts length");
+    // As for closest below: the parameter is rounded to the ulp of the knots.
+    T const quantum = T(4) * eps * knot_scale * speed_scale;
+    if (!(std::fabs(curve.length(curve.t_min(), at) - s) <= T(1e-3) * total + slack + quantum)) {
+      std::fprintf(stderr, "s %.17g total %.17g at %.17g length there %.17g, %zu segments\n",
+                   double(s), double(total), double(at), double(curve.length(curve.t_min(), at)),
+                   curve.segment_count());
+      require(false, "parameter_at_length inverts length");
+    }
     V q;
     for (glm::length_t i2 = 0; i2 < L; ++i2) {
       q[i2] = in.ConsumeFloatingPointInRange<T>(T(-200), T(200));
@@ -281,7 +292,9 @@ void exercise(FuzzedDataProvider& in) {
     }
     T const refined = std::min(glm::length(reference[best] - q),
                                glm::length(segment.position((lo + hi) / T(2)) - q));
-    T const reach = T(64) * eps * (data_scale + largest(q));
+    // The answer is reported at a curve parameter, itself rounded to the
+    // ulp of the knots: that moves the point by up to speed x ulp.
+    T const reach = T(64) * eps * (data_scale + largest(q)) + quantum;
     if (!(near.distance <= refined + reach)) {
       std::fprintf(stderr, "closest %.17g at %.17g, search %.17g at segment %zu, q %s\n",
                    double(near.distance), double(near.parameter), double(refined), j,
