@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <random>
 #include <utility>
@@ -132,10 +133,31 @@ void boost_build(benchmark::State& state) {
 }
 #endif
 
+// The floor under any build that needs fresh memory: obtaining and first
+// touching 80 bytes a point (what a crspline curve holds), one store per
+// 4 KiB page, and nothing else. Where the allocator returns memory to the
+// system between builds, every build pays this.
+void fresh_memory(benchmark::State& state) {
+  auto const points = static_cast<std::size_t>(state.range(0));
+  std::size_t const bytes = 80 * points;
+  for (auto _ : state) {
+    std::unique_ptr<char[]> const block(new char[bytes]);
+    for (std::size_t i = 0; i < bytes; i += 4096) {
+      block[i] = 1;
+    }
+    benchmark::DoNotOptimize(block.get());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(points));
+  state.counters["heap_bytes_per_segment"] = 80;
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   b->Arg(1024)->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
 }
 
+BENCHMARK(fresh_memory)->Apply(sizes);
 BENCHMARK(crspline_build)->Apply(sizes);
 BENCHMARK(measured_build)->Apply(sizes);
 #if CRSPLINE_BENCH_BOOST

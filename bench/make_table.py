@@ -109,7 +109,9 @@ def print_construction(path):
     sizes = sorted(rate["boost_build"])
     print("| build | N | M points/s | ÷ Boost.Math | heap bytes per segment |")
     print("| --- | ---: | ---: | ---: | ---: |")
-    for kind in ["boost_build", "crspline_build", "measured_build"]:
+    for kind in ["fresh_memory", "boost_build", "crspline_build", "measured_build"]:
+        if kind not in rate:
+            continue
         for n in sizes:
             ratio = rate[kind][n] / rate["boost_build"][n]
             print(f"| {kind} | {n:,} | {rate[kind][n] / 1e6:,.2f} | {ratio:.3f} | "

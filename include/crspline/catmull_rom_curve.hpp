@@ -2,6 +2,7 @@
 /// @brief `crspline::CatmullRomCurve`: an interpolating cubic curve through points.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <initializer_list>
@@ -256,6 +257,7 @@ class CatmullRomCurve {
       return e;
     }
     core_type core;
+    core.allocate(points.size(), options.closed ? points.size() : points.size() - 1);
     if (auto e = detail::make_knots(points, options, core.knots)) {
       return e;
     }
@@ -277,14 +279,15 @@ class CatmullRomCurve {
       return e;
     }
     core_type core;
-    core.knots.assign(knots.begin(), knots.end());
+    core.allocate(points.size(), knots.size() - 1);
+    std::copy(knots.begin(), knots.end(), core.knots.begin());
     return finish(points, options, core, out);
   }
 
   [[nodiscard]] static std::optional<CurveError> finish(std::span<vec_type const> points,
                                                         options_type const& options,
                                                         core_type& core, core_type& out) {
-    core.points.assign(points.begin(), points.end());
+    std::copy(points.begin(), points.end(), core.points.begin());
     core.closed = options.closed;
     detail::catmull_rom_tangents(points, std::span<T const>(core.knots), options, core.tangents);
     if (auto e = core.finish()) {

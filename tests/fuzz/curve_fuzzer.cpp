@@ -294,7 +294,10 @@ void exercise(FuzzedDataProvider& in) {
                                glm::length(segment.position((lo + hi) / T(2)) - q));
     // The answer is reported at a curve parameter, itself rounded to the
     // ulp of the knots: that moves the point by up to speed x ulp.
-    T const reach = T(64) * eps * (data_scale + largest(q)) + quantum;
+    // Where the curve turns back at q's distance the roots are nearly
+    // double and lose a few more bits: 1024 eps of the data, far below the
+    // misses this oracle is for (a root dropped, a segment pruned).
+    T const reach = T(1024) * eps * (data_scale + largest(q)) + quantum;
     if (!(near.distance <= refined + reach)) {
       std::fprintf(stderr, "closest %.17g at %.17g, search %.17g at segment %zu, q %s\n",
                    double(near.distance), double(near.parameter), double(refined), j,

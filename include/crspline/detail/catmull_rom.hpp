@@ -8,7 +8,6 @@
 #include <limits>
 #include <optional>
 #include <span>
-#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -40,15 +39,14 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return std::pow(robust_length(d), alpha);
 }
 
-// Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha, with the closing
-// interval appended for a loop.
+// Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha into knots (one per
+// point, and the closing knot of a loop).
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::optional<CurveError> make_knots(std::span<glm::vec<L, T, Q> const> points,
                                                    CurveOptions<T> const& options,
-                                                   std::vector<T>& knots) {
+                                                   std::span<T> knots) noexcept {
   std::size_t const n = points.size();
-  std::size_t const intervals = options.closed ? n : n - 1;
-  knots.resize(intervals + 1);
+  std::size_t const intervals = knots.size() - 1;  // n - 1, or n for a loop
   knots[0] = T(0);
   if (options.alpha == T(0) &&
       intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
@@ -128,9 +126,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // without its branches for the ends and the seam of a loop.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T const> knots,
-                          CurveOptions<T> const& options, std::vector<glm::vec<L, T, Q>>& out) {
+                          CurveOptions<T> const& options,
+                          std::span<glm::vec<L, T, Q>> out) noexcept {
   std::size_t const n = points.size();
-  out.resize(n);
   T const kappa = options.kappa;
   if (options.alpha == T(0)) {
     for (std::size_t j = 1; j + 1 < n; ++j) {

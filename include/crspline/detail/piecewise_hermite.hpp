@@ -8,9 +8,12 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
+#include <new>
 #include <optional>
 #include <span>
-#include <vector>
+#include <type_traits>
+#include <utility>
 
 #include "../concepts.hpp"
 #include "../error.hpp"
@@ -33,13 +36,101 @@ namespace crspline::detail {
 template <glm::length_t L, scalar T, glm::qualifier Q>
 struct PiecewiseHermite {
   using vec_type = glm::vec<L, T, Q>;
+  using Bucket = typename KnotIndex<T>::Bucket;
 
-  std::vector<vec_type> points;
-  std::vector<T> knots;  // points.size() (+1 when closed)
-  std::vector<vec_type> tangents;
-  std::vector<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
+  // Views of one allocation, `storage`: one allocation a curve, so that an
+  // allocator that keeps freed blocks for reuse serves a rebuilt curve
+  // without asking the system for fresh pages.
+  std::span<vec_type> points;
+  std::span<T> knots;  // points.size() (+1 when closed)
+  std::span<vec_type> tangents;
+  std::span<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
+  std::span<Bucket> buckets;                 // the lookup's
   KnotIndex<T> index;
   bool closed = false;
+  std::unique_ptr<std::byte[]> storage;
+
+  static_assert(std::is_trivially_copyable_v<vec_type> &&
+                std::is_trivially_destructible_v<vec_type>);
+  static_assert(std::is_trivially_copyable_v<Bucket> && std::is_trivially_destructible_v<Bucket>);
+
+  PiecewiseHermite() = default;
+  ~PiecewiseHermite() = default;
+
+  PiecewiseHermite(PiecewiseHermite const& other) : closed(other.closed) {
+    if (!other.storage) {
+      return;
+    }
+    allocate(other.points.size(), other.knots.size() - 1);
+    std::copy(other.points.begin(), other.points.end(), points.begin());
+    std::copy(other.knots.begin(), other.knots.end(), knots.begin());
+    std::copy(other.tangents.begin(), other.tangents.end(), tangents.begin());
+    std::copy(other.upper.begin(), other.upper.end(), upper.begin());
+    std::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
+    index = other.index;
+    index.rebind(buckets);
+  }
+
+  // The views move with the allocation; the source is left empty, which
+  // evaluates to NaN.
+  PiecewiseHermite(PiecewiseHermite&& other) noexcept
+      : points(std::exchange(other.points, {})),
+        knots(std::exchange(other.knots, {})),
+        tangents(std::exchange(other.tangents, {})),
+        upper(std::exchange(other.upper, {})),
+        buckets(std::exchange(other.buckets, {})),
+        index(std::exchange(other.index, {})),
+        closed(other.closed),
+        storage(std::move(other.storage)) {}
+
+  PiecewiseHermite& operator=(PiecewiseHermite const& other) {
+    if (this != &other) {
+      *this = PiecewiseHermite(other);
+    }
+    return *this;
+  }
+
+  PiecewiseHermite& operator=(PiecewiseHermite&& other) noexcept {
+    if (this != &other) {
+      points = std::exchange(other.points, {});
+      knots = std::exchange(other.knots, {});
+      tangents = std::exchange(other.tangents, {});
+      upper = std::exchange(other.upper, {});
+      buckets = std::exchange(other.buckets, {});
+      index = std::exchange(other.index, {});
+      closed = other.closed;
+      storage = std::move(other.storage);
+    }
+    return *this;
+  }
+
+  // Lays out n points and tangents, count segments' coefficients, count + 1
+  // knots and the lookup's buckets in one block; the values are left for the
+  // builder to write.
+  void allocate(std::size_t n, std::size_t count) {
+    constexpr std::size_t align = alignof(std::max_align_t);
+    static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
+    auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
+    std::size_t const at_tangents = rounded(n * sizeof(vec_type));
+    std::size_t const at_upper = at_tangents + rounded(n * sizeof(vec_type));
+    std::size_t const at_knots = at_upper + rounded(count * sizeof(std::array<vec_type, 3>));
+    std::size_t const at_buckets = at_knots + rounded((count + 1) * sizeof(T));
+    std::size_t const total = at_buckets + KnotIndex<T>::bucket_count(count) * sizeof(Bucket);
+    storage = std::make_unique_for_overwrite<std::byte[]>(total);
+    points = place<vec_type>(0, n);
+    tangents = place<vec_type>(at_tangents, n);
+    upper = place<std::array<vec_type, 3>>(at_upper, count);
+    knots = place<T>(at_knots, count + 1);
+    buckets = place<Bucket>(at_buckets, KnotIndex<T>::bucket_count(count));
+  }
+
+  // Starts the lifetime of count objects of type U at byte offset `at`
+  // (default initialization: nothing is written for these trivial types).
+  template <typename U>
+  [[nodiscard]] std::span<U> place(std::size_t at, std::size_t count) noexcept {
+    U* const first = ::new (static_cast<void*>(storage.get() + at)) U[count];
+    return {first, count};
+  }
 
   struct Location {
     std::size_t index;  // segment
@@ -63,7 +154,6 @@ struct PiecewiseHermite {
         return e;
       }
     }
-    upper.resize(count);
     std::size_t const n = points.size();
     for (std::size_t j = 0; j < count; ++j) {
       std::size_t const next = j + 1 == n ? 0 : j + 1;
@@ -75,7 +165,7 @@ struct PiecewiseHermite {
         u[k] = a[k + 1];
       }
     }
-    index = KnotIndex<T>(knots);
+    index = KnotIndex<T>(knots, buckets);
     return std::nullopt;
   }
 

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <limits>
 #include <span>
-#include <vector>
 
 #include "../concepts.hpp"
 
@@ -59,14 +58,26 @@ template <scalar T>
 template <scalar T>
 class KnotIndex {
  public:
+  struct Bucket {
+    T knot;               // the first interior knot in the bucket (+inf if none)
+    std::uint32_t first;  // the segment just before the bucket's knots
+  };
+
+  // How many buckets an index over this many segments uses: two per
+  // segment and the sentinel. The caller provides their storage.
+  [[nodiscard]] static constexpr std::size_t bucket_count(std::size_t segments) noexcept {
+    return 2 * segments + 1;
+  }
+
   KnotIndex() = default;
 
-  explicit KnotIndex(std::span<T const> knots) {
+  // Fills `buckets` (bucket_count(knots.size() - 1) of them), which the
+  // index then reads: it does not own them.
+  KnotIndex(std::span<T const> knots, std::span<Bucket> buckets) noexcept : buckets_(buckets) {
     std::size_t const segments = knots.size() - 1;
     std::size_t const count = 2 * segments;
     lo_ = knots.front();
     scale_ = T(count) / (knots.back() - knots.front());
-    buckets_.resize(count + 1);
     // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
     // Each knot's bucket is computed once; buckets between knots are empty.
     std::size_t i = 1;
@@ -88,6 +99,9 @@ class KnotIndex {
         Bucket{std::numeric_limits<T>::infinity(), static_cast<std::uint32_t>(segments - 1)};
   }
 
+  // The same index reading buckets copied elsewhere (by a curve's copy).
+  void rebind(std::span<Bucket> buckets) noexcept { buckets_ = buckets; }
+
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
   // one at kn), the first for NaN.
   [[nodiscard]] std::size_t find(std::span<T const> knots, T x) const noexcept {
@@ -107,11 +121,6 @@ class KnotIndex {
   }
 
  private:
-  struct Bucket {
-    T knot;               // the first interior knot in the bucket (+inf if none)
-    std::uint32_t first;  // the segment just before the bucket's knots
-  };
-
   [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
     std::size_t const count = buckets_.size() - 1;
     return u < T(count) ? static_cast<std::size_t>(u) : count - 1;
@@ -121,7 +130,7 @@ class KnotIndex {
     return bucket_index((knot - lo_) * scale_);
   }
 
-  std::vector<Bucket> buckets_;
+  std::span<Bucket> buckets_;
   T lo_ = T(0);
   T scale_ = T(0);
 };
