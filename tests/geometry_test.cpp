@@ -81,13 +81,22 @@ std::vector<glm::dvec2> circle_points(std::size_t n, double radius) {
 }  // namespace
 
 TEST_CASE("Gauss-Kronrod rules integrate polynomials exactly to their degree", "[geometry]") {
-  for (int k = 0; k <= 22; ++k) {
-    auto const r =
-        crspline::detail::gauss_kronrod<double>([k](double t) { return std::pow(t, k); }, 0.0, 1.0);
-    INFO("t^" << k);
-    CHECK(std::fabs(r.kronrod - 1.0 / (k + 1)) <= 1e-15);
-    if (k <= 13) {
-      CHECK(std::fabs(r.gauss - 1.0 / (k + 1)) <= 1e-15);
+  // (10, 21) on [-1, 1]: Kronrod exact to degree 31, Gauss to 19, and
+  // neither beyond, which tells these rules from any other pair.
+  for (int k = 0; k <= 32; ++k) {
+    auto const r = crspline::detail::gauss_kronrod<double>([k](double x) { return std::pow(x, k); },
+                                                           -1.0, 1.0);
+    INFO("x^" << k);
+    double const exact = k % 2 == 0 ? 2.0 / (k + 1) : 0.0;
+    if (k <= 31) {
+      CHECK(std::fabs(r.kronrod - exact) <= 1e-15);
+    } else {
+      CHECK(std::fabs(r.kronrod - exact) > 1e-13);
+    }
+    if (k <= 19) {
+      CHECK(std::fabs(r.gauss - exact) <= 1e-15);
+    } else if (k == 20) {
+      CHECK(std::fabs(r.gauss - exact) > 1e-7);
     }
   }
 }

@@ -1,5 +1,5 @@
 /// @file
-/// @brief Adaptive Gauss-Kronrod (7, 15) quadrature for arc lengths.
+/// @brief Adaptive Gauss-Kronrod (10, 21) quadrature for arc lengths.
 #pragma once
 
 #include <array>
@@ -10,38 +10,44 @@
 
 namespace crspline::detail {
 
-// The 15-point Kronrod extension of the 7-point Gauss rule on [-1, 1]:
-// nodes 0, ±kronrod_nodes[0..6]; the Gauss rule uses the odd entries and 0.
-// Kronrod is exact for polynomials of degree 22, Gauss for degree 13.
-inline constexpr std::array<double, 7> kronrod_nodes{
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245};
-inline constexpr std::array<double, 8> kronrod_weights{
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-inline constexpr std::array<double, 4> gauss_weights{
-    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+// The 21-point Kronrod extension of the 10-point Gauss rule on [-1, 1]:
+// nodes 0, +-kronrod_nodes[0..9]; the Gauss rule uses the odd entries.
+// Kronrod is exact for polynomials of degree 31, Gauss for degree 19. The
+// values were computed for this file: the Stieltjes polynomial E11 from its
+// orthogonality to P10 in exact rational arithmetic, the nodes by Newton and
+// the weights from the moment equations in 70-digit decimals.
+inline constexpr std::array<double, 10> kronrod_nodes{
+    0.995657163025808080735527280689003, 0.973906528517171720077964012084452,
+    0.930157491355708226001207180059508, 0.865063366688984510732096688423493,
+    0.780817726586416897063717578345042, 0.679409568299024406234327365114874,
+    0.562757134668604683339000099272694, 0.433395394129247190799265943165784,
+    0.294392862701460198131126603103866, 0.148874338981631210884826001129720};
+inline constexpr std::array<double, 11> kronrod_weights{
+    0.011694638867371874278064396062192, 0.032558162307964727478818972459390,
+    0.054755896574351996031381300244580, 0.075039674810919952767043140916190,
+    0.093125454583697605535065465083366, 0.109387158802297641899210590325805,
+    0.123491976262065851077958109831074, 0.134709217311473325928054001771707,
+    0.142775938577060080797094273138717, 0.147739104901338491374841515972068,
+    0.149445554002916905664936468389821};
+inline constexpr std::array<double, 5> gauss_weights{
+    0.066671344308688137593568809893332, 0.149451349150580593145776339657697,
+    0.219086362515982043995534934228163, 0.269266719309996355091226921569469,
+    0.295524224714752870173892994651338};
 
 template <scalar T>
 struct RuleResult {
-  T kronrod;  // the 15-point estimate
-  T gauss;    // the embedded 7-point estimate; |kronrod - gauss| bounds the error
+  T kronrod;  // the 21-point estimate
+  T gauss;    // the embedded 10-point estimate; |kronrod - gauss| bounds the error
 };
 
-// Both rules over [a, b] for f, with 15 evaluations.
+// Both rules over [a, b] for f, with 21 evaluations.
 template <scalar T, typename F>
 [[nodiscard]] RuleResult<T> gauss_kronrod(F const& f, T a, T b) noexcept {
   T const half = (b - a) / T(2);
   T const mid = a + half;
-  T const centre = f(mid);
-  T kronrod = T(kronrod_weights[7]) * centre;
-  T gauss = T(gauss_weights[3]) * centre;
-  for (std::size_t i = 0; i < 7; ++i) {
+  T kronrod = T(kronrod_weights[10]) * f(mid);
+  T gauss(0);  // the 10-point rule has no centre node
+  for (std::size_t i = 0; i < 10; ++i) {
     T const offset = half * T(kronrod_nodes[i]);
     T const sum = f(mid - offset) + f(mid + offset);
     kronrod += T(kronrod_weights[i]) * sum;
