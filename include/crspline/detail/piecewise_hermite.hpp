@@ -128,8 +128,10 @@ struct PiecewiseHermite {
   // (default initialization: nothing is written for these trivial types).
   template <typename U>
   [[nodiscard]] std::span<U> place(std::size_t at, std::size_t count) noexcept {
-    U* const first = ::new (static_cast<void*>(storage.get() + at)) U[count];
-    return {first, count};
+    // new std::byte[] is aligned for max_align_t, and so is every offset.
+    std::byte* const bytes = storage.get() + at;
+    std::uninitialized_default_construct_n(reinterpret_cast<U*>(bytes), count);
+    return {std::launder(reinterpret_cast<U*>(bytes)), count};
   }
 
   struct Location {
