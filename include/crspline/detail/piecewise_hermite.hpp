@@ -156,6 +156,8 @@ struct PiecewiseHermite {
         return e;
       }
     }
+    // controls(j) without its clamp and its copy: this loop is a third of
+    // the construction time, and the compiler does not see through either.
     std::size_t const n = points.size();
     for (std::size_t j = 0; j < count; ++j) {
       std::size_t const next = j + 1 == n ? 0 : j + 1;
