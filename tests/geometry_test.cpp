@@ -523,3 +523,49 @@ TEMPLATE_TEST_CASE("closest on a polyline traced with zero tangents (kappa = 0)"
     CHECK(std::fabs(found.distance - best) <= T(64) * std::numeric_limits<T>::epsilon() * scale);
   }
 }
+
+TEMPLATE_TEST_CASE("closest on mirror-symmetric curves, queried on their axis", "[geometry]", float,
+                   double) {
+  // Points mirrored about x = 0 (an odd count puts one on the axis): the
+  // nearest point of an axis query is often exactly at a segment's middle,
+  // where root isolation splits. Brute force on dense samples is the reference.
+  using T = TestType;
+  using V = glm::vec<2, T>;
+  std::mt19937 rng(53);
+  std::uniform_real_distribution<T> coord(T(0.5), T(10));
+  int wrong = 0;
+  int queries = 0;
+  for (int c = 0; c < 30; ++c) {
+    std::vector<V> half;
+    half.reserve(3);
+    for (int i = 0; i < 3; ++i) {
+      half.emplace_back(coord(rng), coord(rng) - T(5));
+    }
+    std::vector<V> p;
+    p.reserve(7);
+    for (auto it = half.rbegin(); it != half.rend(); ++it) {
+      p.emplace_back(-it->x, it->y);
+    }
+    if (c % 2 == 0) {
+      p.emplace_back(T(0), coord(rng) - T(5));
+    }
+    p.insert(p.end(), half.begin(), half.end());
+    bool const closed = c % 3 == 0;
+    Measured const curve{CatmullRomCurve<2, T>(p, {.closed = closed})};
+    std::vector<V> dense(2000 * curve.segment_count() + 1);
+    curve.sample(dense);
+    for (int k = 0; k <= 80; ++k) {
+      V const q(T(0), T(-12) + T(0.3) * T(k));
+      T brute = std::numeric_limits<T>::infinity();
+      for (auto const& d : dense) {
+        brute = std::min(brute, glm::length(d - q));
+      }
+      T const found = curve.closest(q).distance;
+      T const slack = T(64) * std::numeric_limits<T>::epsilon() * T(20);
+      wrong += static_cast<int>(found > brute + slack);
+      ++queries;
+    }
+  }
+  INFO(wrong << " of " << queries << " farther than brute force");
+  CHECK(wrong == 0);
+}
