@@ -99,37 +99,53 @@ template <curve C>
   return wanted >= T(1) && wanted < T(1 << 24) ? static_cast<std::size_t>(wanted) : 1;
 }
 
-// Rotation-minimizing frames at count parameters x_at(0) <= ... <=
-// x_at(count - 1), by double reflection, step_count steps between
-// consecutive ones; out[i] receives frame i. Returns the distance travelled
-// (the polyline through the steps).
+// The double-reflection steps between consecutive parameters x_at(0) <=
+// ... <= x_at(count - 1): step(x) at each step, then reached(i) once the
+// parameter of output i is reached. Both passes below walk through this one
+// loop, so the second sees exactly the steps of the first.
+template <curve C, typename At, typename Step, typename Reached>
+void for_each_step(C const& c, At const& x_at, std::size_t count, Step const& step,
+                   Reached const& reached) noexcept {
+  using T = typename C::value_type;
+  for (std::size_t i = 1; i < count; ++i) {
+    T const x0 = x_at(i - 1);
+    T const x1 = x_at(i);
+    std::size_t const steps = step_count(c, x0, x1);
+    for (std::size_t k = 1; k <= steps; ++k) {
+      step(k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps)));
+    }
+    reached(i);
+  }
+}
+
+// Rotation-minimizing frames at the parameters x_at(i) into out[i], by
+// double reflection. Returns the distance travelled (the polyline through
+// the steps).
 template <curve3 C, typename At, glm::qualifier Q>
 typename C::value_type walk_frames(C const& c, At const& x_at,
                                    std::span<Frame<typename C::value_type, Q>> out) noexcept {
   using V = typename C::vec_type;
   using T = typename C::value_type;
-  std::array<V, 4> d = jet(c, x_at(0));
-  auto const first = frenet_from_jet<C>(d);
+  std::array<V, 4> const d0 = jet(c, x_at(0));
+  auto const first = frenet_from_jet<C>(d0);
   out[0] = {first.tangent, first.normal, first.binormal};
-  V x_prev = d[0];
+  V x_prev = d0[0];
   V t_prev = first.tangent;
   V r = first.normal;
   T distance(0);
-  for (std::size_t i = 1; i < out.size(); ++i) {
-    T const x0 = x_at(i - 1);
-    T const x1 = x_at(i);
-    std::size_t const steps = step_count(c, x0, x1);
-    for (std::size_t k = 1; k <= steps; ++k) {
-      T const x = k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps));
-      d = jet(c, x);
-      V const t = unit_tangent(d[1], d[2], d[3]);
-      r = double_reflection(x_prev, t_prev, r, d[0], t);
-      distance += robust_length(d[0] - x_prev);
-      x_prev = d[0];
-      t_prev = t;
-    }
-    out[i] = {t_prev, r, glm::cross(t_prev, r)};
-  }
+  for_each_step(
+      c, x_at, out.size(),
+      [&](T x) {
+        std::array<V, 4> const d = jet(c, x);
+        V const t = unit_tangent(d[1], d[2], d[3]);
+        r = double_reflection(x_prev, t_prev, r, d[0], t);
+        distance += robust_length(d[0] - x_prev);
+        x_prev = d[0];
+        t_prev = t;
+      },
+      [&](std::size_t i) {
+        out[i] = {t_prev, r, glm::cross(t_prev, r)};
+      });
   return distance;
 }
 
@@ -149,23 +165,21 @@ void spread_seam_twist(C const& c, At const& x_at, typename C::value_type total,
                              glm::dot(r_end, first.normal));
   V x_prev = c.template derivative<0>(x_at(0));
   T distance(0);
-  for (std::size_t i = 1; i < n; ++i) {
-    T const x0 = x_at(i - 1);
-    T const x1 = x_at(i);
-    std::size_t const steps = step_count(c, x0, x1);
-    for (std::size_t k = 1; k <= steps; ++k) {
-      T const x = k == steps ? x1 : x0 + (x1 - x0) * (T(k) / T(steps));
-      V const p = c.template derivative<0>(x);
-      distance += robust_length(p - x_prev);
-      x_prev = p;
-    }
-    T const fraction = total > T(0) ? distance / total : T(i) / T(n - 1);
-    T const a = angle * fraction;
-    Frame<T, Q>& f = out[i];
-    V const normal = std::cos(a) * f.normal + std::sin(a) * f.binormal;
-    f.normal = normal;
-    f.binormal = glm::cross(f.tangent, normal);
-  }
+  for_each_step(
+      c, x_at, n,
+      [&](T x) {
+        V const p = c.template derivative<0>(x);
+        distance += robust_length(p - x_prev);
+        x_prev = p;
+      },
+      [&](std::size_t i) {
+        T const fraction = total > T(0) ? distance / total : T(i) / T(n - 1);
+        T const a = angle * fraction;
+        Frame<T, Q>& f = out[i];
+        V const normal = std::cos(a) * f.normal + std::sin(a) * f.binormal;
+        f.normal = normal;
+        f.binormal = glm::cross(f.tangent, normal);
+      });
 }
 
 }  // namespace detail

@@ -277,22 +277,15 @@ struct PiecewiseHermite {
     return evaluate_in<Order>(at.index, at.x);
   }
 
-  // Position and derivatives 1 to 3 at x from one lookup and one power form.
+  // Position and derivatives 1 to 3 at x from one lookup.
   [[nodiscard]] std::array<vec_type, 4> derivatives(T x) const noexcept {
     if (knots.empty() || std::isnan(x)) {
       vec_type const nan(quiet_nan());
       return {nan, nan, nan, nan};
     }
     Location const at = locate(x);
-    std::size_t const j = at.index;
-    T const k0 = knots[j];
-    T const k1 = knots[j + 1];
-    T const h = k1 - k0;
-    PowerSegment<L, T, Q> const a = power(j);
-    T const t = (at.x - k0) / h;
-    return {at.x == k1 ? points[j + 1 == points.size() ? 0 : j + 1] : evaluate_power<0>(a, t),
-            chain_rule<1>(evaluate_power<1>(a, t), h), chain_rule<2>(evaluate_power<2>(a, t), h),
-            chain_rule<3>(evaluate_power<3>(a, t), h)};
+    return {evaluate_in<0>(at.index, at.x), evaluate_in<1>(at.index, at.x),
+            evaluate_in<2>(at.index, at.x), evaluate_in<3>(at.index, at.x)};
   }
 
   template <int Order>
