@@ -21,23 +21,32 @@ target_sources(
             BASE_DIRS
             include
             FILES
+            include/crspline/akima.hpp
             include/crspline/catmull_rom_curve.hpp
             include/crspline/concepts.hpp
             include/crspline/config.hpp
             include/crspline/crspline.hpp
+            include/crspline/cubic_spline.hpp
             include/crspline/error.hpp
             include/crspline/frames.hpp
+            include/crspline/hermite_curve.hpp
             include/crspline/hermite_segment.hpp
+            include/crspline/kochanek_bartels.hpp
             include/crspline/measured.hpp
             include/crspline/options.hpp
+            include/crspline/pchip.hpp
             include/crspline/version.hpp
+            include/crspline/detail/akima.hpp
             include/crspline/detail/arc_length.hpp
             include/crspline/detail/batch_kernels.hpp
             include/crspline/detail/catmull_rom.hpp
             include/crspline/detail/closest_point.hpp
+            include/crspline/detail/cubic_spline.hpp
             include/crspline/detail/differential.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
+            include/crspline/detail/kochanek_bartels.hpp
+            include/crspline/detail/pchip.hpp
             include/crspline/detail/piecewise_hermite.hpp
             include/crspline/detail/polynomial_roots.hpp
             include/crspline/detail/power_form.hpp

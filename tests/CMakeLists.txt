@@ -27,6 +27,9 @@ add_executable(
   hermite_segment_test.cpp
   frames_test.cpp
   measured_test.cpp
+  hermite_curve_test.cpp
+  scipy_reference_test.cpp
+  tangent_rules_test.cpp
   thread_test.cpp)
 if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
   target_link_libraries(crspline_tests PRIVATE Catch2::Catch2WithMain)
@@ -36,7 +39,8 @@ else()
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(crspline_tests PRIVATE crspline::crspline Threads::Threads)
-target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
+target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR}
+                                                  CRSPLINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 

@@ -18,6 +18,7 @@
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
+#include "hermite_curve.hpp"
 #include "hermite_segment.hpp"
 #include "options.hpp"
 
@@ -25,8 +26,9 @@ namespace crspline {
 
 /// @brief A Catmull-Rom (cardinal) curve through a sequence of points.
 ///
-/// Segment j is the cubic Hermite piece from point j to point j + 1 over the
-/// knot interval [x(j), x(j+1)). Its tangents come from the neighbouring
+/// A `HermiteCurve` whose tangents come from the seed's rule: segment j is
+/// the cubic Hermite piece from point j to point j + 1 over the knot
+/// interval [x(j), x(j+1)), and its tangents come from the neighbouring
 /// points: 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)) on given or uniform
 /// knots, the slope of the parabola through p(j-1), p(j), p(j+1) (times
 /// 2 kappa) on centripetal and chordal knots, and kappa (p1 - p0) / (x1 - x0)
@@ -42,16 +44,17 @@ namespace crspline {
 /// @tparam Q GLM qualifier (precision and alignment)
 template <glm::length_t L, scalar T = float, glm::qualifier Q = glm::defaultp>
 requires dimension<L>
-class CatmullRomCurve {
+class CatmullRomCurve : public HermiteCurve<L, T, Q> {
+  using base_type = HermiteCurve<L, T, Q>;
+  using core_type = typename base_type::core_type;
+
  public:
   /// @brief The GLM vector type of the points.
   using vec_type = glm::vec<L, T, Q>;
-  /// @brief The scalar type.
-  using value_type = T;
-  /// @brief The type `segment(i)` returns.
-  using segment_type = HermiteSegment<L, T, Q>;
   /// @brief The options type.
   using options_type = CurveOptions<T>;
+  /// @brief The Hermite curve this is: the same points, knots and tangents.
+  using hermite_type = base_type;
 
   /// @brief A curve through `points` with knots chosen by `options.alpha`.
   ///
@@ -61,11 +64,7 @@ class CatmullRomCurve {
   ///   alpha in [0, 1]; with alpha > 0, no two consecutive points coincide
   /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
   explicit CatmullRomCurve(std::span<vec_type const> points, options_type options = {})
-      : options_(options) {
-    if (auto error = build(points, options, core_)) {
-      detail::raise(*error);
-    }
-  }
+      : base_type(or_raise(build(points, options))), options_(options) {}
 
   /// @brief The same as the span constructor, from a braced list of points.
   CatmullRomCurve(std::initializer_list<vec_type> points, options_type options = {})
@@ -81,11 +80,7 @@ class CatmullRomCurve {
   /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
   CatmullRomCurve(std::span<T const> knots, std::span<vec_type const> points,
                   options_type options = {})
-      : options_(options) {
-    if (auto error = build(knots, points, options, core_)) {
-      detail::raise(*error);
-    }
-  }
+      : base_type(or_raise(build(knots, points, options))), options_(options) {}
 
   /// @brief The same as the key-frame span constructor, from braced lists.
   CatmullRomCurve(std::initializer_list<T> knots, std::initializer_list<vec_type> points,
@@ -101,14 +96,7 @@ class CatmullRomCurve {
   [[nodiscard]] static std::optional<CatmullRomCurve> try_create(std::span<vec_type const> points,
                                                                  options_type options = {},
                                                                  CurveError* error = nullptr) {
-    CatmullRomCurve curve(options);
-    if (auto e = build(points, options, curve.core_)) {
-      if (error != nullptr) {
-        *error = *e;
-      }
-      return std::nullopt;
-    }
-    return curve;
+    return adopt(build(points, options), options, error);
   }
 
   /// @brief Non-throwing construction of a key-frame curve.
@@ -121,183 +109,79 @@ class CatmullRomCurve {
                                                                  std::span<vec_type const> points,
                                                                  options_type options = {},
                                                                  CurveError* error = nullptr) {
-    CatmullRomCurve curve(options);
-    if (auto e = build(knots, points, options, curve.core_)) {
-      if (error != nullptr) {
-        *error = *e;
-      }
-      return std::nullopt;
-    }
-    return curve;
+    return adopt(build(knots, points, options), options, error);
   }
-
-  /// @brief The first knot: where the curve starts (0 for the points-only constructor).
-  [[nodiscard]] T t_min() const noexcept { return core_.t_min(); }
-
-  /// @brief The last knot: where the curve ends (for a loop, where it is back at point 0).
-  [[nodiscard]] T t_max() const noexcept { return core_.t_max(); }
-
-  /// @brief Number of segments: points - 1 for an open curve, points for a loop.
-  [[nodiscard]] std::size_t segment_count() const noexcept { return core_.segment_count(); }
-
-  /// @brief The knots, one per point, plus the closing knot of a loop.
-  [[nodiscard]] std::span<T const> knots() const noexcept { return core_.knots; }
-
-  /// @brief The points, as given.
-  [[nodiscard]] std::span<vec_type const> points() const noexcept { return core_.points; }
-
-  /// @brief The derivative with respect to the curve parameter at each point.
-  [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return core_.tangents; }
 
   /// @brief The options the curve was built with.
   [[nodiscard]] options_type const& options() const noexcept { return options_; }
 
-  /// @brief True for a loop.
-  [[nodiscard]] bool closed() const noexcept { return options_.closed; }
-
-  /// @brief Segment i on the unit parameter: its tangents are the curve-parameter
-  /// derivatives times the knot interval.
-  /// @pre i < segment_count(); a larger i gives the last segment (never out of bounds)
-  [[nodiscard]] segment_type segment(std::size_t i) const noexcept {
-    if (core_.knots.empty()) {
-      vec_type const nan(core_.quiet_nan());
-      return segment_type{nan, nan, nan, nan};
-    }
-    std::array<vec_type, 4> const c = core_.controls(i);
-    return segment_type{c[0], c[1], c[2], c[3]};
-  }
-
-  /// @brief The whole path as cubic Beziers, one per segment, each the four
-  /// control points of `HermiteSegment::to_bezier` (exact, not a fit).
-  [[nodiscard]] std::vector<std::array<vec_type, 4>> to_beziers() const {
-    std::vector<std::array<vec_type, 4>> out;
-    out.reserve(segment_count());
-    for (std::size_t j = 0; j < segment_count(); ++j) {
-      out.push_back(segment(j).to_bezier());
-    }
-    return out;
-  }
-
-  /// @brief The segment that parameter x falls in, after clamping (open) or
-  /// wrapping (closed) it into [t_min(), t_max()].
-  ///
-  /// Segment j covers [x(j), x(j+1)); t_max() belongs to the last segment; NaN
-  /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
-  /// binary search inside a bucket only where knots cluster.
-  [[nodiscard]] std::size_t find_segment(T x) const noexcept {
-    return core_.knots.empty() ? 0 : core_.locate(x).index;
-  }
-
-  /// @brief The position at curve parameter x.
-  ///
-  /// An open curve clamps x to [t_min(), t_max()]; a loop wraps x with the
-  /// period t_max() - t_min(). NaN in gives NaN out.
-  [[nodiscard]] vec_type position(T x) const noexcept { return core_.template derivative<0>(x); }
-
-  /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
-  ///
-  /// The segment's unit-parameter derivative divided by h^Order, h the knot
-  /// interval (the seed's chain rule). Past the ends of an open curve the
-  /// parameter is clamped, so derivatives there are those at the end. NaN in
-  /// gives NaN out, for every order.
-  /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
-  template <int Order = 1>
-  requires derivative_order<Order>
-  [[nodiscard]] vec_type derivative(T x) const noexcept {
-    return core_.template derivative<Order>(x);
-  }
-
-  /// @brief The position and the derivatives of orders 1 to 3 at x, from one
-  /// segment lookup: the same values as `derivative<0..3>(x)`.
-  [[nodiscard]] std::array<vec_type, 4> derivatives(T x) const noexcept {
-    return core_.derivatives(x);
-  }
-
-  /// @brief Writes out.size() values at parameters evenly spaced from t_min() to
-  /// t_max(), both ends included (one value: at t_min()).
-  ///
-  /// The same values as `derivative<Order>` at those parameters, computed
-  /// segment by segment without a lookup per sample. Allocation-free.
-  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
-  template <int Order = 0>
-  requires derivative_order<Order>
-  void sample(std::span<vec_type> out) const noexcept { core_.template sample<Order>(out); }
-
-  /// @brief Writes the value at each parameter of xs into out.
-  ///
-  /// Any order is correct; sorted parameters are fastest, because a cursor
-  /// stays on the current segment. Parameters are clamped or wrapped as in
-  /// `position`. Allocation-free.
-  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
-  /// @throws std::invalid_argument if xs and out differ in size, before writing anything
-  template <int Order = 0>
-  requires derivative_order<Order>
-  void evaluate(std::span<T const> xs, std::span<vec_type> out) const {
-    if (xs.size() != out.size()) {
-      detail::raise_size_mismatch("CatmullRomCurve::evaluate", xs.size(), out.size());
-    }
-    core_.template evaluate<Order>(xs, out);
-  }
+  /// @brief A copy as the plain `HermiteCurve` it is (the same values everywhere),
+  /// for code that stores curves of every kind as one type.
+  [[nodiscard]] hermite_type to_hermite() const { return hermite_type(*this); }
 
  private:
-  using core_type = detail::PiecewiseHermite<L, T, Q>;
-
-  // Only try_create uses this: options set, the core filled by build().
-  explicit CatmullRomCurve(options_type const& options) : options_(options) {}
-
-  // The points-only construction: checks, then knots from the points, then
-  // tangents. Built into a local, so a refusal leaves nothing behind.
-  [[nodiscard]] static std::optional<CurveError> build(std::span<vec_type const> points,
-                                                       options_type const& options,
-                                                       core_type& out) {
-    if (auto e = detail::check_options(options, false)) {
-      return e;
-    }
-    if (auto e = detail::check_points(points, options.closed)) {
-      return e;
-    }
+  // What a build returns: the core, or why it was refused.
+  struct Built {
     core_type core;
-    core.allocate(points.size(), options.closed ? points.size() : points.size() - 1);
-    if (auto e = detail::make_knots(points, options, core.knots)) {
-      return e;
+    std::optional<CurveError> error;
+  };
+
+  CatmullRomCurve(core_type&& core, options_type const& options) noexcept
+      : base_type(std::move(core)), options_(options) {}
+
+  [[nodiscard]] static core_type or_raise(Built&& built) {
+    if (built.error) {
+      detail::raise(*built.error);
     }
-    return finish(points, options, core, out);
+    return std::move(built.core);
   }
 
-  // The key-frame construction: the caller's knots, checked, then tangents.
-  [[nodiscard]] static std::optional<CurveError> build(std::span<T const> knots,
-                                                       std::span<vec_type const> points,
-                                                       options_type const& options,
-                                                       core_type& out) {
-    if (auto e = detail::check_options(options, true)) {
-      return e;
+  [[nodiscard]] static std::optional<CatmullRomCurve> adopt(Built&& built,
+                                                            options_type const& options,
+                                                            CurveError* error) {
+    if (built.error) {
+      if (error != nullptr) {
+        *error = *built.error;
+      }
+      return std::nullopt;
     }
-    if (auto e = detail::check_points(points, options.closed)) {
-      return e;
-    }
-    if (auto e = detail::check_knots(knots, points.size(), options.closed)) {
-      return e;
-    }
-    core_type core;
-    core.allocate(points.size(), knots.size() - 1);
-    std::copy(knots.begin(), knots.end(), core.knots.begin());
-    return finish(points, options, core, out);
+    return CatmullRomCurve(std::move(built.core), options);
   }
 
-  [[nodiscard]] static std::optional<CurveError> finish(std::span<vec_type const> points,
-                                                        options_type const& options,
-                                                        core_type& core, core_type& out) {
-    std::copy(points.begin(), points.end(), core.points.begin());
-    core.closed = options.closed;
-    detail::catmull_rom_tangents(points, std::span<T const>(core.knots), options, core.tangents);
-    if (auto e = core.finish()) {
-      return e;
-    }
-    out = std::move(core);
-    return std::nullopt;
+  // The seed's tangent rule, written into the core from its points and knots.
+  [[nodiscard]] static auto tangent_rule(options_type const& options) {
+    return [options](core_type& core) -> std::optional<CurveError> {
+      detail::catmull_rom_tangents(std::span<vec_type const>(core.points),
+                                   std::span<T const>(core.knots), options, core.tangents);
+      return std::nullopt;
+    };
   }
 
-  core_type core_;
+  // Points only: the knots from the points by options.alpha.
+  [[nodiscard]] static Built build(std::span<vec_type const> points, options_type const& options) {
+    Built built;
+    built.error = detail::check_options(options, false);
+    if (!built.error) {
+      auto const knots = [&](std::span<T> out) { return detail::make_knots(points, options, out); };
+      built.error = detail::build_piecewise(points, options.closed, false, knots,
+                                            tangent_rule(options), built.core);
+    }
+    return built;
+  }
+
+  // Key frames: the caller's knots, checked.
+  [[nodiscard]] static Built build(std::span<T const> knots, std::span<vec_type const> points,
+                                   options_type const& options) {
+    Built built;
+    built.error = detail::check_options(options, true);
+    if (!built.error) {
+      built.error = detail::build_piecewise(
+          points, options.closed, false, detail::given_knots(knots, points.size(), options.closed),
+          tangent_rule(options), built.core);
+    }
+    return built;
+  }
+
   options_type options_;
 };
 

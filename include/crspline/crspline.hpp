@@ -2,12 +2,17 @@
 /// @brief The umbrella header: every public crspline header.
 #pragma once
 
+#include "akima.hpp"              // IWYU pragma: export
 #include "catmull_rom_curve.hpp"  // IWYU pragma: export
 #include "concepts.hpp"           // IWYU pragma: export
 #include "config.hpp"             // IWYU pragma: export
+#include "cubic_spline.hpp"       // IWYU pragma: export
 #include "error.hpp"              // IWYU pragma: export
 #include "frames.hpp"             // IWYU pragma: export
+#include "hermite_curve.hpp"      // IWYU pragma: export
 #include "hermite_segment.hpp"    // IWYU pragma: export
+#include "kochanek_bartels.hpp"   // IWYU pragma: export
 #include "measured.hpp"           // IWYU pragma: export
 #include "options.hpp"            // IWYU pragma: export
+#include "pchip.hpp"              // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

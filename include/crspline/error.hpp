@@ -29,6 +29,15 @@ enum class ErrorCode {
   knot_precision_lost,   ///< uniform knots (alpha = 0): knot index would round to knot
                          ///< index - 1, past 2^digits points of the scalar type
   length_not_representable,  ///< `Measured`: the curve's arc length overflows the scalar type
+  tangent_count_mismatch,    ///< explicit tangents: not one per point
+  tangent_not_finite,        ///< a tangent (an out-tangent, when broken) is NaN or infinite
+  in_tangent_not_finite,     ///< broken tangents: an in-tangent is NaN or infinite
+  value_count_mismatch,      ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
+                             ///< per key
+  end_derivative_not_finite,  ///< `cubic_spline`: a given end derivative is NaN or infinite
+  tcb_count_mismatch,         ///< `kochanek_bartels`: not one Tcb per point
+  tcb_out_of_range,           ///< `kochanek_bartels`: a tension, continuity or bias outside
+                              ///< [-1, 1] (or NaN)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -38,20 +47,29 @@ enum class ErrorCode {
 struct CurveError {
   ErrorCode code{};  ///< the rule broken
   /// @brief The point, knot or segment concerned (0 for options); for the count
-  /// errors (`too_few_points`, `too_many_points`, `knot_count_mismatch`) the
-  /// count required: the minimum, the maximum or the exact number.
+  /// errors (`too_few_points`, `too_many_points` and the `*_count_mismatch`
+  /// codes) the count required: the minimum, the maximum or the exact number.
   std::size_t index = 0;
   /// @brief For the count errors: the count given. For `point_not_finite`: the
   /// component (0 = x). For `zero_knot_interval`: the second point. For
-  /// `knot_precision_lost`: the scalar type's significand bits.
+  /// `knot_precision_lost`: the scalar type's significand bits. For
+  /// `tangent_not_finite`, `in_tangent_not_finite` and
+  /// `end_derivative_not_finite` (index 0: the start, 1: the end): the
+  /// component. For `tcb_out_of_range`: 0 tension, 1 continuity, 2 bias.
   std::size_t count = 0;
   double value = 0;  ///< the offending value, where there is one
+  /// @brief What refused the input, as the message names it: null for
+  /// `CatmullRomCurve`, otherwise for example "crspline::pchip".
+  char const* source = nullptr;
 
   /// @brief A one-line description that says what is wrong and where.
   [[nodiscard]] std::string message() const {
     char buffer[256];
-    char const* const prefix = "crspline::CatmullRomCurve: ";
+    char prefix[64];
+    std::snprintf(prefix, sizeof prefix, "%s: ",
+                  source != nullptr ? source : "crspline::CatmullRomCurve");
     static constexpr char axes[] = "xyzw";
+    static constexpr char const* tcb[] = {"tension", "continuity", "bias"};
     switch (code) {
       case ErrorCode::too_few_points:
         std::snprintf(buffer, sizeof buffer, "%sneeds at least %zu points, got %zu", prefix, index,
@@ -109,6 +127,36 @@ struct CurveError {
                       "crspline::Measured: the arc length up to segment %zu overflows the scalar "
                       "type",
                       index);
+        break;
+      case ErrorCode::tangent_count_mismatch:
+        std::snprintf(buffer, sizeof buffer, "%sexpected %zu tangents (one per point), got %zu",
+                      prefix, index, count);
+        break;
+      case ErrorCode::tangent_not_finite:
+      case ErrorCode::in_tangent_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%s%s %zu has a non-finite coordinate (%c = %g)",
+                      prefix, code == ErrorCode::tangent_not_finite ? "tangent" : "in-tangent",
+                      index, axes[count < 4 ? count : 0], value);
+        break;
+      case ErrorCode::value_count_mismatch:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sexpected %zu values (in-tangent, value, out-tangent for each key), got "
+                      "%zu",
+                      prefix, index, count);
+        break;
+      case ErrorCode::end_derivative_not_finite:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sthe %s derivative has a non-finite coordinate (%c = %g)", prefix,
+                      index == 0 ? "start" : "end", axes[count < 4 ? count : 0], value);
+        break;
+      case ErrorCode::tcb_count_mismatch:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sexpected %zu tension/continuity/bias entries (one per point), got %zu",
+                      prefix, index, count);
+        break;
+      case ErrorCode::tcb_out_of_range:
+        std::snprintf(buffer, sizeof buffer, "%skey %zu: %s = %g is outside [-1, 1]", prefix,
+                      index, tcb[count < 3 ? count : 0], value);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

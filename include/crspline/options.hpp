@@ -1,5 +1,6 @@
 /// @file
-/// @brief `crspline::CurveOptions`: the tangent scale, knot parametrization and closure of a curve.
+/// @brief The choices a curve is built with: `CurveOptions` (Catmull-Rom), `SplineEnd`
+/// (cubic splines) and `Tcb` (Kochanek-Bartels keys).
 #pragma once
 
 #include "concepts.hpp"
@@ -23,6 +24,28 @@ struct CurveOptions {
   T alpha = T(0);
   /// @brief True for a loop: one more segment runs from the last point back to the first.
   bool closed = false;
+};
+
+/// @brief The end conditions of `cubic_spline`, named as scipy's `CubicSpline` `bc_type`.
+enum class SplineEnd {
+  natural,     ///< zero second derivative at both ends
+  not_a_knot,  ///< a continuous third derivative at the second and the last-but-one knot
+  clamped,     ///< zero first derivative at both ends
+  periodic,    ///< a loop, C2 across the seam: knots has points.size() + 1 entries
+};
+
+/// @brief The tension, continuity and bias of a Kochanek-Bartels key, each in [-1, 1].
+///
+/// All zero is the Catmull-Rom tangent. Tension 1 stops the curve at the key
+/// (zero tangent) and -1 doubles its speed; continuity != 0 breaks the
+/// tangent into different in- and out-tangents (a corner); bias > 0 leans
+/// the tangent towards the chord from the previous key, < 0 towards the next.
+/// @tparam T floating-point scalar type of the curve
+template <scalar T>
+struct Tcb {
+  T tension = 0;     ///< t: 1 tight (zero tangent), -1 loose
+  T continuity = 0;  ///< c: 0 smooth, != 0 a corner
+  T bias = 0;        ///< b: > 0 towards the previous chord, < 0 towards the next
 };
 
 }  // namespace crspline

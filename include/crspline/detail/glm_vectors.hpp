@@ -30,4 +30,9 @@ struct vec_traits<glm::vec<L, T, Q>> {
 template <typename R>
 using range_vec_traits = vec_traits<std::remove_cvref_t<std::ranges::range_value_t<R>>>;
 
+// That vector type itself.
+template <typename R>
+using range_vec_t = glm::vec<range_vec_traits<R>::length, typename range_vec_traits<R>::value_type,
+                             range_vec_traits<R>::qualifier>;
+
 }  // namespace crspline::detail

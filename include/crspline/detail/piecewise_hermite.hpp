@@ -21,15 +21,18 @@
 #include "glm_vectors.hpp"
 #include "power_form.hpp"
 #include "segment_lookup.hpp"
+#include "validation.hpp"
 #include "vec_math.hpp"
 
 namespace crspline::detail {
 
 // A piecewise cubic Hermite curve: segment j runs from points[j] to
 // points[j + 1] (to points[0] for the closing segment of a loop) over
-// [knots[j], knots[j + 1]], with derivatives tangents[j] and tangents[j + 1]
-// with respect to the curve parameter. The curve kinds differ only in how
-// they choose the tangents (and knots); this is all evaluation reads. Of a
+// [knots[j], knots[j + 1]], with derivatives tangents[j] at its start and
+// in_tangents[j + 1] at its end, with respect to the curve parameter
+// (in_tangents is tangents itself unless the curve has broken tangents).
+// The curve kinds differ only in how they choose the tangents (and knots);
+// this is all evaluation reads. Of a
 // segment's power form a0 + a1 t + a2 t^2 + a3 t^3, a0 is the point and a1
 // the tangent times the interval; only a2 and a3 are stored, so a segment
 // costs 76 bytes in all for vec3 float (with the lookup's two buckets).
@@ -43,7 +46,8 @@ struct PiecewiseHermite {
   // without asking the system for fresh pages.
   std::span<vec_type> points;
   std::span<T> knots;  // points.size() (+1 when closed)
-  std::span<vec_type> tangents;
+  std::span<vec_type> tangents;     // leaving each point (the only tangents of a C1 curve)
+  std::span<vec_type> in_tangents;  // arriving at each point: tangents, unless broken
   std::span<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
   std::span<Bucket> buckets;                 // the lookup's
   KnotIndex<T> index;
@@ -61,10 +65,13 @@ struct PiecewiseHermite {
     if (!other.storage) {
       return;
     }
-    allocate(other.points.size(), other.knots.size() - 1);
+    allocate(other.points.size(), other.knots.size() - 1, other.broken());
     std::copy(other.points.begin(), other.points.end(), points.begin());
     std::copy(other.knots.begin(), other.knots.end(), knots.begin());
     std::copy(other.tangents.begin(), other.tangents.end(), tangents.begin());
+    if (other.broken()) {
+      std::copy(other.in_tangents.begin(), other.in_tangents.end(), in_tangents.begin());
+    }
     std::copy(other.upper.begin(), other.upper.end(), upper.begin());
     std::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
     index = other.index;
@@ -77,6 +84,7 @@ struct PiecewiseHermite {
       : points(std::exchange(other.points, {})),
         knots(std::exchange(other.knots, {})),
         tangents(std::exchange(other.tangents, {})),
+        in_tangents(std::exchange(other.in_tangents, {})),
         upper(std::exchange(other.upper, {})),
         buckets(std::exchange(other.buckets, {})),
         index(std::exchange(other.index, {})),
@@ -95,6 +103,7 @@ struct PiecewiseHermite {
       points = std::exchange(other.points, {});
       knots = std::exchange(other.knots, {});
       tangents = std::exchange(other.tangents, {});
+      in_tangents = std::exchange(other.in_tangents, {});
       upper = std::exchange(other.upper, {});
       buckets = std::exchange(other.buckets, {});
       index = std::exchange(other.index, {});
@@ -104,21 +113,27 @@ struct PiecewiseHermite {
     return *this;
   }
 
-  // Lays out n points and tangents, count segments' coefficients, count + 1
-  // knots and the lookup's buckets in one block; the values are left for the
-  // builder to write.
-  void allocate(std::size_t n, std::size_t count) {
+  // True when the tangents arriving at the points are stored apart from the
+  // ones leaving them.
+  [[nodiscard]] bool broken() const noexcept { return in_tangents.data() != tangents.data(); }
+
+  // Lays out n points and tangents (twice n tangents when broken), count
+  // segments' coefficients, count + 1 knots and the lookup's buckets in one
+  // block; the values are left for the builder to write.
+  void allocate(std::size_t n, std::size_t count, bool broken = false) {
     constexpr std::size_t align = alignof(std::max_align_t);
     static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
     auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
     std::size_t const at_tangents = rounded(n * sizeof(vec_type));
-    std::size_t const at_upper = at_tangents + rounded(n * sizeof(vec_type));
+    std::size_t const at_in = at_tangents + rounded(n * sizeof(vec_type));
+    std::size_t const at_upper = at_in + (broken ? rounded(n * sizeof(vec_type)) : 0);
     std::size_t const at_knots = at_upper + rounded(count * sizeof(std::array<vec_type, 3>));
     std::size_t const at_buckets = at_knots + rounded((count + 1) * sizeof(T));
     std::size_t const total = at_buckets + KnotIndex<T>::bucket_count(count) * sizeof(Bucket);
     storage = std::make_unique_for_overwrite<std::byte[]>(total);
     points = place<vec_type>(0, n);
     tangents = place<vec_type>(at_tangents, n);
+    in_tangents = broken ? place<vec_type>(at_in, n) : tangents;
     upper = place<std::array<vec_type, 3>>(at_upper, count);
     knots = place<T>(at_knots, count + 1);
     buckets = place<Bucket>(at_buckets, KnotIndex<T>::bucket_count(count));
@@ -164,7 +179,7 @@ struct PiecewiseHermite {
       std::size_t const next = j + 1 == n ? 0 : j + 1;
       T const h = knots[j + 1] - knots[j];
       PowerSegment<L, T, Q> const a =
-          hermite_to_power(points[j], h * tangents[j], points[next], h * tangents[next]);
+          hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
       std::array<vec_type, 3>& u = upper[j];
       for (std::size_t k = 0; k < 3; ++k) {
         u[k] = a[k + 1];
@@ -182,7 +197,11 @@ struct PiecewiseHermite {
   [[nodiscard]] bool fits_everywhere() const noexcept {
     static_assert(sizeof(vec_type) == L * sizeof(T));
     T const p = largest_magnitude(&points[0][0], points.size() * L);
-    T const t = largest_magnitude(&tangents[0][0], tangents.size() * L);
+    T const t_out = largest_magnitude(&tangents[0][0], tangents.size() * L);
+    T const t_in =
+        broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
+    // Written so that a NaN in either is passed on.
+    T const t = t_in > t_out ? t_in : t_out + (t_in - t_in);
     T h_min = std::numeric_limits<T>::infinity();
     T h_max(0);
     for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
@@ -201,7 +220,9 @@ struct PiecewiseHermite {
     std::size_t const count = knots.size() - 1;
     for (std::size_t j = 0; j < count; ++j) {
       std::array<vec_type, 4> const c = controls(j);
-      if (!all_finite(c[1]) || !all_finite(c[3]) || !all_finite(tangents[j])) {
+      std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
+      if (!all_finite(c[1]) || !all_finite(c[3]) || !all_finite(tangents[j]) ||
+          !all_finite(in_tangents[next])) {
         return CurveError{ErrorCode::not_representable, j, 0, 0};
       }
       if (!derivatives_representable(hermite_to_power(c[0], c[1], c[2], c[3]),
@@ -226,7 +247,7 @@ struct PiecewiseHermite {
     j = std::min(j, knots.size() - 2);
     std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
     T const h = knots[j + 1] - knots[j];
-    return {points[j], h * tangents[j], points[next], h * tangents[next]};
+    return {points[j], h * tangents[j], points[next], h * in_tangents[next]};
   }
 
   // The same coefficients as hermite_to_power(controls(j)), read back.
@@ -380,5 +401,47 @@ struct PiecewiseHermite {
     }
   }
 };
+
+// The construction every curve kind shares: the points checked, laid out
+// with the knots (which make_knots writes, or refuses) and the tangents
+// (which the tangent rule writes from the core's points and knots, or
+// refuses), then the power form and the lookup. Built into a local, so a
+// refusal leaves `out` as it was.
+template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typename Rule>
+[[nodiscard]] std::optional<CurveError> build_piecewise(std::span<glm::vec<L, T, Q> const> points,
+                                                        bool closed, bool broken,
+                                                        MakeKnots&& make_knots, Rule&& rule,
+                                                        PiecewiseHermite<L, T, Q>& out) {
+  if (auto e = check_points(points, closed)) {
+    return e;
+  }
+  PiecewiseHermite<L, T, Q> core;
+  core.allocate(points.size(), closed ? points.size() : points.size() - 1, broken);
+  core.closed = closed;
+  if (auto e = make_knots(core.knots)) {
+    return e;
+  }
+  std::copy(points.begin(), points.end(), core.points.begin());
+  if (auto e = rule(core)) {
+    return e;
+  }
+  if (auto e = core.finish()) {
+    return e;
+  }
+  out = std::move(core);
+  return std::nullopt;
+}
+
+// make_knots for curves whose caller gives the knots: checked, then copied.
+template <scalar T>
+[[nodiscard]] auto given_knots(std::span<T const> knots, std::size_t points, bool closed) {
+  return [=](std::span<T> out) -> std::optional<CurveError> {
+    if (auto e = check_knots(knots, points, closed)) {
+      return e;
+    }
+    std::copy(knots.begin(), knots.end(), out.begin());
+    return std::nullopt;
+  };
+}
 
 }  // namespace crspline::detail

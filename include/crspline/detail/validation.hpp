@@ -83,4 +83,36 @@ template <scalar T>
   return std::nullopt;
 }
 
+// Explicit tangents: one per point, all finite; `not_finite` is the code
+// that names which list failed.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> check_tangents(std::span<glm::vec<L, T, Q> const> tangents,
+                                                       std::size_t points,
+                                                       ErrorCode not_finite) noexcept {
+  if (tangents.size() != points) {
+    return CurveError{ErrorCode::tangent_count_mismatch, points, tangents.size(), 0};
+  }
+  static_assert(sizeof(glm::vec<L, T, Q>) == L * sizeof(T));
+  if (tangents.empty() || std::isfinite(largest_magnitude(&tangents[0][0], tangents.size() * L))) {
+    return std::nullopt;
+  }
+  for (std::size_t i = 0; i < tangents.size(); ++i) {
+    glm::length_t const c = first_non_finite(tangents[i]);
+    if (c != L) {
+      return CurveError{not_finite, i, static_cast<std::size_t>(c),
+                        static_cast<double>(tangents[i][c])};
+    }
+  }
+  return std::nullopt;
+}
+
+// Names what refused the input in the error's message.
+[[nodiscard]] inline std::optional<CurveError> from_source(std::optional<CurveError> error,
+                                                           char const* source) noexcept {
+  if (error) {
+    error->source = source;
+  }
+  return error;
+}
+
 }  // namespace crspline::detail

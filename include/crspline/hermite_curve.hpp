@@ -1,0 +1,407 @@
+/// @file
+/// @brief `crspline::HermiteCurve`: a piecewise cubic Hermite curve with the caller's
+/// tangents, broken (in and out) or not, and glTF CUBICSPLINE samplers.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <ranges>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "concepts.hpp"
+#include "detail/glm_vectors.hpp"
+#include "detail/piecewise_hermite.hpp"
+#include "detail/validation.hpp"
+#include "error.hpp"
+#include "hermite_segment.hpp"
+
+namespace crspline {
+
+/// @brief A piecewise cubic Hermite curve on strictly increasing knots: the
+/// evaluation core every crspline curve kind shares.
+///
+/// Segment j is the cubic Hermite piece from point j to point j + 1 over
+/// [knots[j], knots[j + 1]), leaving point j with derivative
+/// `out_tangents()[j]` and arriving at point j + 1 with `in_tangents()[j + 1]`,
+/// both with respect to the curve parameter (on the segment's unit parameter
+/// they are scaled by the knot interval: the seed's chain rule). The curve
+/// kinds differ only in how they choose the tangents: `CatmullRomCurve` is a
+/// `HermiteCurve` whose tangents come from the neighbouring points, and
+/// `cubic_spline`, `pchip`, `akima` and `kochanek_bartels` return one.
+///
+/// A loop (`closed()`) takes points.size() + 1 knots: the last one is where
+/// the curve is back at point 0, and the closing segment runs from the last
+/// point to point 0. At a knot, derivatives are those of the segment that
+/// starts there (at the last knot, of the last segment).
+///
+/// Everything is validated and computed once, at construction. Evaluation is
+/// `noexcept`, allocation-free and safe to call from many threads on a const
+/// curve. A moved-from curve may be assigned or destroyed; evaluating it
+/// returns NaN.
+///
+/// @tparam L dimension of the GLM vectors (1 to 4)
+/// @tparam T floating-point scalar type of points, knots and parameters
+/// @tparam Q GLM qualifier (precision and alignment)
+template <glm::length_t L, scalar T = float, glm::qualifier Q = glm::defaultp>
+requires dimension<L>
+class HermiteCurve {
+ public:
+  /// @brief The GLM vector type of the points.
+  using vec_type = glm::vec<L, T, Q>;
+  /// @brief The scalar type.
+  using value_type = T;
+  /// @brief The type `segment(i)` returns.
+  using segment_type = HermiteSegment<L, T, Q>;
+  /// @brief The evaluation data a tangent rule builds (crspline's own rules
+  /// hand it to the adopting constructor).
+  using core_type = detail::PiecewiseHermite<L, T, Q>;
+
+  /// @brief A C1 curve: one derivative with respect to the parameter per key.
+  /// @pre knots finite and strictly increasing, as many as points (one more
+  ///   for a loop); at least 2 points (3 for a loop), all finite; one finite
+  ///   tangent per point
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  HermiteCurve(std::span<T const> knots, std::span<vec_type const> points,
+               std::span<vec_type const> tangents)
+      : core_(build_or_raise(knots, points, tangents, tangents)) {}
+
+  /// @brief A curve with broken tangents: segment j leaves point j with
+  /// `out_tangents[j]` and arrives at point j + 1 with `in_tangents[j + 1]`.
+  ///
+  /// Both are derivatives with respect to the parameter. `in_tangents[0]` of
+  /// an open curve and `out_tangents[last]` are stored but not used.
+  /// @pre as for the C1 constructor, with one finite in- and out-tangent per point
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  HermiteCurve(std::span<T const> knots, std::span<vec_type const> points,
+               std::span<vec_type const> in_tangents, std::span<vec_type const> out_tangents)
+      : core_(build_or_raise(knots, points, in_tangents, out_tangents)) {}
+
+  /// @brief Adopts the evaluation data a tangent rule built (`cubic_spline`,
+  /// `pchip`, ...): not needed in user code. An empty core gives a curve that
+  /// evaluates to NaN, like a moved-from one.
+  explicit HermiteCurve(core_type&& core) noexcept : core_(std::move(core)) {}
+
+  /// @brief Non-throwing construction of a C1 curve.
+  /// @param knots the knots, as for the throwing constructor
+  /// @param points the points, as for the throwing constructor
+  /// @param tangents the tangents, as for the throwing constructor
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<HermiteCurve> try_create(std::span<T const> knots,
+                                                              std::span<vec_type const> points,
+                                                              std::span<vec_type const> tangents,
+                                                              CurveError* error = nullptr) {
+    return try_create(knots, points, tangents, tangents, error);
+  }
+
+  /// @brief Non-throwing construction of a curve with broken tangents.
+  /// @param knots the knots, as for the throwing constructor
+  /// @param points the points, as for the throwing constructor
+  /// @param in_tangents the derivatives arriving at each point
+  /// @param out_tangents the derivatives leaving each point
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<HermiteCurve> try_create(
+      std::span<T const> knots, std::span<vec_type const> points,
+      std::span<vec_type const> in_tangents, std::span<vec_type const> out_tangents,
+      CurveError* error = nullptr) {
+    core_type core;
+    if (auto e = build(knots, points, in_tangents, out_tangents, core)) {
+      if (error != nullptr) {
+        *error = *e;
+      }
+      return std::nullopt;
+    }
+    return HermiteCurve(std::move(core));
+  }
+
+  /// @brief A glTF 2.0 CUBICSPLINE sampler: `values` holds three elements per
+  /// key, in-tangent, value, out-tangent, as the glTF output accessor stores them.
+  ///
+  /// The curve equals the specification's interpolation: between keys k and
+  /// k + 1, with td = times[k + 1] - times[k], the Hermite segment from
+  /// value k with tangent td * out-tangent k to value k + 1 with tangent
+  /// td * in-tangent k + 1. Outside [times.front(), times.back()] it holds the
+  /// end values (glTF leaves that to the engine; clamping is the common choice).
+  /// @pre at least 2 keys; times finite and strictly increasing; values.size()
+  ///   == 3 * times.size(), all finite
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  [[nodiscard]] static HermiteCurve from_gltf(std::span<T const> times,
+                                              std::span<vec_type const> values) {
+    CurveError error;
+    std::optional<HermiteCurve> curve = try_from_gltf(times, values, &error);
+    if (!curve) {
+      detail::raise(error);
+    }
+    return std::move(*curve);
+  }
+
+  /// @brief Non-throwing `from_gltf`.
+  /// @param times the sampler's input accessor (key times)
+  /// @param values the sampler's output accessor: in-tangent, value, out-tangent per key
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<HermiteCurve> try_from_gltf(std::span<T const> times,
+                                                                 std::span<vec_type const> values,
+                                                                 CurveError* error = nullptr) {
+    core_type core;
+    if (auto e = detail::from_source(build_gltf(times, values, core), "crspline::from_gltf")) {
+      if (error != nullptr) {
+        *error = *e;
+      }
+      return std::nullopt;
+    }
+    return HermiteCurve(std::move(core));
+  }
+
+  /// @brief The first knot: where the curve starts.
+  [[nodiscard]] T t_min() const noexcept { return core_.t_min(); }
+
+  /// @brief The last knot: where the curve ends (for a loop, where it is back at point 0).
+  [[nodiscard]] T t_max() const noexcept { return core_.t_max(); }
+
+  /// @brief Number of segments: points - 1 for an open curve, points for a loop.
+  [[nodiscard]] std::size_t segment_count() const noexcept { return core_.segment_count(); }
+
+  /// @brief The knots, one per point, plus the closing knot of a loop.
+  [[nodiscard]] std::span<T const> knots() const noexcept { return core_.knots; }
+
+  /// @brief The points, as given.
+  [[nodiscard]] std::span<vec_type const> points() const noexcept { return core_.points; }
+
+  /// @brief The derivative with respect to the curve parameter leaving each
+  /// point: the one tangent per point of a C1 curve, `out_tangents()` of a broken one.
+  [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return core_.tangents; }
+
+  /// @brief The derivative leaving each point (the same as `tangents()`).
+  [[nodiscard]] std::span<vec_type const> out_tangents() const noexcept {
+    return core_.tangents;
+  }
+
+  /// @brief The derivative arriving at each point: `tangents()` itself unless
+  /// the curve has broken tangents.
+  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept {
+    return core_.in_tangents;
+  }
+
+  /// @brief True for a loop.
+  [[nodiscard]] bool closed() const noexcept { return core_.closed; }
+
+  /// @brief Segment i on the unit parameter: its tangents are the curve-parameter
+  /// derivatives times the knot interval.
+  /// @pre i < segment_count(); a larger i gives the last segment (never out of bounds)
+  [[nodiscard]] segment_type segment(std::size_t i) const noexcept {
+    if (core_.knots.empty()) {
+      vec_type const nan(core_.quiet_nan());
+      return segment_type{nan, nan, nan, nan};
+    }
+    std::array<vec_type, 4> const c = core_.controls(i);
+    return segment_type{c[0], c[1], c[2], c[3]};
+  }
+
+  /// @brief The whole path as cubic Beziers, one per segment, each the four
+  /// control points of `HermiteSegment::to_bezier` (exact, not a fit).
+  [[nodiscard]] std::vector<std::array<vec_type, 4>> to_beziers() const {
+    std::vector<std::array<vec_type, 4>> out;
+    out.reserve(segment_count());
+    for (std::size_t j = 0; j < segment_count(); ++j) {
+      out.push_back(segment(j).to_bezier());
+    }
+    return out;
+  }
+
+  /// @brief The segment that parameter x falls in, after clamping (open) or
+  /// wrapping (closed) it into [t_min(), t_max()].
+  ///
+  /// Segment j covers [x(j), x(j+1)); t_max() belongs to the last segment; NaN
+  /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
+  /// binary search inside a bucket only where knots cluster.
+  [[nodiscard]] std::size_t find_segment(T x) const noexcept {
+    return core_.knots.empty() ? 0 : core_.locate(x).index;
+  }
+
+  /// @brief The position at curve parameter x.
+  ///
+  /// An open curve clamps x to [t_min(), t_max()]; a loop wraps x with the
+  /// period t_max() - t_min(). NaN in gives NaN out.
+  [[nodiscard]] vec_type position(T x) const noexcept { return core_.template derivative<0>(x); }
+
+  /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
+  ///
+  /// The segment's unit-parameter derivative divided by h^Order, h the knot
+  /// interval (the seed's chain rule). Past the ends of an open curve the
+  /// parameter is clamped, so derivatives there are those at the end. NaN in
+  /// gives NaN out, for every order.
+  /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
+  template <int Order = 1>
+  requires derivative_order<Order>
+  [[nodiscard]] vec_type derivative(T x) const noexcept {
+    return core_.template derivative<Order>(x);
+  }
+
+  /// @brief The position and the derivatives of orders 1 to 3 at x, from one
+  /// segment lookup: the same values as `derivative<0..3>(x)`.
+  [[nodiscard]] std::array<vec_type, 4> derivatives(T x) const noexcept {
+    return core_.derivatives(x);
+  }
+
+  /// @brief Writes out.size() values at parameters evenly spaced from t_min() to
+  /// t_max(), both ends included (one value: at t_min()).
+  ///
+  /// The same values as `derivative<Order>` at those parameters, computed
+  /// segment by segment without a lookup per sample. Allocation-free.
+  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
+  template <int Order = 0>
+  requires derivative_order<Order>
+  void sample(std::span<vec_type> out) const noexcept { core_.template sample<Order>(out); }
+
+  /// @brief Writes the value at each parameter of xs into out.
+  ///
+  /// Any order is correct; sorted parameters are fastest, because a cursor
+  /// stays on the current segment. Parameters are clamped or wrapped as in
+  /// `position`. Allocation-free.
+  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
+  /// @throws std::invalid_argument if xs and out differ in size, before writing anything
+  template <int Order = 0>
+  requires derivative_order<Order>
+  void evaluate(std::span<T const> xs, std::span<vec_type> out) const {
+    if (xs.size() != out.size()) {
+      detail::raise_size_mismatch("evaluate", xs.size(), out.size());
+    }
+    core_.template evaluate<Order>(xs, out);
+  }
+
+ private:
+  [[nodiscard]] static core_type build_or_raise(std::span<T const> knots,
+                                                std::span<vec_type const> points,
+                                                std::span<vec_type const> in_tangents,
+                                                std::span<vec_type const> out_tangents) {
+    core_type core;
+    if (auto e = build(knots, points, in_tangents, out_tangents, core)) {
+      detail::raise(*e);
+    }
+    return core;
+  }
+
+  // A loop is told by its closing knot. The tangents are broken only when
+  // the caller gave two different lists.
+  [[nodiscard]] static std::optional<CurveError> build(std::span<T const> knots,
+                                                       std::span<vec_type const> points,
+                                                       std::span<vec_type const> in_tangents,
+                                                       std::span<vec_type const> out_tangents,
+                                                       core_type& out) {
+    bool const closed = knots.size() == points.size() + 1;
+    bool const broken = in_tangents.data() != out_tangents.data() ||
+                        in_tangents.size() != out_tangents.size();
+    auto const rule = [&](core_type& core) -> std::optional<CurveError> {
+      std::size_t const n = core.points.size();
+      if (auto e = detail::check_tangents(out_tangents, n, ErrorCode::tangent_not_finite)) {
+        return e;
+      }
+      std::copy(out_tangents.begin(), out_tangents.end(), core.tangents.begin());
+      if (broken) {
+        if (auto e = detail::check_tangents(in_tangents, n, ErrorCode::in_tangent_not_finite)) {
+          return e;
+        }
+        std::copy(in_tangents.begin(), in_tangents.end(), core.in_tangents.begin());
+      }
+      return std::nullopt;
+    };
+    return detail::from_source(
+        detail::build_piecewise(points, closed, broken,
+                                detail::given_knots(knots, points.size(), closed), rule, out),
+        "crspline::HermiteCurve");
+  }
+
+  // glTF's layout, read in place: a_k, v_k, b_k at 3k, 3k + 1, 3k + 2.
+  [[nodiscard]] static std::optional<CurveError> build_gltf(std::span<T const> times,
+                                                            std::span<vec_type const> values,
+                                                            core_type& out) {
+    std::size_t const keys = times.size();
+    if (values.size() != 3 * keys) {
+      return CurveError{ErrorCode::value_count_mismatch, 3 * keys, values.size(), 0};
+    }
+    std::vector<vec_type> points(keys);
+    for (std::size_t k = 0; k < keys; ++k) {
+      points[k] = values[3 * k + 1];
+    }
+    auto const rule = [&](core_type& core) -> std::optional<CurveError> {
+      for (std::size_t k = 0; k < keys; ++k) {
+        core.in_tangents[k] = values[3 * k];
+        core.tangents[k] = values[3 * k + 2];
+      }
+      std::span<vec_type const> const in(core.in_tangents);
+      std::span<vec_type const> const out_tangents(core.tangents);
+      if (auto e = detail::check_tangents(in, keys, ErrorCode::in_tangent_not_finite)) {
+        return e;
+      }
+      return detail::check_tangents(out_tangents, keys, ErrorCode::tangent_not_finite);
+    };
+    return detail::build_piecewise(std::span<vec_type const>(points), false, true,
+                                   detail::given_knots(times, keys, false), rule, out);
+  }
+
+  core_type core_;
+};
+
+/// @brief Deduces the curve type from knots, points and tangents.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
+          std::ranges::contiguous_range D>
+HermiteCurve(K&&, R&&, D&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
+                                            typename detail::range_vec_traits<R>::value_type,
+                                            detail::range_vec_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from knots, points and in- and out-tangents.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
+          std::ranges::contiguous_range D, std::ranges::contiguous_range E>
+HermiteCurve(K&&, R&&, D&&, E&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
+                                                 typename detail::range_vec_traits<R>::value_type,
+                                                 detail::range_vec_traits<R>::qualifier>;
+
+namespace detail {
+
+// A tangent rule's curve: `build` fills a core (through build_piecewise) or
+// refuses, and the refusal names the rule.
+template <glm::length_t L, scalar T, glm::qualifier Q, typename Build>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> curve_by_rule(char const* rule,
+                                                                 CurveError* error,
+                                                                 Build&& build) {
+  PiecewiseHermite<L, T, Q> core;
+  if (auto e = from_source(build(core), rule)) {
+    if (error != nullptr) {
+      *error = *e;
+    }
+    return std::nullopt;
+  }
+  return HermiteCurve<L, T, Q>(std::move(core));
+}
+
+// The throwing form of a rule from its non-throwing one.
+template <typename Curve, typename TryBuild>
+[[nodiscard]] Curve curve_or_raise(TryBuild&& try_build) {
+  CurveError error;
+  std::optional<Curve> curve = try_build(&error);
+  if (!curve) {
+    raise(error);
+  }
+  return std::move(*curve);
+}
+
+// Spans over the caller's contiguous ranges of knots and points.
+template <typename R>
+[[nodiscard]] std::span<range_vec_t<R> const> points_span(R const& points) noexcept {
+  return {std::ranges::data(points), std::ranges::size(points)};
+}
+template <typename R, typename K>
+[[nodiscard]] std::span<typename range_vec_traits<R>::value_type const> knots_span(
+    K const& knots) noexcept {
+  return {std::ranges::data(knots), std::ranges::size(knots)};
+}
+
+}  // namespace detail
+
+}  // namespace crspline
