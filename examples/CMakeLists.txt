@@ -1,6 +1,6 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
-set(CRSPLINE_EXAMPLES keyframe_camera resample_points svg_curves)
+set(CRSPLINE_EXAMPLES animation_channels keyframe_camera resample_points svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -31,6 +31,15 @@ crspline_example_test(keyframe_camera_svg COMMAND $<TARGET_FILE:keyframe_camera>
                       EXPECT "<polyline")
 crspline_example_test(keyframe_camera_bad_argument COMMAND $<TARGET_FILE:keyframe_camera> --nope
                       EXIT 2 EXPECT "unknown argument '--nope'")
+
+crspline_example_test(animation_channels COMMAND $<TARGET_FILE:animation_channels> -o
+                      ${CMAKE_CURRENT_BINARY_DIR}/animation_channels.svg EXIT 0 EXPECT "^$")
+crspline_example_test(animation_channels_stdout COMMAND $<TARGET_FILE:animation_channels> EXIT 0
+                      EXPECT "PCHIP \\(monotone\\)</text>")
+crspline_example_test(animation_channels_gltf COMMAND $<TARGET_FILE:animation_channels> --gltf
+                      EXIT 0 EXPECT "^frame,time,x,y,z\n0,0.0000,0.00000,0.00000,0.00000\n1,0.0167,")
+crspline_example_test(animation_channels_bad_argument COMMAND $<TARGET_FILE:animation_channels>
+                      --nope EXIT 2 EXPECT "unknown argument '--nope'")
 
 crspline_example_test(svg_curves COMMAND $<TARGET_FILE:svg_curves> EXIT 0
                       EXPECT "<path fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" d=\"M [^\"]+ C ")
