@@ -44,13 +44,22 @@ target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLI
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 
-# The README's API tour must compile and run as pasted.
+# The README's code must compile and run as pasted: every ```cpp block, each
+# in its own scope, in order.
 file(READ ${PROJECT_SOURCE_DIR}/README.md crspline_readme)
-string(REGEX MATCH "```cpp\n([^`]*)```" crspline_readme_tour "${crspline_readme}")
-if(NOT crspline_readme_tour)
+# C++'s semicolons would split the CMake list of blocks: stand-ins until written.
+string(REPLACE ";" "@semicolon@" crspline_readme "${crspline_readme}")
+string(REGEX MATCHALL "```cpp\n[^`]*```" crspline_readme_blocks "${crspline_readme}")
+if(NOT crspline_readme_blocks)
   message(FATAL_ERROR "README.md has no ```cpp block for tests/readme_tour.cpp")
 endif()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme/readme_tour.inc "${CMAKE_MATCH_1}")
+set(crspline_readme_code "")
+foreach(block IN LISTS crspline_readme_blocks)
+  string(REGEX REPLACE "^```cpp\n(.*)```$" "\\1" body "${block}")
+  string(APPEND crspline_readme_code "{\n${body}}\n")
+endforeach()
+string(REPLACE "@semicolon@" ";" crspline_readme_code "${crspline_readme_code}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme/readme_tour.inc "${crspline_readme_code}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
 add_executable(crspline_readme_tour readme_tour.cpp)
 target_include_directories(crspline_readme_tour PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/readme)

@@ -1,5 +1,6 @@
-// The README's API tour, compiled and run as pasted: CMake copies the first
-// ```cpp block of README.md into readme_tour.inc, included here inside main().
+// The README's code, compiled and run as pasted: CMake copies every ```cpp
+// block of README.md, each in its own scope, into readme_tour.inc, included
+// here inside main().
 // Its own #include lines are no-ops there: the headers are already included.
 #include <crspline/crspline.hpp>
 
