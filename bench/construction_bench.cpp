@@ -2,10 +2,16 @@
 // constructor on the same points in the same run. vec3 float, centripetal
 // knots (alpha = 0.5, the costliest), a random walk of N points; every
 // curve copies the points, as Boost.Math's does when the caller keeps theirs.
+// Animation channels (double scalars on uneven key times): pchip, akima and
+// cubic_spline beside Boost.Math's pchip and makima constructors, which
+// take their own copies of the times and values.
 // Reported: points per second (items_per_second) and, from a counting global
 // operator new, the heap bytes the built object holds per segment.
+#include <crspline/akima.hpp>
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/cubic_spline.hpp>
 #include <crspline/measured.hpp>
+#include <crspline/pchip.hpp>
 
 #include <array>
 #include <atomic>
@@ -22,6 +28,11 @@
 
 #if CRSPLINE_BENCH_BOOST
 #  include <boost/math/interpolators/catmull_rom.hpp>
+#  include <cmath>
+// Boost 1.74's pchip.hpp and makima.hpp call isnan unqualified.
+using std::isnan;
+#  include <boost/math/interpolators/makima.hpp>
+#  include <boost/math/interpolators/pchip.hpp>
 #endif
 
 namespace {
@@ -153,6 +164,71 @@ void fresh_memory(benchmark::State& state) {
   state.counters["heap_bytes_per_segment"] = 80;
 }
 
+// A scalar channel: key times with uneven gaps, values a random walk.
+struct Channel {
+  std::vector<double> times;
+  std::vector<double> values;
+  std::vector<glm::dvec1> keys;  // the values as crspline takes them
+};
+
+Channel make_channel(std::size_t n) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> gap(0.01, 0.1);
+  std::uniform_real_distribution<double> step(-1, 1);
+  Channel c;
+  double t = 0;
+  double v = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.times.push_back(t);
+    c.values.push_back(v);
+    c.keys.emplace_back(v);
+    t += gap(rng);
+    v += step(rng);
+  }
+  return c;
+}
+
+template <typename Build>
+void channel_build(benchmark::State& state, Build const& build) {
+  Channel const c = make_channel(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] { return build(c); };
+  for (auto _ : state) {
+    auto const curve = make();
+    benchmark::DoNotOptimize(&curve);
+  }
+  finish(state, c.times.size(), held_by(make));
+}
+
+void pchip_build(benchmark::State& state) {
+  channel_build(state, [](Channel const& c) { return crspline::pchip(c.times, c.keys); });
+}
+
+void akima_build(benchmark::State& state) {
+  channel_build(state, [](Channel const& c) { return crspline::akima(c.times, c.keys); });
+}
+
+void cubic_spline_build(benchmark::State& state) {
+  channel_build(state, [](Channel const& c) { return crspline::cubic_spline(c.times, c.keys); });
+}
+
+#if CRSPLINE_BENCH_BOOST
+void boost_pchip_build(benchmark::State& state) {
+  channel_build(state, [](Channel const& c) {
+    std::vector<double> x = c.times;
+    std::vector<double> y = c.values;
+    return boost::math::interpolators::pchip<std::vector<double>>(std::move(x), std::move(y));
+  });
+}
+
+void boost_makima_build(benchmark::State& state) {
+  channel_build(state, [](Channel const& c) {
+    std::vector<double> x = c.times;
+    std::vector<double> y = c.values;
+    return boost::math::interpolators::makima<std::vector<double>>(std::move(x), std::move(y));
+  });
+}
+#endif
+
 void sizes(benchmark::internal::Benchmark* b) {
   b->Arg(1024)->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
 }
@@ -162,6 +238,13 @@ BENCHMARK(crspline_build)->Apply(sizes);
 BENCHMARK(measured_build)->Apply(sizes);
 #if CRSPLINE_BENCH_BOOST
 BENCHMARK(boost_build)->Apply(sizes);
+#endif
+BENCHMARK(pchip_build)->Apply(sizes);
+BENCHMARK(akima_build)->Apply(sizes);
+BENCHMARK(cubic_spline_build)->Apply(sizes);
+#if CRSPLINE_BENCH_BOOST
+BENCHMARK(boost_pchip_build)->Apply(sizes);
+BENCHMARK(boost_makima_build)->Apply(sizes);
 #endif
 
 }  // namespace

@@ -184,6 +184,16 @@ auto make_curve(std::size_t n, typename V::value_type alpha) {
   return crspline::CatmullRomCurve<V::length(), typename V::value_type>(points, {.alpha = alpha});
 }
 
+// The same points through PCHIP on the centripetal curve's knots: another
+// tangent rule on the same evaluation core, which should cost the same.
+template <typename V>
+auto make_pchip(std::size_t n) {
+  auto const points = make_points<V>(n);
+  auto const knots = make_curve<V>(n, typename V::value_type(0.5)).knots();
+  std::vector<typename V::value_type> const k(knots.begin(), knots.end());
+  return crspline::pchip(k, points);
+}
+
 template <typename V, int Order>
 void crspline_sample(benchmark::State& state, typename V::value_type alpha) {
   auto const curve = make_curve<V>(static_cast<std::size_t>(state.range(0)), alpha);
@@ -235,6 +245,34 @@ void crspline_single_point(benchmark::State& state, typename V::value_type alpha
 }
 
 template <typename V>
+void pchip_sample(benchmark::State& state) {
+  auto const curve = make_pchip<V>(static_cast<std::size_t>(state.range(0)));
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    curve.sample(out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+template <typename V>
+void pchip_single_point_random(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const curve = make_pchip<V>(static_cast<std::size_t>(state.range(0)));
+  auto const xs = random_parameters<T>(curve.t_min(), curve.t_max(), false);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = curve.position(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+template <typename V>
 void register_all(char const* name) {
   using T = typename V::value_type;
   auto const sizes = [](benchmark::internal::Benchmark* b) {
@@ -271,6 +309,9 @@ void register_all(char const* name) {
   sizes(benchmark::RegisterBenchmark(
       ("single_point_random_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_single_point<V>(s, T(0.5), true); }));
+  sizes(benchmark::RegisterBenchmark(("sample_pchip" + suffix).c_str(), pchip_sample<V>));
+  sizes(benchmark::RegisterBenchmark(("single_point_random_pchip" + suffix).c_str(),
+                                     pchip_single_point_random<V>));
 }
 
 }  // namespace

@@ -38,12 +38,14 @@ template <scalar T>
 // weighted harmonic mean with w1 = 2 h1 + h0, w2 = h1 + 2 h0.
 template <scalar T>
 [[nodiscard]] T pchip_interior(T h0, T h1, T m0, T m1) noexcept {
-  if (sign_of(m0) != sign_of(m1) || m0 == T(0) || m1 == T(0)) {
-    return T(0);
-  }
   T const w1 = T(2) * h1 + h0;
   T const w2 = h1 + T(2) * h0;
-  return T(1) / ((w1 / m0 + w2 / m1) / (w1 + w2));
+  // scipy's 1 / ((w1 / m0 + w2 / m1) / (w1 + w2)) with one division fewer,
+  // kept only where both slopes are non-zero with one sign (a select, not
+  // a branch: which keys are extrema is data).
+  T const mean = (w1 + w2) / (w1 / m0 + w2 / m1);
+  bool const same_sign = (m0 > T(0) && m1 > T(0)) | (m0 < T(0) && m1 < T(0));
+  return same_sign ? mean : T(0);
 }
 
 // PCHIP tangents of an open curve, every component on its own: two points
@@ -58,12 +60,14 @@ void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
     out[0] = out[1] = m(0);
     return;
   }
+  // Each slope is computed once and carried to the next point.
+  glm::vec<L, T, Q> m0 = m(0);
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    glm::vec<L, T, Q> const m0 = m(i - 1);
     glm::vec<L, T, Q> const m1 = m(i);
     for (glm::length_t c = 0; c < L; ++c) {
       out[i][c] = pchip_interior(h(i - 1), h(i), m0[c], m1[c]);
     }
+    m0 = m1;
   }
   glm::vec<L, T, Q> const first0 = m(0);
   glm::vec<L, T, Q> const first1 = m(1);

@@ -174,9 +174,9 @@ struct PiecewiseHermite {
     // controls(j) without its clamp and its returned copy: through them GCC
     // spilled the controls to the stack and reloaded them piecewise (a store-
     // forwarding stall on every segment); spelled out, construction ran 2x faster.
+    // The closing segment of a loop apart, so that the loop has no wrap.
     std::size_t const n = points.size();
-    for (std::size_t j = 0; j < count; ++j) {
-      std::size_t const next = j + 1 == n ? 0 : j + 1;
+    auto const put = [&](std::size_t j, std::size_t next) {
       T const h = knots[j + 1] - knots[j];
       PowerSegment<L, T, Q> const a =
           hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
@@ -184,6 +184,12 @@ struct PiecewiseHermite {
       for (std::size_t k = 0; k < 3; ++k) {
         u[k] = a[k + 1];
       }
+    };
+    for (std::size_t j = 0; j + 1 < n; ++j) {
+      put(j, j + 1);
+    }
+    if (count == n) {
+      put(n - 1, 0);
     }
     index = KnotIndex<T>(knots, buckets);
     return std::nullopt;
@@ -202,13 +208,27 @@ struct PiecewiseHermite {
         broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
     // Written so that a NaN in either is passed on.
     T const t = t_in > t_out ? t_in : t_out + (t_in - t_in);
-    T h_min = std::numeric_limits<T>::infinity();
-    T h_max(0);
-    for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
-      T const h = knots[j + 1] - knots[j];
-      h_min = h < h_min ? h : h_min;
-      h_max = h > h_max ? h : h_max;
+    // Four independent minima and maxima: one chain of each is bound by
+    // the latency of a max, four by its throughput.
+    std::array<T, 4> lo{};
+    std::array<T, 4> hi{};
+    lo.fill(std::numeric_limits<T>::infinity());
+    std::size_t const count = knots.size() - 1;
+    std::size_t j = 0;
+    for (; j + 4 <= count; j += 4) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        T const h = knots[j + k + 1] - knots[j + k];
+        lo[k] = smaller(h, lo[k]);
+        hi[k] = larger(h, hi[k]);
+      }
     }
+    for (; j < count; ++j) {
+      T const h = knots[j + 1] - knots[j];
+      lo[0] = smaller(h, lo[0]);
+      hi[0] = larger(h, hi[0]);
+    }
+    T const h_min = smaller(smaller(lo[0], lo[1]), smaller(lo[2], lo[3]));
+    T const h_max = larger(larger(hi[0], hi[1]), larger(hi[2], hi[3]));
     T const m = h_max * t;
     T const f = std::max(T(1), T(1) / h_min);
     T const bound = T(64) * (p + m) * f * f * f;

@@ -67,6 +67,17 @@ template <scalar T>
   if (knots.size() != expected) {
     return CurveError{ErrorCode::knot_count_mismatch, expected, knots.size(), 0};
   }
+  // One branch-free pass first: every step positive and finite (which makes
+  // every knot after the first finite too); only a failure looks for the
+  // knot to name.
+  bool fine = knots.empty() || std::isfinite(knots[0]);
+  for (std::size_t i = 1; i < knots.size(); ++i) {
+    T const step = knots[i] - knots[i - 1];
+    fine &= step > T(0) && step <= std::numeric_limits<T>::max();
+  }
+  if (fine) {
+    return std::nullopt;
+  }
   for (std::size_t i = 0; i < knots.size(); ++i) {
     if (!std::isfinite(knots[i])) {
       return CurveError{ErrorCode::knot_not_finite, i, 0, static_cast<double>(knots[i])};
