@@ -1,5 +1,7 @@
 // libFuzzer target: bytes become points, knots, options and queries; every
-// kind of curve is built and every evaluation and geometry function called.
+// kind of curve (Catmull-Rom, then with the bytes left a HermiteCurve from
+// tangents, broken tangents or glTF, PCHIP, Akima, a cubic spline or
+// Kochanek-Bartels) is built and every evaluation and geometry function called.
 // Invariants:
 //   - construction either succeeds or throws std::invalid_argument, and
 //     try_create agrees with the constructor;
@@ -11,7 +13,8 @@
 //   - length() agrees with composite Gauss-Legendre on a fine grid;
 //   - parameter_at_length() inverts length();
 //   - evaluate() and sample() agree with position();
-//   - bounds() contains a dense sampling of the curve.
+//   - bounds() contains a dense sampling of the curve;
+//   - PCHIP stays between the two keys of each segment.
 // Any violation aborts, which libFuzzer reports as a crash.
 #include <crspline/crspline.hpp>
 
@@ -21,6 +24,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <optional>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -118,55 +123,15 @@ T any_value(FuzzedDataProvider& in) {
   }
 }
 
-template <glm::length_t L, typename T>
-void exercise(FuzzedDataProvider& in) {
-  using Curve = crspline::CatmullRomCurve<L, T>;
-  using V = glm::vec<L, T>;
-  auto const n = in.ConsumeIntegralInRange<std::size_t>(0, 24);
-  std::vector<V> points(n);
-  for (auto& p : points) {
-    for (glm::length_t i = 0; i < L; ++i) {
-      p[i] = any_value<T>(in);
-    }
-    if (in.ConsumeBool() && &p != points.data()) {
-      p = *(&p - 1);  // coincident neighbours: holds, and zero intervals
-    }
-  }
-  crspline::CurveOptions<T> options;
-  options.kappa = in.ConsumeBool() ? T(0.5) : any_value<T>(in);
-  options.alpha =
-      in.ConsumeBool() ? T(in.ConsumeIntegralInRange<int>(0, 2)) / T(2) : any_value<T>(in);
-  options.closed = in.ConsumeBool();
-  bool const keyed = in.ConsumeBool();
-  std::vector<T> knots;
-  if (keyed) {
-    auto const k = in.ConsumeIntegralInRange<std::size_t>(0, 26);
-    T x = any_value<T>(in);
-    for (std::size_t i = 0; i < k; ++i) {
-      knots.push_back(x);
-      x += in.ConsumeBool() ? any_value<T>(in) : std::fabs(any_value<T>(in));
-    }
-  }
-
+// Every invariant and oracle above, on a curve of any kind through points.
+template <typename Curve>
+void check_measured(FuzzedDataProvider& in, Curve const& made,
+                    std::vector<typename Curve::vec_type> const& points) {
+  constexpr glm::length_t L = Curve::vec_type::length();
+  using T = typename Curve::value_type;
+  using V = typename Curve::vec_type;
   crspline::CurveError error{};
-  auto const made = keyed ? Curve::try_create(knots, points, options, &error)
-                          : Curve::try_create(points, options, &error);
-  bool threw = false;
-  try {
-    if (keyed) {
-      Curve const c(knots, points, options);
-    } else {
-      Curve const c(points, options);
-    }
-  } catch (std::invalid_argument const& e) {
-    threw = true;
-    require(error.message() == e.what(), "try_create reports the constructor's message");
-  }
-  require(threw != made.has_value(), "try_create succeeds exactly when the constructor does");
-  if (!made) {
-    return;
-  }
-  auto const measured = crspline::Measured<Curve>::try_create(*made, &error);
+  auto const measured = crspline::Measured<Curve>::try_create(made, &error);
   if (!measured) {
     require(error.code == crspline::ErrorCode::length_not_representable,
             "Measured refuses only a length that overflows");
@@ -175,7 +140,13 @@ void exercise(FuzzedDataProvider& in) {
   crspline::Measured<Curve> const& curve = *measured;
 
   for (std::size_t j = 0; j < points.size(); ++j) {
-    require(curve.position(curve.knots()[j]) == points[j], "the curve passes through point j");
+    if (!(curve.position(curve.knots()[j]) == points[j])) {
+      std::fprintf(stderr, "point %zu of %zu at knot %.17g: %.17g, given %.17g (%zu knots)\n", j,
+                   points.size(), double(curve.knots()[j]),
+                   double(curve.position(curve.knots()[j])[0]), double(points[j][0]),
+                   curve.knots().size());
+      require(false, "the curve passes through point j");
+    }
   }
   T const total = curve.length();
   require(std::isfinite(total) && total >= T(0), "length() is finite and non-negative");
@@ -354,6 +325,158 @@ void exercise(FuzzedDataProvider& in) {
       require(finite(f.normal) && finite(f.tangent), "rotation-minimizing frames are finite");
     }
   }
+}
+
+// The other curve kinds, from the same points (and knots, or 0, 1, 2, ...)
+// with what bytes remain: after the Catmull-Rom curve, so that the corpus
+// recorded before them replays as it did. The throwing and non-throwing
+// forms must agree; PCHIP must stay between the two keys of each segment.
+template <glm::length_t L, typename T>
+void exercise_kinds(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& points,
+                    std::vector<T> knots) {
+  using V = glm::vec<L, T>;
+  using Hermite = crspline::HermiteCurve<L, T>;
+  if (in.remaining_bytes() == 0) {
+    return;
+  }
+  std::size_t const n = points.size();
+  bool const closed = in.ConsumeBool();
+  if (knots.empty()) {
+    for (std::size_t i = 0; i < n + (closed ? 1 : 0); ++i) {
+      knots.push_back(T(i));
+    }
+  }
+  std::size_t const count = in.ConsumeBool() ? n : in.ConsumeIntegralInRange<std::size_t>(0, 26);
+  std::vector<V> in_t(count);
+  std::vector<V> out_t(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (glm::length_t c = 0; c < L; ++c) {
+      in_t[i][c] = any_value<T>(in);
+      out_t[i][c] = in.ConsumeBool() ? in_t[i][c] : any_value<T>(in);
+    }
+  }
+  std::vector<crspline::Tcb<T>> tcb(in.ConsumeBool() ? n : count);
+  for (auto& q : tcb) {
+    q = {in.ConsumeBool() ? T(0) : any_value<T>(in) / T(64),
+         in.ConsumeBool() ? T(0) : any_value<T>(in) / T(64),
+         in.ConsumeBool() ? T(0) : any_value<T>(in) / T(64)};
+  }
+  std::span<T const> const k(knots);
+  std::span<V const> const p(points);
+  int const kind = in.ConsumeIntegralInRange<int>(0, 6);
+  auto const end = static_cast<crspline::SplineEnd>(in.ConsumeIntegralInRange<int>(0, 3));
+  auto const build = [&](crspline::CurveError* e) -> std::optional<Hermite> {
+    switch (kind) {
+      case 0:
+        return Hermite::try_create(k, p, std::span<V const>(out_t), e);
+      case 1:
+        return Hermite::try_create(k, p, std::span<V const>(in_t), std::span<V const>(out_t), e);
+      case 2:
+        return crspline::try_pchip(k, p, e);
+      case 3:
+        return crspline::try_akima(k, p, e);
+      case 4:
+        return crspline::try_cubic_spline(k, p, end, e);
+      case 5:
+        return crspline::try_kochanek_bartels(k, p, std::span<crspline::Tcb<T> const>(tcb), closed,
+                                              e);
+      default: {
+        std::vector<V> gltf;
+        for (std::size_t i = 0; i < std::min(count, n); ++i) {
+          gltf.insert(gltf.end(), {in_t[i], points[i], out_t[i]});
+        }
+        return Hermite::try_from_gltf(k, std::span<V const>(gltf), e);
+      }
+    }
+  };
+  crspline::CurveError error{};
+  std::optional<Hermite> const made = build(&error);
+  std::optional<Hermite> const again = build(nullptr);
+  require(made.has_value() == again.has_value(), "the error pointer does not change the answer");
+  if (!made) {
+    require(!error.message().empty(), "a refusal has a message");
+    return;
+  }
+  if (kind == 2) {
+    for (std::size_t j = 0; j < made->segment_count(); ++j) {
+      for (int i = 1; i < 16; ++i) {
+        T const x = knots[j] + (knots[j + 1] - knots[j]) * (T(i) / T(16));
+        V const v = made->position(x);
+        for (glm::length_t c = 0; c < L; ++c) {
+          T const lo = std::min(points[j][c], points[j + 1][c]);
+          T const hi = std::max(points[j][c], points[j + 1][c]);
+          T const slack = T(64) * std::numeric_limits<T>::epsilon() *
+                          std::max(std::fabs(lo), std::fabs(hi));
+          if (!(v[c] >= lo - slack && v[c] <= hi + slack)) {
+            std::fprintf(stderr, "segment %zu of %zu, x %.17g: %.17g outside [%.17g, %.17g]\n", j,
+                         made->segment_count(), double(x), double(v[c]), double(lo), double(hi));
+            for (std::size_t i2 = 0; i2 < n; ++i2) {
+              std::fprintf(stderr, "knot %.17g point %.17g tangent %.17g\n", double(knots[i2]),
+                           double(points[i2][c]), double(made->tangents()[i2][c]));
+            }
+            require(false, "PCHIP stays between its keys");
+          }
+        }
+      }
+    }
+  }
+  // glTF keys are the first min(count, n) points; every other kind keeps all.
+  std::vector<V> const kept(made->points().begin(), made->points().end());
+  require(kind == 6 ? kept.size() <= n && std::equal(kept.begin(), kept.end(), points.begin())
+                    : kept == points,
+          "a curve keeps the points it was given");
+  check_measured(in, *made, kept);
+}
+
+template <glm::length_t L, typename T>
+void exercise(FuzzedDataProvider& in) {
+  using Curve = crspline::CatmullRomCurve<L, T>;
+  using V = glm::vec<L, T>;
+  auto const n = in.ConsumeIntegralInRange<std::size_t>(0, 24);
+  std::vector<V> points(n);
+  for (auto& p : points) {
+    for (glm::length_t i = 0; i < L; ++i) {
+      p[i] = any_value<T>(in);
+    }
+    if (in.ConsumeBool() && &p != points.data()) {
+      p = *(&p - 1);  // coincident neighbours: holds, and zero intervals
+    }
+  }
+  crspline::CurveOptions<T> options;
+  options.kappa = in.ConsumeBool() ? T(0.5) : any_value<T>(in);
+  options.alpha =
+      in.ConsumeBool() ? T(in.ConsumeIntegralInRange<int>(0, 2)) / T(2) : any_value<T>(in);
+  options.closed = in.ConsumeBool();
+  bool const keyed = in.ConsumeBool();
+  std::vector<T> knots;
+  if (keyed) {
+    auto const k = in.ConsumeIntegralInRange<std::size_t>(0, 26);
+    T x = any_value<T>(in);
+    for (std::size_t i = 0; i < k; ++i) {
+      knots.push_back(x);
+      x += in.ConsumeBool() ? any_value<T>(in) : std::fabs(any_value<T>(in));
+    }
+  }
+
+  crspline::CurveError error{};
+  auto const made = keyed ? Curve::try_create(knots, points, options, &error)
+                          : Curve::try_create(points, options, &error);
+  bool threw = false;
+  try {
+    if (keyed) {
+      Curve const c(knots, points, options);
+    } else {
+      Curve const c(points, options);
+    }
+  } catch (std::invalid_argument const& e) {
+    threw = true;
+    require(error.message() == e.what(), "try_create reports the constructor's message");
+  }
+  require(threw != made.has_value(), "try_create succeeds exactly when the constructor does");
+  if (made) {
+    check_measured(in, *made, points);
+  }
+  exercise_kinds<L, T>(in, points, knots);
 }
 
 }  // namespace
