@@ -30,55 +30,64 @@ void akima_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
   using vec = glm::vec<L, T, Q>;
   std::size_t const n = p.size();
   std::size_t const slopes = n - 1;
-  // m(i) for i in [-2, n]: the n - 1 slopes and the extensions.
-  auto const inner = [&](std::size_t i) { return (p[i + 1] - p[i]) / (x[i + 1] - x[i]); };
-  vec const first = inner(0);
-  vec const second = slopes > 1 ? inner(1) : first;
-  vec const last = inner(slopes - 1);
-  vec const before_last = slopes > 1 ? inner(slopes - 2) : last;
+  // The slopes go into out first (each division once); two passes then
+  // slide a window of four slopes along: the largest denominator, then the
+  // tangents, each written over the slope it no longer needs.
+  for (std::size_t i = 0; i < slopes; ++i) {
+    out[i] = (p[i + 1] - p[i]) / (x[i + 1] - x[i]);
+  }
+  vec const first = out[0];
+  vec const second = slopes > 1 ? out[1] : first;
+  vec const last = out[slopes - 1];
+  vec const before_last = slopes > 1 ? out[slopes - 2] : last;
   vec const ext_m1 = T(2) * first - second;
   vec const ext_m2 = T(2) * ext_m1 - first;
-  vec const ext_n = T(2) * last - before_last;       // m(n - 1)
-  vec const ext_n1 = T(2) * ext_n - last;            // m(n)
-  auto const slope = [&](std::ptrdiff_t i) -> vec {
-    if (i == -2) {
-      return ext_m2;
+  vec const ext_n = T(2) * last - before_last;  // m(n - 1)
+  vec const ext_n1 = T(2) * ext_n - last;       // m(n)
+  // m(i) for i in [-2, n], read before out[i] is overwritten.
+  auto const slope = [&](std::size_t shifted) -> vec {  // shifted = i + 2
+    if (shifted < 2) {
+      return shifted == 0 ? ext_m2 : ext_m1;
     }
-    if (i == -1) {
-      return ext_m1;
+    std::size_t const i = shifted - 2;
+    if (i < slopes) {
+      return out[i];
     }
-    auto const u = static_cast<std::size_t>(i);
-    if (u < slopes) {
-      return inner(u);
-    }
-    return u == slopes ? ext_n : ext_n1;
+    return i == slopes ? ext_n : ext_n1;
   };
-  // First pass: the weights' denominators into out, and their largest value.
   T largest(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto const k = static_cast<std::ptrdiff_t>(i);
-    vec const f = glm::abs(slope(k + 1) - slope(k)) + glm::abs(slope(k - 1) - slope(k - 2));
-    for (glm::length_t c = 0; c < L; ++c) {
-      largest = f[c] > largest ? f[c] : largest;
+  {
+    vec w0 = slope(0);  // m(i - 2)
+    vec w1 = slope(1);  // m(i - 1)
+    vec w2 = slope(2);  // m(i)
+    for (std::size_t i = 0; i < n; ++i) {
+      vec const w3 = slope(i + 3);  // m(i + 1)
+      vec const f = glm::abs(w3 - w2) + glm::abs(w1 - w0);
+      for (glm::length_t c = 0; c < L; ++c) {
+        largest = f[c] > largest ? f[c] : largest;
+      }
+      w0 = w1;
+      w1 = w2;
+      w2 = w3;
     }
-    out[i] = f;
   }
   T const threshold = T(1e-9) * largest;
+  vec w0 = slope(0);
+  vec w1 = slope(1);
+  vec w2 = slope(2);
   for (std::size_t i = 0; i < n; ++i) {
-    auto const k = static_cast<std::ptrdiff_t>(i);
-    vec const m_2 = slope(k - 2);
-    vec const m_1 = slope(k - 1);
-    vec const m0 = slope(k);
-    vec const m1 = slope(k + 1);
-    vec const f1 = glm::abs(m1 - m0);
-    vec const f2 = glm::abs(m_1 - m_2);
+    vec const w3 = slope(i + 3);  // read before out[i] (m(i), in w2) is overwritten
+    vec const f1 = glm::abs(w3 - w2);
+    vec const f2 = glm::abs(w1 - w0);
     vec t;
     for (glm::length_t c = 0; c < L; ++c) {
-      T const f12 = out[i][c];
-      t[c] = f12 > threshold ? (f1[c] * m_1[c] + f2[c] * m0[c]) / f12
-                             : T(0.5) * (m1[c] + m_2[c]);
+      T const f12 = f1[c] + f2[c];
+      t[c] = f12 > threshold ? (f1[c] * w1[c] + f2[c] * w2[c]) / f12 : T(0.5) * (w3[c] + w0[c]);
     }
     out[i] = t;
+    w0 = w1;
+    w1 = w2;
+    w2 = w3;
   }
 }
 
