@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 
 project(
   crspline
-  VERSION 0.2.0
+  VERSION 0.3.0
   DESCRIPTION "Header-only C++20 cubic Hermite and Catmull-Rom curves on GLM vectors"
   LANGUAGES CXX)
 

@@ -122,6 +122,19 @@ def print_construction(path):
     for kind in ["boost_build", "crspline_build", "measured_build"]:
         print(f"| {kind} | {rate[kind][sizes[0]] / rate[kind][sizes[-1]]:.2f}x |")
     print()
+    # Animation channels (double scalars): each rule beside the Boost.Math
+    # constructor closest to it (Boost has no C2 spline on uneven knots).
+    pairs = [("pchip_build", "boost_pchip_build"), ("akima_build", "boost_makima_build"),
+             ("cubic_spline_build", "boost_pchip_build")]
+    if all(a in rate and b in rate for a, b in pairs):
+        print("| channel build | N | M points/s | baseline | ÷ baseline | heap bytes per segment |")
+        print("| --- | ---: | ---: | --- | ---: | ---: |")
+        for kind, base in pairs + [("boost_pchip_build", None), ("boost_makima_build", None)]:
+            for n in sizes:
+                ratio = f"{rate[kind][n] / rate[base][n]:.3f}" if base else ""
+                print(f"| {kind} | {n:,} | {rate[kind][n] / 1e6:,.2f} | {base or ''} | {ratio} | "
+                      f"{heap[kind][n]:.1f} |")
+        print()
 
 
 def main():

@@ -73,8 +73,8 @@ std::string draw() {
   double const v_lo = -0.15;
   double const v_hi = 1.95;
   auto const x_of = [&](double time) {
-    return left + (time - kTimes.front()) / (kTimes.back() - kTimes.front()) *
-                      (width - left - right);
+    return left +
+           (time - kTimes.front()) / (kTimes.back() - kTimes.front()) * (width - left - right);
   };
   auto const y_of = [&](double value) {
     return top + (v_hi - value) / (v_hi - v_lo) * (height - top - bottom);
@@ -138,10 +138,10 @@ int play_gltf() {
   std::vector<float> const times = {0.0F, 0.5F, 1.25F, 2.0F};
   std::vector<glm::vec3> const values = {
       // in-tangent, value, out-tangent (units per second)
-      {0, 0, 0},    {0, 0, 0},    {2, 0, 0},   //
-      {1, 2, 0},    {1, 0.5F, 0}, {1, 2, 0},   //
-      {0, -1, 0},   {2, 1, 0.5F}, {0, 1, 0},   // broken: a kink at key 2
-      {0, 0, 0},    {3, 1, 1},    {0, 0, 0},   //
+      {0, 0, 0},  {0, 0, 0},    {2, 0, 0},  //
+      {1, 2, 0},  {1, 0.5F, 0}, {1, 2, 0},  //
+      {0, -1, 0}, {2, 1, 0.5F}, {0, 1, 0},  // broken: a kink at key 2
+      {0, 0, 0},  {3, 1, 1},    {0, 0, 0},  //
   };
   crspline::CurveError error;
   auto const sampler = crspline::HermiteCurve<3>::try_from_gltf(times, values, &error);

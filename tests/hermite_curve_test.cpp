@@ -99,8 +99,8 @@ TEMPLATE_TEST_CASE("HermiteCurve with broken tangents matches the Hermite basis 
       for (T u : {T(0), T(0.2), T(0.5), T(0.77), T(0.999)}) {
         T const x = k[j] + u * h;
         for (int order = 0; order < 4; ++order) {
-          vec const want = hermite_by_hand(p[j], out[j], p[next], in[next], k[j], k[j + 1], x,
-                                           order);
+          vec const want =
+              hermite_by_hand(p[j], out[j], p[next], in[next], k[j], k[j + 1], x, order);
           vec const got = order == 0   ? curve.template derivative<0>(x)
                           : order == 1 ? curve.template derivative<1>(x)
                           : order == 2 ? curve.template derivative<2>(x)
@@ -161,8 +161,9 @@ TEMPLATE_TEST_CASE("from_gltf equals the glTF 2.0 CUBICSPLINE formula", "[hermit
       vec const bk = values[3 * k + 2];
       vec const vk1 = values[3 * (k + 1) + 1];
       vec const ak1 = values[3 * (k + 1)];
-      vec const want = (2 * t * t * t - 3 * t * t + 1) * vk + td * (t * t * t - 2 * t * t + t) * bk +
-                       (-2 * t * t * t + 3 * t * t) * vk1 + td * (t * t * t - t * t) * ak1;
+      vec const want = (2 * t * t * t - 3 * t * t + 1) * vk +
+                       td * (t * t * t - 2 * t * t + t) * bk + (-2 * t * t * t + 3 * t * t) * vk1 +
+                       td * (t * t * t - t * t) * ak1;
       INFO("key " << k << " s " << s << ": got " << str(curve.position(tc)) << " want "
                   << str(want));
       CHECK(near(curve.position(tc), want, T(64) * std::numeric_limits<T>::epsilon() * T(20)));
@@ -209,8 +210,7 @@ TEST_CASE("from_gltf refuses a malformed sampler with the accessor's index", "[h
 TEST_CASE("HermiteCurve refuses bad tangents and knots, naming itself and the index",
           "[hermite][errors]") {
   std::vector<double> const k{0, 1, 2, 4};
-  std::vector<glm::dvec3> const p{glm::dvec3(0), glm::dvec3(1), glm::dvec3(0, 2, 1),
-                                  glm::dvec3(3)};
+  std::vector<glm::dvec3> const p{glm::dvec3(0), glm::dvec3(1), glm::dvec3(0, 2, 1), glm::dvec3(3)};
   std::vector<glm::dvec3> t(4, glm::dvec3(1));
   crspline::CurveError error;
   std::vector<glm::dvec3> const short_t(3, glm::dvec3(1));
@@ -238,8 +238,8 @@ TEST_CASE("HermiteCurve refuses bad tangents and knots, naming itself and the in
   CHECK(error.code == crspline::ErrorCode::knot_count_mismatch);
   std::vector<double> const one{0};
   std::vector<glm::dvec3> const p1{glm::dvec3(0)};
-  CHECK_FALSE(HermiteCurve<3, double>::try_create(one, p1, std::span<glm::dvec3 const>(p1),
-                                                  &error));
+  CHECK_FALSE(
+      HermiteCurve<3, double>::try_create(one, p1, std::span<glm::dvec3 const>(p1), &error));
   CHECK(error.code == crspline::ErrorCode::too_few_points);
   // The throwing constructor says the same.
   REQUIRE_FALSE(HermiteCurve<3, double>::try_create(flat, p, good, &error));

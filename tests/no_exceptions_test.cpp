@@ -51,6 +51,20 @@ int main() {
   check(error.code == crspline::ErrorCode::knots_not_increasing && error.index == 2,
         "error names knot 2");
 
+  // The tangent rules and HermiteCurve serve these builds too.
+  std::vector<float> const times{0.0f, 0.5f, 1.5f, 2.0f};
+  auto const monotone = crspline::try_pchip(times, good, &error);
+  check(monotone.has_value(), "PCHIP through valid keys");
+  auto const spline = crspline::try_cubic_spline(knots, good, crspline::SplineEnd::natural, &error);
+  check(!spline.has_value() && error.code == crspline::ErrorCode::knots_not_increasing,
+        "cubic_spline refuses a repeated knot");
+  check(error.message().rfind("crspline::cubic_spline: knot 2", 0) == 0,
+        "the message names the rule");
+  std::vector<glm::vec3> const three(3, glm::vec3(1));
+  auto const hermite = crspline::HermiteCurve<3, float>::try_create(times, good, three, &error);
+  check(!hermite.has_value() && error.code == crspline::ErrorCode::tangent_count_mismatch,
+        "HermiteCurve refuses three tangents for four points");
+
   std::printf("no-exceptions checks: %d passed, %d failed\n", passes, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -127,15 +127,15 @@ void check(Case const& c, std::size_t number) {
   for (std::size_t i = 0; i < c.params.size(); ++i) {
     for (std::size_t order = 0; order < 4; ++order) {
       for (std::size_t d = 0; d < dim; ++d) {
-        scale[order] =
-            std::max(scale[order], std::fabs(c.values[(i * 4 + order) * dim + d]));
+        scale[order] = std::max(scale[order], std::fabs(c.values[(i * 4 + order) * dim + d]));
       }
     }
   }
   for (std::size_t i = 0; i < c.params.size(); ++i) {
     double const x = c.params[i];
     auto const after = std::upper_bound(c.knots.begin(), c.knots.end() - 1, x);
-    auto const j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(after - c.knots.begin(), 1)) - 1;
+    auto const j =
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(after - c.knots.begin(), 1)) - 1;
     double const h = c.knots[j + 1] - c.knots[j];
     std::array<glm::vec<L, double>, 4> const got = {
         curve->template derivative<0>(x), curve->template derivative<1>(x),

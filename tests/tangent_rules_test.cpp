@@ -131,8 +131,8 @@ TEMPLATE_TEST_CASE("Every rule reproduces a straight line", "[rules]", (Config<1
 }
 
 TEMPLATE_TEST_CASE("A not-a-knot spline reproduces a cubic polynomial, as do given derivatives",
-                   "[rules][spline]", (Config<1, double>), (Config<2, double>),
-                   (Config<3, double>), (Config<3, float>)) {
+                   "[rules][spline]", (Config<1, double>), (Config<2, double>), (Config<3, double>),
+                   (Config<3, float>)) {
   using T = typename TestType::T;
   using vec = typename TestType::vec;
   constexpr auto L = TestType::L;
@@ -164,8 +164,8 @@ TEMPLATE_TEST_CASE("A not-a-knot spline reproduces a cubic polynomial, as do giv
 }
 
 TEMPLATE_TEST_CASE("Cubic splines are C2 at every knot and keep their end conditions",
-                   "[rules][spline]", (Config<1, float>), (Config<2, double>),
-                   (Config<3, double>), (Config<4, float>)) {
+                   "[rules][spline]", (Config<1, float>), (Config<2, double>), (Config<3, double>),
+                   (Config<4, float>)) {
   using T = typename TestType::T;
   using vec = typename TestType::vec;
   constexpr auto L = TestType::L;
@@ -178,8 +178,9 @@ TEMPLATE_TEST_CASE("Cubic splines are C2 at every knot and keep their end condit
   for (SplineEnd end :
        {SplineEnd::natural, SplineEnd::not_a_knot, SplineEnd::clamped, SplineEnd::periodic}) {
     bool const periodic = end == SplineEnd::periodic;
-    auto const curve = periodic ? crspline::cubic_spline(std::span<T const>(k), std::span<vec const>(p), end)
-                                : crspline::cubic_spline(open, std::span<vec const>(p), end);
+    auto const curve =
+        periodic ? crspline::cubic_spline(std::span<T const>(k), std::span<vec const>(p), end)
+                 : crspline::cubic_spline(open, std::span<vec const>(p), end);
     REQUIRE(curve.closed() == periodic);
     std::size_t const segments = curve.segment_count();
     for (std::size_t j = 1; j <= (periodic ? segments : segments - 1); ++j) {
@@ -201,9 +202,10 @@ TEMPLATE_TEST_CASE("Cubic splines are C2 at every knot and keep their end condit
       CHECK(near(curve.derivative(curve.t_max()), zero, tol));
     } else if (end == SplineEnd::not_a_knot) {
       // The third derivative is one constant over the first two segments.
-      CHECK(near(curve.template derivative<3>(T(0.5) * (k[0] + k[1])),
-                 curve.template derivative<3>(T(0.5) * (k[1] + k[2])),
-                 T(100) * tol * (T(1) + crspline::test::max_abs(curve.template derivative<3>(k[0])))));
+      CHECK(near(
+          curve.template derivative<3>(T(0.5) * (k[0] + k[1])),
+          curve.template derivative<3>(T(0.5) * (k[1] + k[2])),
+          T(100) * tol * (T(1) + crspline::test::max_abs(curve.template derivative<3>(k[0])))));
     }
   }
 }

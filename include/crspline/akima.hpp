@@ -8,9 +8,9 @@
 #include <span>
 
 #include "concepts.hpp"
+#include "detail/akima.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/piecewise_hermite.hpp"
-#include "detail/akima.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
 

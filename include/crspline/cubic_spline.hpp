@@ -31,10 +31,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           glm::vec<L, T, Q> const& d = (side == 0 ? start : end).derivative;
           glm::length_t const c = first_non_finite(d);
           if (c != L) {
-            return std::optional<CurveError>(CurveError{ErrorCode::end_derivative_not_finite,
-                                                        static_cast<std::size_t>(side),
-                                                        static_cast<std::size_t>(c),
-                                                        static_cast<double>(d[c])});
+            return std::optional<CurveError>(
+                CurveError{ErrorCode::end_derivative_not_finite, static_cast<std::size_t>(side),
+                           static_cast<std::size_t>(c), static_cast<double>(d[c])});
           }
         }
         auto const rule = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
@@ -47,8 +46,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           }
           return std::nullopt;
         };
-        return build_piecewise(points, periodic, false,
-                               given_knots(knots, points.size(), periodic), rule, out);
+        return build_piecewise(points, periodic, false, given_knots(knots, points.size(), periodic),
+                               rule, out);
       });
 }
 
@@ -137,8 +136,8 @@ template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
 [[nodiscard]] auto cubic_spline(K const& knots, R const& points,
                                 detail::range_vec_t<R> const& start_derivative,
                                 detail::range_vec_t<R> const& end_derivative) {
-  return cubic_spline(detail::knots_span<R>(knots), detail::points_span(points),
-                      start_derivative, end_derivative);
+  return cubic_spline(detail::knots_span<R>(knots), detail::points_span(points), start_derivative,
+                      end_derivative);
 }
 
 /// @brief `try_cubic_spline` from any contiguous ranges.

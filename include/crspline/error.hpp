@@ -28,12 +28,12 @@ enum class ErrorCode {
   not_representable,     ///< the tangents or knots overflow the scalar type
   knot_precision_lost,   ///< uniform knots (alpha = 0): knot index would round to knot
                          ///< index - 1, past 2^digits points of the scalar type
-  length_not_representable,  ///< `Measured`: the curve's arc length overflows the scalar type
-  tangent_count_mismatch,    ///< explicit tangents: not one per point
-  tangent_not_finite,        ///< a tangent (an out-tangent, when broken) is NaN or infinite
-  in_tangent_not_finite,     ///< broken tangents: an in-tangent is NaN or infinite
-  value_count_mismatch,      ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
-                             ///< per key
+  length_not_representable,   ///< `Measured`: the curve's arc length overflows the scalar type
+  tangent_count_mismatch,     ///< explicit tangents: not one per point
+  tangent_not_finite,         ///< a tangent (an out-tangent, when broken) is NaN or infinite
+  in_tangent_not_finite,      ///< broken tangents: an in-tangent is NaN or infinite
+  value_count_mismatch,       ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
+                              ///< per key
   end_derivative_not_finite,  ///< `cubic_spline`: a given end derivative is NaN or infinite
   tcb_count_mismatch,         ///< `kochanek_bartels`: not one Tcb per point
   tcb_out_of_range,           ///< `kochanek_bartels`: a tension, continuity or bias outside
@@ -66,8 +66,8 @@ struct CurveError {
   [[nodiscard]] std::string message() const {
     char buffer[256];
     char prefix[64];
-    std::snprintf(prefix, sizeof prefix, "%s: ",
-                  source != nullptr ? source : "crspline::CatmullRomCurve");
+    std::snprintf(prefix, sizeof prefix,
+                  "%s: ", source != nullptr ? source : "crspline::CatmullRomCurve");
     static constexpr char axes[] = "xyzw";
     static constexpr char const* tcb[] = {"tension", "continuity", "bias"};
     switch (code) {
@@ -155,8 +155,8 @@ struct CurveError {
                       prefix, index, count);
         break;
       case ErrorCode::tcb_out_of_range:
-        std::snprintf(buffer, sizeof buffer, "%skey %zu: %s = %g is outside [-1, 1]", prefix,
-                      index, tcb[count < 3 ? count : 0], value);
+        std::snprintf(buffer, sizeof buffer, "%skey %zu: %s = %g is outside [-1, 1]", prefix, index,
+                      tcb[count < 3 ? count : 0], value);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

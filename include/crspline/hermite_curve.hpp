@@ -178,15 +178,11 @@ class HermiteCurve {
   [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return core_.tangents; }
 
   /// @brief The derivative leaving each point (the same as `tangents()`).
-  [[nodiscard]] std::span<vec_type const> out_tangents() const noexcept {
-    return core_.tangents;
-  }
+  [[nodiscard]] std::span<vec_type const> out_tangents() const noexcept { return core_.tangents; }
 
   /// @brief The derivative arriving at each point: `tangents()` itself unless
   /// the curve has broken tangents.
-  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept {
-    return core_.in_tangents;
-  }
+  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept { return core_.in_tangents; }
 
   /// @brief True for a loop.
   [[nodiscard]] bool closed() const noexcept { return core_.closed; }
@@ -295,8 +291,8 @@ class HermiteCurve {
                                                        std::span<vec_type const> out_tangents,
                                                        core_type& out) {
     bool const closed = knots.size() == points.size() + 1;
-    bool const broken = in_tangents.data() != out_tangents.data() ||
-                        in_tangents.size() != out_tangents.size();
+    bool const broken =
+        in_tangents.data() != out_tangents.data() || in_tangents.size() != out_tangents.size();
     auto const rule = [&](core_type& core) -> std::optional<CurveError> {
       std::size_t const n = core.points.size();
       if (auto e = detail::check_tangents(out_tangents, n, ErrorCode::tangent_not_finite)) {
@@ -368,8 +364,7 @@ namespace detail {
 // refuses, and the refusal names the rule.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename Build>
 [[nodiscard]] std::optional<HermiteCurve<L, T, Q>> curve_by_rule(char const* rule,
-                                                                 CurveError* error,
-                                                                 Build&& build) {
+                                                                 CurveError* error, Build&& build) {
   PiecewiseHermite<L, T, Q> core;
   if (auto e = from_source(build(core), rule)) {
     if (error != nullptr) {

@@ -50,9 +50,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                                             core.in_tangents, core.tangents);
           return std::optional<CurveError>();
         };
-        return detail::build_piecewise(points, closed, true,
-                                       detail::given_knots(knots, points.size(), closed), rule,
-                                       out);
+        return detail::build_piecewise(
+            points, closed, true, detail::given_knots(knots, points.size(), closed), rule, out);
       });
 }
 
@@ -73,10 +72,9 @@ template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
 [[nodiscard]] auto kochanek_bartels(K const& knots, R const& points, P const& params,
                                     bool closed = false) {
   using T = typename detail::range_vec_traits<R>::value_type;
-  return kochanek_bartels(detail::knots_span<R>(knots), detail::points_span(points),
-                          std::span<Tcb<T> const>(std::ranges::data(params),
-                                                  std::ranges::size(params)),
-                          closed);
+  return kochanek_bartels(
+      detail::knots_span<R>(knots), detail::points_span(points),
+      std::span<Tcb<T> const>(std::ranges::data(params), std::ranges::size(params)), closed);
 }
 
 /// @brief `try_kochanek_bartels` from any contiguous ranges.
@@ -85,10 +83,9 @@ template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
 [[nodiscard]] auto try_kochanek_bartels(K const& knots, R const& points, P const& params,
                                         bool closed = false, CurveError* error = nullptr) {
   using T = typename detail::range_vec_traits<R>::value_type;
-  return try_kochanek_bartels(detail::knots_span<R>(knots), detail::points_span(points),
-                              std::span<Tcb<T> const>(std::ranges::data(params),
-                                                      std::ranges::size(params)),
-                              closed, error);
+  return try_kochanek_bartels(
+      detail::knots_span<R>(knots), detail::points_span(points),
+      std::span<Tcb<T> const>(std::ranges::data(params), std::ranges::size(params)), closed, error);
 }
 
 }  // namespace crspline

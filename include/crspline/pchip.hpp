@@ -9,8 +9,8 @@
 
 #include "concepts.hpp"
 #include "detail/glm_vectors.hpp"
-#include "detail/piecewise_hermite.hpp"
 #include "detail/pchip.hpp"
+#include "detail/piecewise_hermite.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
 

@@ -23,9 +23,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -405,8 +405,8 @@ void exercise_kinds(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& p
         for (glm::length_t c = 0; c < L; ++c) {
           T const lo = std::min(points[j][c], points[j + 1][c]);
           T const hi = std::max(points[j][c], points[j + 1][c]);
-          T const slack = T(64) * std::numeric_limits<T>::epsilon() *
-                          std::max(std::fabs(lo), std::fabs(hi));
+          T const slack =
+              T(64) * std::numeric_limits<T>::epsilon() * std::max(std::fabs(lo), std::fabs(hi));
           if (!(v[c] >= lo - slack && v[c] <= hi + slack)) {
             std::fprintf(stderr, "segment %zu of %zu, x %.17g: %.17g outside [%.17g, %.17g]\n", j,
                          made->segment_count(), double(x), double(v[c]), double(lo), double(hi));

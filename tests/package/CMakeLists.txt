@@ -7,7 +7,7 @@ project(crspline_consumer LANGUAGES CXX)
 set(CRSPLINE_CONSUME "find_package" CACHE STRING "How to bring crspline in")
 
 if(CRSPLINE_CONSUME STREQUAL "find_package")
-  find_package(crspline 0.2 CONFIG REQUIRED)
+  find_package(crspline 0.3 CONFIG REQUIRED)
 elseif(CRSPLINE_CONSUME STREQUAL "add_subdirectory")
   add_subdirectory(${CRSPLINE_SOURCE_DIR} crspline)
 elseif(CRSPLINE_CONSUME STREQUAL "fetchcontent")

@@ -1,5 +1,5 @@
-// A consumer: builds a curve through the umbrella header and checks that it
-// interpolates its points. Exits non-zero on failure.
+// A consumer: builds curves through the umbrella header and checks that they
+// interpolate their points. Exits non-zero on failure.
 #include <crspline/crspline.hpp>
 
 #include <cstdio>
@@ -11,6 +11,15 @@ int main() {
   for (std::size_t j = 0; j < points.size(); ++j) {
     if (curve.position(curve.knots()[j]) != points[j]) {
       std::printf("consumer: the curve misses point %zu\n", j);
+      return 1;
+    }
+  }
+  // The tangent rules install with it: PCHIP passes through its keys too.
+  std::vector<float> const times{0, 1, 3, 4};
+  auto const monotone = crspline::pchip(times, points);
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    if (monotone.position(times[j]) != points[j]) {
+      std::printf("consumer: the PCHIP curve misses point %zu\n", j);
       return 1;
     }
   }

@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <span>
 
-#include "../concepts.hpp"
 #include <glm/common.hpp>
+#include "../concepts.hpp"
 
 #include "glm_vectors.hpp"
 

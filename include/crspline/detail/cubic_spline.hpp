@@ -58,13 +58,12 @@ void open_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T cons
     out[i] = (i == 0 ? r : r - a * out[i - 1]) / pivot;
   };
   // On two points not-a-knot takes the chord's slope (a straight line), as scipy does.
-  EndRule const first = n == 2 && start.rule == EndRule::not_a_knot ? EndRule::derivative
-                                                                     : start.rule;
+  EndRule const first =
+      n == 2 && start.rule == EndRule::not_a_knot ? EndRule::derivative : start.rule;
   EndRule const last = n == 2 && end.rule == EndRule::not_a_knot ? EndRule::derivative : end.rule;
   switch (first) {
     case EndRule::derivative:
-      solve_row(0, T(0), T(1), T(0),
-                start.rule == EndRule::not_a_knot ? m(0) : start.derivative);
+      solve_row(0, T(0), T(1), T(0), start.rule == EndRule::not_a_knot ? m(0) : start.derivative);
       break;
     case EndRule::natural:
       solve_row(0, T(0), T(2), T(1), T(3) * m(0));
@@ -89,8 +88,8 @@ void open_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T cons
       break;
     case EndRule::not_a_knot: {
       T const d = x[k] - x[k - 2];
-      solve_row(k, d, h(k - 2),
-                T(0), (h(k - 1) * h(k - 1) * m(k - 2) + (T(2) * d + h(k - 1)) * h(k - 2) * m(k - 1)) / d);
+      solve_row(k, d, h(k - 2), T(0),
+                (h(k - 1) * h(k - 1) * m(k - 2) + (T(2) * d + h(k - 1)) * h(k - 2) * m(k - 1)) / d);
       break;
     }
   }
@@ -119,8 +118,8 @@ void periodic_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T 
     std::size_t const before = i == 0 ? n - 1 : i - 1;
     return T(3) * (h(i) * m(before) + h(before) * m(i));
   };
-  T const alpha = below(0);        // row 0's coefficient of s(n-1)
-  T const beta = above(n - 1);     // row n-1's coefficient of s(0)
+  T const alpha = below(0);     // row 0's coefficient of s(n-1)
+  T const beta = above(n - 1);  // row n-1's coefficient of s(0)
   T const gamma = -diagonal(0);
   std::vector<T> scratch(2 * n);
   std::span<T> const c_prime(scratch.data(), n);

@@ -51,8 +51,7 @@ void kochanek_bartels_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T
     T const b = params[i].bias;
     if (!closed && (i == 0 || i == n - 1)) {
       std::size_t const a = i == 0 ? 0 : n - 2;
-      glm::vec<L, T, Q> const end =
-          ((T(1) - t) * T(0.5) / (x[a + 1] - x[a])) * (p[a + 1] - p[a]);
+      glm::vec<L, T, Q> const end = ((T(1) - t) * T(0.5) / (x[a + 1] - x[a])) * (p[a + 1] - p[a]);
       in[i] = end;
       out[i] = end;
       continue;

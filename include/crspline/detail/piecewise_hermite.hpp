@@ -45,9 +45,9 @@ struct PiecewiseHermite {
   // allocator that keeps freed blocks for reuse serves a rebuilt curve
   // without asking the system for fresh pages.
   std::span<vec_type> points;
-  std::span<T> knots;  // points.size() (+1 when closed)
-  std::span<vec_type> tangents;     // leaving each point (the only tangents of a C1 curve)
-  std::span<vec_type> in_tangents;  // arriving at each point: tangents, unless broken
+  std::span<T> knots;                        // points.size() (+1 when closed)
+  std::span<vec_type> tangents;              // leaving each point (the only tangents of a C1 curve)
+  std::span<vec_type> in_tangents;           // arriving at each point: tangents, unless broken
   std::span<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
   std::span<Bucket> buckets;                 // the lookup's
   KnotIndex<T> index;
@@ -204,8 +204,7 @@ struct PiecewiseHermite {
     static_assert(sizeof(vec_type) == L * sizeof(T));
     T const p = largest_magnitude(&points[0][0], points.size() * L);
     T const t_out = largest_magnitude(&tangents[0][0], tangents.size() * L);
-    T const t_in =
-        broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
+    T const t_in = broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
     // Written so that a NaN in either is passed on.
     T const t = t_in > t_out ? t_in : t_out + (t_in - t_in);
     // Four independent minima and maxima: one chain of each is bound by
