@@ -35,6 +35,7 @@ target_sources(
             include/crspline/measured.hpp
             include/crspline/options.hpp
             include/crspline/pchip.hpp
+            include/crspline/rotation_curve.hpp
             include/crspline/version.hpp
             include/crspline/detail/akima.hpp
             include/crspline/detail/arc_length.hpp
@@ -43,6 +44,7 @@ target_sources(
             include/crspline/detail/closest_point.hpp
             include/crspline/detail/cubic_spline.hpp
             include/crspline/detail/differential.hpp
+            include/crspline/detail/dual.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
             include/crspline/detail/kochanek_bartels.hpp
@@ -50,6 +52,7 @@ target_sources(
             include/crspline/detail/piecewise_hermite.hpp
             include/crspline/detail/polynomial_roots.hpp
             include/crspline/detail/power_form.hpp
+            include/crspline/detail/quaternion.hpp
             include/crspline/detail/quadrature.hpp
             include/crspline/detail/scaling.hpp
             include/crspline/detail/segment_boxes.hpp

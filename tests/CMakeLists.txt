@@ -28,6 +28,7 @@ add_executable(
   frames_test.cpp
   measured_test.cpp
   hermite_curve_test.cpp
+  rotation_curve_test.cpp
   scipy_reference_test.cpp
   tangent_rules_test.cpp
   thread_test.cpp)

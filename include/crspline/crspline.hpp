@@ -15,4 +15,5 @@
 #include "measured.hpp"           // IWYU pragma: export
 #include "options.hpp"            // IWYU pragma: export
 #include "pchip.hpp"              // IWYU pragma: export
+#include "rotation_curve.hpp"     // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

@@ -38,6 +38,9 @@ enum class ErrorCode {
   tcb_count_mismatch,         ///< `kochanek_bartels`: not one Tcb per point
   tcb_out_of_range,           ///< `kochanek_bartels`: a tension, continuity or bias outside
                               ///< [-1, 1] (or NaN)
+  key_not_finite,             ///< `RotationCurve`: a key has a NaN or infinite component
+  key_zero_length,            ///< `RotationCurve`: a key is the zero quaternion (no rotation)
+  alpha_with_rotations,       ///< `RotationCurve`: options.alpha != 0 (rotations take alpha 0)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -55,7 +58,8 @@ struct CurveError {
   /// `knot_precision_lost`: the scalar type's significand bits. For
   /// `tangent_not_finite`, `in_tangent_not_finite` and
   /// `end_derivative_not_finite` (index 0: the start, 1: the end): the
-  /// component. For `tcb_out_of_range`: 0 tension, 1 continuity, 2 bias.
+  /// component. For `tcb_out_of_range`: 0 tension, 1 continuity, 2 bias. For
+  /// `key_not_finite`: the component, 0 = w, 1 = x, 2 = y, 3 = z.
   std::size_t count = 0;
   double value = 0;  ///< the offending value, where there is one
   /// @brief What refused the input, as the message names it: null for
@@ -157,6 +161,20 @@ struct CurveError {
       case ErrorCode::tcb_out_of_range:
         std::snprintf(buffer, sizeof buffer, "%skey %zu: %s = %g is outside [-1, 1]", prefix, index,
                       tcb[count < 3 ? count : 0], value);
+        break;
+      case ErrorCode::key_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%skey %zu has a non-finite component (%c = %g)",
+                      prefix, index, "wxyz"[count < 4 ? count : 0], value);
+        break;
+      case ErrorCode::key_zero_length:
+        std::snprintf(buffer, sizeof buffer,
+                      "%skey %zu is the zero quaternion, which is no rotation", prefix, index);
+        break;
+      case ErrorCode::alpha_with_rotations:
+        std::snprintf(buffer, sizeof buffer,
+                      "%soption alpha = %g: rotation curves take alpha = 0 (uniform or key-frame "
+                      "knots)",
+                      prefix, value);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,
