@@ -34,6 +34,7 @@ target_sources(
             include/crspline/kochanek_bartels.hpp
             include/crspline/measured.hpp
             include/crspline/options.hpp
+            include/crspline/path_orientation.hpp
             include/crspline/pchip.hpp
             include/crspline/rotation_curve.hpp
             include/crspline/version.hpp

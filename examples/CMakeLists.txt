@@ -1,6 +1,6 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
-set(CRSPLINE_EXAMPLES animation_channels keyframe_camera resample_points svg_curves)
+set(CRSPLINE_EXAMPLES animation_channels camera_rail keyframe_camera resample_points svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -40,6 +40,13 @@ crspline_example_test(animation_channels_gltf COMMAND $<TARGET_FILE:animation_ch
                       EXIT 0 EXPECT "^frame,time,x,y,z\n0,0.0000,0.00000,0.00000,0.00000\n1,0.0167,")
 crspline_example_test(animation_channels_bad_argument COMMAND $<TARGET_FILE:animation_channels>
                       --nope EXIT 2 EXPECT "unknown argument '--nope'")
+
+crspline_example_test(camera_rail COMMAND $<TARGET_FILE:camera_rail> EXIT 0
+                      EXPECT "^time,x,y,z,rail_w,rail_x,rail_y,rail_z,look_w,look_x,look_y,look_z,look_speed\n0.0000,0.00000,0.00000,1.00000,")
+crspline_example_test(camera_rail_svg COMMAND $<TARGET_FILE:camera_rail> --svg EXIT 0
+                      EXPECT "<path fill=\"none\" stroke=\"#888\" stroke-width=\"2\" d=\"M [^\"]+ C ")
+crspline_example_test(camera_rail_bad_argument COMMAND $<TARGET_FILE:camera_rail> --nope EXIT 2
+                      EXPECT "unknown argument '--nope'")
 
 crspline_example_test(svg_curves COMMAND $<TARGET_FILE:svg_curves> EXIT 0
                       EXPECT "<path fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" d=\"M [^\"]+ C ")

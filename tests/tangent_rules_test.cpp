@@ -98,6 +98,7 @@ TEMPLATE_TEST_CASE("Every rule reproduces a straight line", "[rules]", (Config<1
     vec const a = crspline::test::random_points<L, T>(rng, 1)[0];
     vec const b = crspline::test::random_points<L, T>(rng, 1, T(2))[0];
     std::vector<vec> p;
+    p.reserve(k.size());
     for (T x : k) {
       p.push_back(a + x * b);
     }
@@ -142,6 +143,7 @@ TEMPLATE_TEST_CASE("A not-a-knot spline reproduces a cubic polynomial, as do giv
     auto const coeffs = crspline::test::random_points<L, T>(rng, 4, T(1));
     Cubic<L, T> const f{coeffs[0], coeffs[1], coeffs[2], coeffs[3]};
     std::vector<vec> p;
+    p.reserve(k.size());
     for (T x : k) {
       p.push_back(f.at(x, 0));
     }
@@ -184,7 +186,7 @@ TEMPLATE_TEST_CASE("Cubic splines are C2 at every knot and keep their end condit
     REQUIRE(curve.closed() == periodic);
     std::size_t const segments = curve.segment_count();
     for (std::size_t j = 1; j <= (periodic ? segments : segments - 1); ++j) {
-      std::size_t const right = j % segments;
+      std::size_t const right = j == segments ? 0 : j;  // the seam of a periodic spline
       for (int order = 0; order < 3; ++order) {
         vec const left_side = one_sided(curve, j - 1, T(1), order);
         vec const right_side = one_sided(curve, right, T(0), order);

@@ -14,6 +14,7 @@
 #include "kochanek_bartels.hpp"   // IWYU pragma: export
 #include "measured.hpp"           // IWYU pragma: export
 #include "options.hpp"            // IWYU pragma: export
+#include "path_orientation.hpp"   // IWYU pragma: export
 #include "pchip.hpp"              // IWYU pragma: export
 #include "rotation_curve.hpp"     // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

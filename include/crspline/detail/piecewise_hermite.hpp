@@ -205,8 +205,8 @@ struct PiecewiseHermite {
     T const p = largest_magnitude(&points[0][0], points.size() * L);
     T const t_out = largest_magnitude(&tangents[0][0], tangents.size() * L);
     T const t_in = broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
-    // Written so that a NaN in either is passed on.
-    T const t = t_in > t_out ? t_in : t_out + (t_in - t_in);
+    // A NaN in either is passed on.
+    T const t = std::isnan(t_in) || t_in > t_out ? t_in : t_out;
     // Four independent minima and maxima: one chain of each is bound by
     // the latency of a max, four by its throughput.
     std::array<T, 4> lo{};
