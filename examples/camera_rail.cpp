@@ -80,8 +80,8 @@ void print_csv(Rig const& rig) {
     glm::dvec3 const p = rig.rail.position(xs[f]);
     glm::dquat const look = rig.look.orientation(times[f]);
     double const speed = glm::length(rig.look.angular_velocity(times[f]));
-    std::printf("%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f\n", times[f],
-                p.x, p.y, p.z, rail[f].w, rail[f].x, rail[f].y, rail[f].z, look.w, look.x, look.y,
+    std::printf("%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f\n", times[f], p.x,
+                p.y, p.z, rail[f].w, rail[f].x, rail[f].y, rail[f].z, look.w, look.x, look.y,
                 look.z, speed);
   }
 }

@@ -76,7 +76,7 @@ add_test(NAME detail_layering COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_S
                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
 
 # static_assert-only tests: building this library is running them.
-add_library(crspline_static_tests OBJECT static/curve_static.cpp static/hermite_curve_static.cpp
+add_library(crspline_static_tests OBJECT static/curve_static.cpp static/curve_kinds_static.cpp
                                          static/segment_static.cpp
                                          static/version_static.cpp)
 target_link_libraries(crspline_static_tests PRIVATE crspline::crspline)

@@ -10,11 +10,16 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <span>
 #include <type_traits>
 #include <vector>
 
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/frames.hpp>
+#include <crspline/path_orientation.hpp>
+#include <crspline/pchip.hpp>
 #include <crspline/rotation_curve.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
@@ -273,4 +278,57 @@ TEST_CASE("RotationCurve refuses bad keys and options; NaN gives NaN", "[rotatio
   curve.sample(many);
   CHECK(many[4] == curve.orientation(2.0f));
   CHECK(many[2] == curve.orientation(1.0f));
+}
+
+TEST_CASE(
+    "path_orientation: the rotation-minimizing frames as quaternions, rolled about the tangent",
+    "[rotation][frames]") {
+  // A closed, tilted loop: its frames twist, and the seam must close.
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < 12; ++i) {
+    double const a = 6.283185307179586 * i / 12;
+    points.emplace_back(3 * std::cos(a), 2 * std::sin(a), std::sin(2 * a));
+  }
+  crspline::CatmullRomCurve<3, double> const loop(points, {.alpha = 0.5, .closed = true});
+  std::size_t const n = 97;
+  std::vector<double> xs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = loop.t_min() + (loop.t_max() - loop.t_min()) * double(i) / double(n - 1);
+  }
+  xs.back() = loop.t_max();
+  std::vector<crspline::Frame<double>> frames(n);
+  crspline::rotation_minimizing_frames(loop, std::span<double const>(xs),
+                                       std::span<crspline::Frame<double>>(frames));
+  std::vector<glm::dquat> plain(n);
+  crspline::path_orientation(loop, std::span<double const>(xs), std::span<glm::dquat>(plain));
+  // A constant roll of 0.4 rad, from a two-key PCHIP channel.
+  std::vector<double> const ends{loop.t_min(), loop.t_max()};
+  std::vector<glm::dvec1> const angle{glm::dvec1(0.4), glm::dvec1(0.4)};
+  auto const roll = crspline::pchip(ends, angle);
+  std::vector<glm::dquat> rolled(n);
+  crspline::path_orientation(loop, std::span<double const>(xs), std::span<glm::dquat>(rolled),
+                             roll);
+  glm::dquat const to_minus_z = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    crspline::Frame<double> const& f = frames[i];
+    INFO("sample " << i);
+    CHECK(glm::length(plain[i] * glm::dvec3(1, 0, 0) - f.tangent) < 1e-12);
+    CHECK(glm::length(plain[i] * glm::dvec3(0, 1, 0) - f.normal) < 1e-12);
+    CHECK(glm::length(plain[i] * glm::dvec3(0, 0, 1) - f.binormal) < 1e-12);
+    // The documented mapping for -Z-forward, Y-up engines.
+    CHECK(glm::length((plain[i] * to_minus_z) * glm::dvec3(0, 0, -1) - f.tangent) < 1e-12);
+    CHECK(glm::length((plain[i] * to_minus_z) * glm::dvec3(0, 1, 0) - f.normal) < 1e-12);
+    // Rolled: forward unchanged, up turned towards the binormal.
+    CHECK(glm::length(rolled[i] * glm::dvec3(1, 0, 0) - f.tangent) < 1e-12);
+    glm::dvec3 const up = std::cos(0.4) * f.normal + std::sin(0.4) * f.binormal;
+    CHECK(glm::length(rolled[i] * glm::dvec3(0, 1, 0) - up) < 1e-12);
+  }
+  // On a loop sampled from t_min to t_max, the last orientation meets the first.
+  CHECK(rotation_distance(plain.front(), plain.back()) < 1e-9);
+  std::vector<glm::dquat> wrong(n - 1);
+  CHECK(crspline::test::contains(crspline::test::thrown_message([&] {
+                                   crspline::path_orientation(loop, std::span<double const>(xs),
+                                                              std::span<glm::dquat>(wrong));
+                                 }),
+                                 "path_orientation"));
 }

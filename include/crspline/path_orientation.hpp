@@ -64,11 +64,11 @@ void frame_orientations(std::span<Frame<T, Q> const> frames, std::span<T const> 
 /// storage and `frame_orientations` do the same without allocating.
 /// @throws std::invalid_argument if xs and out differ in size, before writing anything
 template <curve3 C, curve Roll>
-void path_orientation(C const& path, std::span<typename C::value_type const> xs,
-                      std::span<glm::qua<typename C::value_type,
-                                         detail::vec_traits<typename C::vec_type>::qualifier>>
-                          out,
-                      Roll const& roll) {
+void path_orientation(
+    C const& path, std::span<typename C::value_type const> xs,
+    std::span<glm::qua<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>>
+        out,
+    Roll const& roll) {
   if (xs.size() != out.size()) {
     detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
   }
@@ -80,10 +80,10 @@ void path_orientation(C const& path, std::span<typename C::value_type const> xs,
 /// @brief `path_orientation` without a roll: the rotation-minimizing frames as quaternions.
 /// @throws std::invalid_argument if xs and out differ in size, before writing anything
 template <curve3 C>
-void path_orientation(C const& path, std::span<typename C::value_type const> xs,
-                      std::span<glm::qua<typename C::value_type,
-                                         detail::vec_traits<typename C::vec_type>::qualifier>>
-                          out) {
+void path_orientation(
+    C const& path, std::span<typename C::value_type const> xs,
+    std::span<glm::qua<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>>
+        out) {
   if (xs.size() != out.size()) {
     detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
   }

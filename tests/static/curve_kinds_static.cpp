@@ -1,5 +1,5 @@
-// Compile-time tests of HermiteCurve, the tangent rules and their option
-// types: if this compiles, they pass.
+// Compile-time tests of HermiteCurve, the tangent rules, their option types and
+// RotationCurve: if this compiles, they pass.
 #include <crspline/akima.hpp>
 #include <crspline/catmull_rom_curve.hpp>
 #include <crspline/concepts.hpp>
@@ -8,6 +8,7 @@
 #include <crspline/kochanek_bartels.hpp>
 #include <crspline/measured.hpp>
 #include <crspline/pchip.hpp>
+#include <crspline/rotation_curve.hpp>
 
 #include <concepts>
 #include <optional>
@@ -68,4 +69,18 @@ static_assert(std::is_aggregate_v<crspline::Tcb<float>>);
 constexpr crspline::Tcb<double> tcb{.continuity = 0.5};
 static_assert(tcb.tension == 0 && tcb.continuity == 0.5 && tcb.bias == 0);
 
+}  // namespace
+
+// RotationCurve: noexcept evaluation, nothrow moves, no default state.
+namespace {
+using Rotation = crspline::RotationCurve<double>;
+static_assert(noexcept(std::declval<Rotation const&>().orientation(0.5)));
+static_assert(noexcept(std::declval<Rotation const&>().angular_velocity(0.5)));
+static_assert(noexcept(std::declval<Rotation const&>().angular_acceleration(0.5)));
+static_assert(
+    std::is_same_v<decltype(std::declval<Rotation const&>().orientation(0.5)), glm::dquat>);
+static_assert(std::is_nothrow_move_constructible_v<Rotation>);
+static_assert(std::is_copy_constructible_v<Rotation>);
+static_assert(!std::is_default_constructible_v<Rotation>);
+static_assert(!std::is_convertible_v<std::span<glm::dquat const>, Rotation>);
 }  // namespace
