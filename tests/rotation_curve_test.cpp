@@ -255,6 +255,10 @@ TEST_CASE("RotationCurve refuses bad keys and options; NaN gives NaN", "[rotatio
   CHECK(e.code == crspline::ErrorCode::knots_not_increasing);
   CHECK(crspline::test::thrown_message([&] { RotationCurve<float> c(knots, keys); }) ==
         e.message());
+  // Knots whose span overflows (each step is finite) are refused, not evaluated to NaN.
+  std::vector<float> const wide{-3e38f, 0.0f, 3e38f};
+  CHECK_FALSE(RotationCurve<float>::try_create(wide, keys, {}, &e));
+  CHECK(e.code == crspline::ErrorCode::not_representable);
   RotationCurve<float> const curve(keys);
   CHECK(glm::length(curve.orientation(1.0f) - glm::quat(0, 1, 0, 0)) == 0.0f);
   float const nan = std::numeric_limits<float>::quiet_NaN();

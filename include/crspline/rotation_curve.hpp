@@ -341,6 +341,11 @@ class RotationCurve {
         x[j] = T(j);
       }
     }
+    // The span sets the period of a loop and the scale of the knot index.
+    if (!std::isfinite(x.back() - x.front()) ||
+        !std::isfinite(T(2 * count) / (x.back() - x.front()))) {
+      return refuse({ErrorCode::not_representable, count - 1, 0, 0});
+    }
     std::vector<detail::Quat<T>> q(n);
     for (std::size_t j = 0; j < n; ++j) {
       T const c[4] = {keys[j].w, keys[j].x, keys[j].y, keys[j].z};

@@ -1,7 +1,8 @@
 // libFuzzer target: bytes become points, knots, options and queries; every
 // kind of curve (Catmull-Rom, then with the bytes left a HermiteCurve from
 // tangents, broken tangents or glTF, PCHIP, Akima, a cubic spline or
-// Kochanek-Bartels) is built and every evaluation and geometry function called.
+// Kochanek-Bartels, and a RotationCurve) is built and every evaluation and
+// geometry function called.
 // Invariants:
 //   - construction either succeeds or throws std::invalid_argument, and
 //     try_create agrees with the constructor;
@@ -428,6 +429,80 @@ void exercise_kinds(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& p
   check_measured(in, *made, kept);
 }
 
+// RotationCurve from the bytes left: keys (sometimes repeated, negated or
+// huge), knots, kappa. It must agree with its throwing form, pass exactly
+// through its (normalized) keys, and give unit quaternions and finite
+// angular velocities for finite parameters.
+template <typename T>
+void exercise_rotation(FuzzedDataProvider& in) {
+  using Q = glm::qua<T>;
+  if (in.remaining_bytes() == 0) {
+    return;
+  }
+  auto const n = in.ConsumeIntegralInRange<std::size_t>(0, 12);
+  std::vector<Q> keys(n);
+  for (auto& q : keys) {
+    q = Q(any_value<T>(in), any_value<T>(in), any_value<T>(in), any_value<T>(in));
+    if (in.ConsumeBool() && &q != keys.data()) {
+      q = in.ConsumeBool() ? *(&q - 1) : -*(&q - 1);
+    }
+  }
+  crspline::CurveOptions<T> options;
+  options.kappa = in.ConsumeBool() ? T(0.5) : any_value<T>(in);
+  options.closed = in.ConsumeBool();
+  std::vector<T> knots;
+  bool const keyed = in.ConsumeBool();
+  if (keyed) {
+    T x = any_value<T>(in);
+    for (std::size_t i = 0; i < n + (options.closed ? 1 : 0); ++i) {
+      knots.push_back(x);
+      x += in.ConsumeBool() ? any_value<T>(in) : std::fabs(any_value<T>(in));
+    }
+  }
+  using Curve = crspline::RotationCurve<T>;
+  crspline::CurveError error{};
+  auto const made = keyed ? Curve::try_create(knots, keys, options, &error)
+                          : Curve::try_create(keys, options, &error);
+  bool threw = false;
+  try {
+    if (keyed) {
+      Curve const c(knots, keys, options);
+    } else {
+      Curve const c(keys, options);
+    }
+  } catch (std::invalid_argument const& e) {
+    threw = true;
+    require(error.message() == e.what(), "RotationCurve::try_create reports the message");
+  }
+  require(threw != made.has_value(), "RotationCurve::try_create agrees with the constructor");
+  if (!made) {
+    return;
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!(made->orientation(made->knots()[j]) == made->keys()[j])) {
+      Q const got = made->orientation(made->knots()[j]);
+      Q const want = made->keys()[j];
+      std::fprintf(
+          stderr,
+          "key %zu of %zu at %.17g: got %.17g %.17g %.17g %.17g, key %.17g %.17g %.17g %.17g\n", j,
+          n, double(made->knots()[j]), double(got.w), double(got.x), double(got.y), double(got.z),
+          double(want.w), double(want.x), double(want.y), double(want.z));
+      require(false, "a rotation curve passes through key j");
+    }
+  }
+  for (int i = 0; i < 8 && in.remaining_bytes() > 0; ++i) {
+    T x = any_value<T>(in);
+    if (!std::isfinite(x)) {
+      x = made->t_min();
+    }
+    Q const q = made->orientation(x);
+    T const length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    require(std::fabs(length - T(1)) <= T(64) * std::numeric_limits<T>::epsilon(),
+            "orientation is a unit quaternion");
+    require(finite(made->angular_velocity(x)), "angular velocity is finite");
+  }
+}
+
 template <glm::length_t L, typename T>
 void exercise(FuzzedDataProvider& in) {
   using Curve = crspline::CatmullRomCurve<L, T>;
@@ -477,6 +552,7 @@ void exercise(FuzzedDataProvider& in) {
     check_measured(in, *made, points);
   }
   exercise_kinds<L, T>(in, points, knots);
+  exercise_rotation<T>(in);
 }
 
 }  // namespace

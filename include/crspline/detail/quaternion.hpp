@@ -68,6 +68,9 @@ template <typename S>
     // atan(r) / r with r = |v| / w, as a series in r^2, divided by w.
     S const r2 = s2 / (q.w * q.w);
     factor = (constant<S>(1) - r2 * (constant<S>(1.0 / 3) - r2 * constant<S>(1.0 / 5))) / q.w;
+  } else if (real(s2) == 0) {
+    // -1: a half turn about any axis; x is as good as another, and finite.
+    return {constant<S>(0), constant<S>(3.14159265358979323846), constant<S>(0), constant<S>(0)};
   } else {
     S const s = sqrt(s2);
     factor = atan2(s, q.w) / s;
