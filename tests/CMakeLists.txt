@@ -75,6 +75,15 @@ add_test(NAME readme_tour COMMAND crspline_readme_tour)
 add_test(NAME detail_layering COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include/crspline
                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
 
+# An older standard and -ffast-math stop with one clear line.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_test(NAME build_guards
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                   "-DGLM_INCLUDE=$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_guards_test.cmake)
+endif()
+
 # static_assert-only tests: building this library is running them.
 add_library(crspline_static_tests OBJECT static/curve_static.cpp static/curve_kinds_static.cpp
                                          static/segment_static.cpp

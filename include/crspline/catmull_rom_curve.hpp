@@ -192,9 +192,10 @@ CatmullRomCurve(R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                                         typename detail::range_vec_traits<R>::value_type,
                                         detail::range_vec_traits<R>::qualifier>;
 
-/// @brief Deduces the curve type from points and options.
-template <std::ranges::contiguous_range R, typename T>
-CatmullRomCurve(R&&, CurveOptions<T>)
+/// @brief Deduces the curve type from points and options; the options' type
+/// follows from the points, so a braced `{.alpha = 0.5f}` works too.
+template <std::ranges::contiguous_range R>
+CatmullRomCurve(R&&, CurveOptions<typename detail::range_vec_traits<R>::value_type>)
     -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                        typename detail::range_vec_traits<R>::value_type,
                        detail::range_vec_traits<R>::qualifier>;
@@ -205,9 +206,10 @@ CatmullRomCurve(K&&, R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length
                                              typename detail::range_vec_traits<R>::value_type,
                                              detail::range_vec_traits<R>::qualifier>;
 
-/// @brief Deduces the curve type from key-frame knots, points and options.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R, typename T>
-CatmullRomCurve(K&&, R&&, CurveOptions<T>)
+/// @brief Deduces the curve type from key-frame knots, points and options
+/// (braced options too: `CatmullRomCurve camera(times, points, {.kappa = 0.5f})`).
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+CatmullRomCurve(K&&, R&&, CurveOptions<typename detail::range_vec_traits<R>::value_type>)
     -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                        typename detail::range_vec_traits<R>::value_type,
                        detail::range_vec_traits<R>::qualifier>;

@@ -9,6 +9,8 @@
 
 #include <glm/fwd.hpp>
 
+#include "config.hpp"
+
 namespace crspline {
 
 /// @brief A scalar type crspline can interpolate with: `float`, `double` or `long double`.

@@ -1,6 +1,23 @@
 /// @file
-/// @brief Build-wide switches: the function qualifier and exception detection.
+/// @brief Build-wide switches: the language and floating-point checks, the function
+/// qualifier and exception detection.
 #pragma once
+
+// C++20 first, so that an older standard gets this line and not pages of
+// errors about concepts and spans.
+#if !((defined(_MSVC_LANG) && _MSVC_LANG >= 202002L) || __cplusplus >= 202002L)
+#  error \
+      "crspline requires C++20: compile with -std=c++20 (CMake: target_compile_features(... cxx_std_20), which linking crspline::crspline adds)"
+#endif
+
+// -ffast-math (or -ffinite-math-only) lets the compiler drop the NaN and
+// infinity checks that validate input, so that invalid points build curves
+// that evaluate to garbage. Such a build stops here unless
+// CRSPLINE_ALLOW_FAST_MATH is defined (README: "Using it in your build").
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__ && !defined(CRSPLINE_ALLOW_FAST_MATH)
+#  error \
+      "crspline: -ffast-math / -ffinite-math-only lets the compiler remove the NaN and infinity checks that validate curve input. Build the files that include crspline without it (-fno-finite-math-only), or define CRSPLINE_ALLOW_FAST_MATH to accept unchecked input."
+#endif
 
 /// @brief Qualifier put on every evaluation function that can run on a GPU.
 ///

@@ -51,4 +51,14 @@ static_assert(
     std::is_same_v<decltype(CatmullRomCurve(std::vector<float>{}, std::vector<glm::vec4>{})),
                    CatmullRomCurve<4, float>>);
 
+// Braced options deduce too: their type follows from the points.
+static_assert(std::is_same_v<decltype(CatmullRomCurve(std::vector<glm::vec3>{}, {.alpha = 0.5f})),
+                             CatmullRomCurve<3, float>>);
+static_assert(std::is_same_v<decltype(CatmullRomCurve(std::vector<double>{},
+                                                      std::vector<glm::dvec2>{}, {.kappa = 0.5})),
+                             CatmullRomCurve<2, double>>);
+static_assert(std::is_same_v<decltype(CatmullRomCurve(std::vector<glm::vec3>{},
+                                                      CurveOptions<float>{.closed = true})),
+                             CatmullRomCurve<3, float>>);
+
 }  // namespace
