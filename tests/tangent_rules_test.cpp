@@ -157,7 +157,8 @@ TEMPLATE_TEST_CASE("A not-a-knot spline reproduces a cubic polynomial, as do giv
         INFO("n " << n << " x " << x << " order " << order << ": not-a-knot "
                   << str(derivative_of(nak, x, order)) << " given "
                   << str(derivative_of(given, x, order)) << " want " << str(f.at(x, order)));
-        T const tol = (std::is_same_v<T, float> ? T(2e-4) : T(1e-11)) * scale;
+        T const relative = std::is_same_v<T, float> ? T(2e-4) : T(1e-11);
+        T const tol = relative * scale;
         CHECK(near(derivative_of(nak, x, order), f.at(x, order), tol));
         CHECK(near(derivative_of(given, x, order), f.at(x, order), tol));
       }
