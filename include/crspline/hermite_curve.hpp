@@ -375,6 +375,23 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Build>
   return HermiteCurve<L, T, Q>(std::move(core));
 }
 
+// A curve by an open tangent rule that reads only the points and knots:
+// rule(points, knots, tangents) writes one tangent per point.
+template <glm::length_t L, scalar T, glm::qualifier Q, typename Rule>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> curve_by_open_rule(
+    char const* name, std::span<T const> knots, std::span<glm::vec<L, T, Q> const> points,
+    Rule const& rule, CurveError* error) {
+  return curve_by_rule<L, T, Q>(name, error, [&](PiecewiseHermite<L, T, Q>& out) {
+    auto const fill = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
+      rule(std::span<glm::vec<L, T, Q> const>(core.points), std::span<T const>(core.knots),
+           core.tangents);
+      return std::nullopt;
+    };
+    return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
+                           out);
+  });
+}
+
 // The throwing form of a rule from its non-throwing one.
 template <typename Curve, typename TryBuild>
 [[nodiscard]] Curve curve_or_raise(TryBuild&& try_build) {

@@ -10,7 +10,6 @@
 #include "concepts.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/pchip.hpp"
-#include "detail/piecewise_hermite.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
 
@@ -33,16 +32,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_pchip(
     std::span<T const> knots, std::span<glm::vec<L, T, Q> const> points,
     CurveError* error = nullptr) {
-  return detail::curve_by_rule<L, T, Q>(
-      "crspline::pchip", error, [&](detail::PiecewiseHermite<L, T, Q>& out) {
-        auto const rule = [](detail::PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
-          detail::pchip_tangents(std::span<glm::vec<L, T, Q> const>(core.points),
-                                 std::span<T const>(core.knots), core.tangents);
-          return std::nullopt;
-        };
-        return detail::build_piecewise(points, false, false,
-                                       detail::given_knots(knots, points.size(), false), rule, out);
-      });
+  return detail::curve_by_open_rule<L, T, Q>(
+      "crspline::pchip", knots, points,
+      [](auto p, auto x, auto out) { detail::pchip_tangents(p, x, out); }, error);
 }
 
 /// @brief `try_pchip` that throws: the PCHIP curve through points at knots.
