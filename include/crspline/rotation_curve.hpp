@@ -9,7 +9,9 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <ranges>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -441,5 +443,44 @@ class RotationCurve {
   detail::KnotIndex<T> index_;
   options_type options_;
 };
+
+namespace detail {
+
+// The scalar and qualifier of glm::qua<T, Q>.
+template <typename V>
+struct quat_traits;
+
+template <typename T, glm::qualifier Q>
+struct quat_traits<glm::qua<T, Q>> {
+  using value_type = T;
+  static constexpr glm::qualifier qualifier = Q;
+};
+
+template <typename R>
+using range_quat_traits = quat_traits<std::remove_cvref_t<std::ranges::range_value_t<R>>>;
+
+}  // namespace detail
+
+/// @brief Deduces the curve type from a contiguous range of GLM quaternions.
+template <std::ranges::contiguous_range R>
+RotationCurve(R&&) -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
+                                    detail::range_quat_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from keys and options (braced options too).
+template <std::ranges::contiguous_range R>
+RotationCurve(R&&, CurveOptions<typename detail::range_quat_traits<R>::value_type>)
+    -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
+                     detail::range_quat_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from key-frame knots and keys.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+RotationCurve(K&&, R&&) -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
+                                         detail::range_quat_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from key-frame knots, keys and options.
+template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+RotationCurve(K&&, R&&, CurveOptions<typename detail::range_quat_traits<R>::value_type>)
+    -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
+                     detail::range_quat_traits<R>::qualifier>;
 
 }  // namespace crspline

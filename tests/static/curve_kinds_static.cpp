@@ -83,4 +83,13 @@ static_assert(std::is_nothrow_move_constructible_v<Rotation>);
 static_assert(std::is_copy_constructible_v<Rotation>);
 static_assert(!std::is_default_constructible_v<Rotation>);
 static_assert(!std::is_convertible_v<std::span<glm::dquat const>, Rotation>);
+// Deduction from ranges of quaternions, braced options included.
+static_assert(
+    std::is_same_v<decltype(crspline::RotationCurve(std::vector<glm::dquat>{})), Rotation>);
+static_assert(
+    std::is_same_v<decltype(crspline::RotationCurve(std::vector<glm::quat>{}, {.closed = true})),
+                   crspline::RotationCurve<float>>);
+static_assert(std::is_same_v<decltype(crspline::RotationCurve(
+                                 std::vector<double>{}, std::vector<glm::dquat>{}, {.kappa = 0.4})),
+                             Rotation>);
 }  // namespace
