@@ -43,8 +43,11 @@ std::atomic<std::int64_t> heap_bytes{0};
 }  // namespace
 
 // The replaced global allocation functions: each block carries its size in a
-// header, so that delete can subtract it.
-void* operator new(std::size_t size) {
+// header, so that delete can subtract it. Not inlined: inlined into a
+// container's deallocation, GCC 12 at -O3 takes the header arithmetic for
+// out-of-bounds access and free() for a mismatched delete (false positives
+// of -Warray-bounds and -Wmismatched-new-delete).
+[[gnu::noinline]] void* operator new(std::size_t size) {
   constexpr std::size_t header = alignof(std::max_align_t);
   void* const block = std::malloc(size + header);
   if (block == nullptr) {
@@ -55,7 +58,7 @@ void* operator new(std::size_t size) {
   return static_cast<char*>(block) + header;
 }
 
-void operator delete(void* p) noexcept {
+[[gnu::noinline]] void operator delete(void* p) noexcept {
   if (p == nullptr) {
     return;
   }
@@ -65,7 +68,9 @@ void operator delete(void* p) noexcept {
   std::free(block);
 }
 
-void operator delete(void* p, std::size_t /*size*/) noexcept { operator delete(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t /*size*/) noexcept {
+  operator delete(p);
+}
 
 namespace {
 
