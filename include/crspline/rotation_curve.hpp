@@ -397,10 +397,9 @@ class RotationCurve {
       std::size_t const next = j + 1 == n ? 0 : j + 1;
       T const h = x[j + 1] - x[j];
       detail::Quat<T> const l = segments[j].log_q;
-      // With omega h the rotation-vector change over the segment at a key
-      // (4 half_rate h / 2): log(q^-1 a) = omega h / 4 - L / 2 and
-      // log(end^-1 b) = L / 2 - omega' h / 4, so that squad leaves and
-      // arrives with those angular velocities.
+      // With omega = 2 half_rate the body rate at a key (omega' at the next):
+      // log(q^-1 a) = omega h / 4 - L / 2 and log(end^-1 b) = L / 2 - omega' h / 4,
+      // so that squad leaves and arrives with those angular velocities.
       detail::Quat<T> const out_log =
           detail::scaled(half_rate(j), h / T(2)) - detail::scaled(l, T(0.5));
       detail::Quat<T> const in_log =
