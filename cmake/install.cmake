@@ -1,5 +1,5 @@
 # Install rules: headers, the exported target, a CMake package config with its
-# version file, and a pkg-config file for builds without CMake.
+# version file, a pkg-config file for builds without CMake, and the licence.
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -36,3 +36,6 @@ install(FILES "${PROJECT_BINARY_DIR}/crspline-config.cmake"
 configure_file(cmake/crspline.pc.in "${PROJECT_BINARY_DIR}/crspline.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/crspline.pc"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+
+# The MIT licence asks that its notice travel with the code.
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")

@@ -114,6 +114,11 @@ if(CRSPLINE_INSTALL)
   add_test(NAME package_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix
                                         ${prefix})
   set_tests_properties(package_install PROPERTIES FIXTURES_SETUP crspline_installed)
+  # The licence travels with the installed headers.
+  include(GNUInstallDirs)
+  add_test(NAME package_license COMMAND ${CMAKE_COMMAND} -E cat ${prefix}/${CMAKE_INSTALL_DOCDIR}/LICENSE)
+  set_tests_properties(package_license PROPERTIES FIXTURES_REQUIRED crspline_installed
+                                                  PASS_REGULAR_EXPRESSION "MIT License")
   add_test(
     NAME package_find_package
     COMMAND

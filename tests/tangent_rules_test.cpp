@@ -120,7 +120,7 @@ TEMPLATE_TEST_CASE("Every rule reproduces a straight line", "[rules]", (Config<1
         CHECK(near(curves[r].derivative(x), b, T(1e5) * eps<T>() * scale));
       }
     }
-    // Kochanek-Bartels keeps the seed's end rule (half the chord's slope),
+    // Kochanek-Bartels keeps the Catmull-Rom end rule (half the chord's slope),
     // so only segments between interior keys are on the line.
     std::vector<Tcb<T>> const zero(n);
     auto const kb = crspline::kochanek_bartels(k, p, zero);

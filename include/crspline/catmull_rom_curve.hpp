@@ -26,7 +26,7 @@ namespace crspline {
 
 /// @brief A Catmull-Rom (cardinal) curve through a sequence of points.
 ///
-/// A `HermiteCurve` whose tangents come from the seed's rule: segment j is
+/// A `HermiteCurve` whose tangents come from the Catmull-Rom rule: segment j is
 /// the cubic Hermite piece from point j to point j + 1 over the knot
 /// interval [x(j), x(j+1)), and its tangents come from the neighbouring
 /// points: 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)) on given or uniform
@@ -148,7 +148,7 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
     return CatmullRomCurve(std::move(built.core), options);
   }
 
-  // The seed's tangent rule, written into the core from its points and knots.
+  // The Catmull-Rom tangent rule, written into the core from its points and knots.
   [[nodiscard]] static auto tangent_rule(options_type const& options) {
     return [options](core_type& core) -> std::optional<CurveError> {
       detail::catmull_rom_tangents(std::span<vec_type const>(core.points),

@@ -28,7 +28,7 @@ namespace crspline {
 /// [knots[j], knots[j + 1]), leaving point j with derivative
 /// `out_tangents()[j]` and arriving at point j + 1 with `in_tangents()[j + 1]`,
 /// both with respect to the curve parameter (on the segment's unit parameter
-/// they are scaled by the knot interval: the seed's chain rule). The curve
+/// they are scaled by the knot interval, by the chain rule). The curve
 /// kinds differ only in how they choose the tangents: `CatmullRomCurve` is a
 /// `HermiteCurve` whose tangents come from the neighbouring points, and
 /// `cubic_spline`, `pchip`, `akima` and `kochanek_bartels` return one.
@@ -229,7 +229,7 @@ class HermiteCurve {
   /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
   ///
   /// The segment's unit-parameter derivative divided by h^Order, h the knot
-  /// interval (the seed's chain rule). Past the ends of an open curve the
+  /// interval (the chain rule). Past the ends of an open curve the
   /// parameter is clamped, so derivatives there are those at the end. NaN in
   /// gives NaN out, for every order.
   /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile

@@ -17,7 +17,7 @@ namespace crspline {
 /// @brief A cubic Hermite segment: end points and end tangents on t in [0, 1].
 ///
 /// The curve is c(t) = h00(t) p0 + h10(t) m0 + h01(t) p1 + h11(t) m1 with the
-/// Hermite basis of the seed lecture, evaluated from compile-time coefficients.
+/// cubic Hermite basis, evaluated from compile-time coefficients.
 /// The tangents are derivatives with respect to the local parameter t; a
 /// segment over a knot interval of length h therefore carries tangents that
 /// are the curve-parameter derivatives times h.
@@ -90,7 +90,7 @@ struct HermiteSegment {
   }
 
   /// @brief The power-form coefficients a0..a3 of c(t) = a0 + a1 t + a2 t^2 + a3 t^3,
-  /// the seed's M^-1 applied to (p0, m0, p1, m1). a0 is p0 exactly.
+  /// the inverse Hermite matrix M^-1 applied to (p0, m0, p1, m1). a0 is p0 exactly.
   ///
   /// Rows 1 to 3 of M^-1 weigh p0 and p1 oppositely, so they are applied to
   /// p1 - p0: far from the origin that difference is exact where the two

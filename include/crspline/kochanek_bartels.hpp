@@ -27,7 +27,8 @@ namespace crspline {
 /// Kochanek and Bartels' rule with their adjustment for unevenly spaced
 /// keys, as derivatives with respect to the parameter. All zero gives the
 /// key-frame `CatmullRomCurve`'s tangents. The ends of an open curve take
-/// (1 - t) times the seed's end rule with kappa = 1/2. A loop (`closed`) uses
+/// (1 - t) times the Catmull-Rom end rule p'(0) = (p1 - p0) / (2 (x1 - x0)).
+/// A loop (`closed`) uses
 /// cyclic neighbours and takes points.size() + 1 knots.
 /// @param knots strictly increasing and finite, one per point (one more when closed)
 /// @param points at least 2 (3 when closed), all finite

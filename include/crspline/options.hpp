@@ -15,7 +15,7 @@ namespace crspline {
 /// @tparam T floating-point scalar type of the curve
 template <scalar T>
 struct CurveOptions {
-  /// @brief Tangent scale κ of the seed lecture: 0.5 is Catmull-Rom, other values
+  /// @brief Tangent scale κ of p′(j) = κ (p(j+1) − p(j−1)): 0.5 is Catmull-Rom, other values
   /// give cardinal splines (0 makes every tangent zero). Must be finite.
   T kappa = T(0.5);
   /// @brief Knot parametrization of the points-only constructor, in [0, 1]:

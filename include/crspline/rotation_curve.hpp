@@ -1,6 +1,6 @@
 /// @file
 /// @brief `crspline::RotationCurve`: a C1 orientation curve through unit quaternion keys
-/// (the seed's Catmull-Rom tangent rule carried to rotations), with exact angular velocity.
+/// (the Catmull-Rom tangent rule carried to rotations), with exact angular velocity.
 #pragma once
 
 #include <array>
@@ -38,9 +38,9 @@ namespace crspline {
 /// to key j + 1 with its own out- and in-intermediates, chosen so that the
 /// body angular velocity at interior key j is 4 kappa (L+ - L-) / (x(j+1) -
 /// x(j-1)) in rotation-vector units per unit of the parameter, L+ = log(q(j)^-1
-/// q(j+1)) and L- = log(q(j)^-1 q(j-1)): the seed's key-frame tangent rule
-/// carried to rotations, continuous at every key. Open ends use the seed's
-/// end rule, kappa 2 L / h on the first and last segment. On uniform knots
+/// q(j+1)) and L- = log(q(j)^-1 q(j-1)): the key-frame Catmull-Rom tangent
+/// rule carried to rotations, continuous at every key. Open ends use the
+/// Catmull-Rom end rule, kappa 2 L / h on the first and last segment. On uniform knots
 /// with kappa = 0.5 this is exactly `glm::squad` with `glm::intermediate`
 /// (an end key standing in for its missing neighbour); two keys with kappa =
 /// 1 give slerp at constant angular speed.

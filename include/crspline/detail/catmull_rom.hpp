@@ -90,7 +90,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // The Catmull-Rom tangent rule: the derivative with respect to the curve
 // parameter at point j. Interior points (every point of a loop) use
 // neighbours a, c at intervals h0 before and h1 after; the open ends use the
-// seed's end rule kappa (p1 - p0) / (x1 - x0).
+// Catmull-Rom end rule kappa (p1 - p0) / (x1 - x0).
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] glm::vec<L, T, Q> catmull_rom_tangent(std::span<glm::vec<L, T, Q> const> points,
                                                     std::span<T const> knots, std::size_t j,
@@ -112,7 +112,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   glm::vec<L, T, Q> const& b = points[j];
   glm::vec<L, T, Q> const& c = points[next];
   if (options.alpha == T(0)) {
-    // The seed's 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)).
+    // The key-frame rule 2 kappa (p(j+1) - p(j-1)) / (x(j+1) - x(j-1)).
     return (T(2) * kappa / (h0 + h1)) * (c - a);
   }
   // Barry-Goldman / Yuksel: slope at t(j) of the parabola through a, b, c.

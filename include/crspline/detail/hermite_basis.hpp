@@ -13,7 +13,7 @@ namespace crspline::detail {
 template <scalar T>
 using basis_matrix = std::array<std::array<T, 4>, 4>;
 
-// The seed's M^-1: the power coefficients of a Hermite cubic from its controls.
+// The inverse Hermite matrix M^-1: the power coefficients of a Hermite cubic from its controls.
 template <scalar T>
 inline constexpr basis_matrix<T> hermite_matrix{{
     {T(1), T(0), T(0), T(0)},

@@ -38,7 +38,7 @@ template <scalar T>
 //   in  = 2 [(1-t)(1+b)(1-c)/2 d- + (1-t)(1-b)(1+c)/2 d+] / (h- + h+),
 // Kochanek and Bartels (1984) with their correction for uneven key spacing,
 // as derivatives with respect to the parameter. The ends of an open curve
-// take (1 - t) times the seed's end rule with kappa = 1/2, as both tangents.
+// take (1 - t) times the Catmull-Rom end rule with kappa = 1/2, as both tangents.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void kochanek_bartels_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
                                std::span<Tcb<T> const> params, bool closed,

@@ -260,7 +260,7 @@ struct PiecewiseHermite {
   [[nodiscard]] T t_max() const noexcept { return knots.empty() ? quiet_nan() : knots.back(); }
 
   // Segment j's Hermite controls on its unit parameter, p0, m0, p1, m1: the
-  // tangents times the knot interval (the seed's chain rule). j is clamped
+  // tangents times the knot interval (the chain rule). j is clamped
   // to the last segment; there must be one.
   [[nodiscard]] std::array<vec_type, 4> controls(std::size_t j) const noexcept {
     j = std::min(j, knots.size() - 2);
@@ -284,7 +284,7 @@ struct PiecewiseHermite {
   }
 
   // Segment j's value at parameter x (already in the domain): the unit
-  // derivative divided by h^Order, the seed's chain rule. Power form is
+  // derivative divided by h^Order, the chain rule. Power form is
   // exact at t = 0; t = 1 only happens at t_max, where the end point is
   // returned as given so that the curve passes exactly through it. The third
   // derivative does not depend on x, so NaN is passed on by hand.

@@ -30,7 +30,7 @@ template <int Order, typename V, scalar T>
 template <glm::length_t L, scalar T, glm::qualifier Q>
 using PowerSegment = std::array<glm::vec<L, T, Q>, 4>;
 
-// The seed's M^-1 applied to the Hermite controls (p0, m0, p1, m1) on the
+// The inverse Hermite matrix M^-1 applied to the Hermite controls (p0, m0, p1, m1) on the
 // unit parameter. Rows 1 to 3 weigh p0 and p1 oppositely, so they are
 // applied to p1 - p0: far from the origin that difference is exact where the
 // two products would cancel. a0 is p0 exactly.
