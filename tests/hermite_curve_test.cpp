@@ -1,6 +1,6 @@
 // HermiteCurve: the caller's tangents (one per key, or broken in/out),
 // glTF CUBICSPLINE samplers, and the relation to CatmullRomCurve. The
-// references are the Hermite basis written out here and the glTF
+// references are the textbook Hermite basis (reference.hpp) and the glTF
 // specification's formula, not the library's power form.
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include <crspline/hermite_curve.hpp>
 #include <crspline/measured.hpp>
 
+#include "reference.hpp"
 #include "test_framework.hpp"
 
 using crspline::HermiteCurve;
@@ -30,42 +31,20 @@ template <typename V>
 using scalar_of = typename crspline::detail::vec_traits<V>::value_type;
 
 // d^order/dx^order of the Hermite piece from p0 (derivative m0) at k0 to p1
-// (derivative m1) at k1, from the basis polynomials and their derivatives
-// as printed in textbooks, with u = (x - k0) / h.
+// (derivative m1) at k1: the textbook basis polynomials of reference.hpp on
+// u = (x - k0) / h, with the chain rule written out.
 template <typename V>
 V hermite_by_hand(V p0, V m0, V p1, V m1, scalar_of<V> k0, scalar_of<V> k1, scalar_of<V> x,
                   int order) {
   using T = scalar_of<V>;
+  using crspline::test::seed_hermite;
   T const h = k1 - k0;
   T const u = (x - k0) / h;
-  T b[4];
-  switch (order) {
-    case 0:
-      b[0] = 2 * u * u * u - 3 * u * u + 1;
-      b[1] = u * u * u - 2 * u * u + u;
-      b[2] = -2 * u * u * u + 3 * u * u;
-      b[3] = u * u * u - u * u;
-      break;
-    case 1:
-      b[0] = 6 * u * u - 6 * u;
-      b[1] = 3 * u * u - 4 * u + 1;
-      b[2] = -6 * u * u + 6 * u;
-      b[3] = 3 * u * u - 2 * u;
-      break;
-    case 2:
-      b[0] = 12 * u - 6;
-      b[1] = 6 * u - 4;
-      b[2] = -12 * u + 6;
-      b[3] = 6 * u - 2;
-      break;
-    default:
-      b[0] = 12;
-      b[1] = 6;
-      b[2] = -12;
-      b[3] = 6;
-      break;
-  }
-  return (b[0] * p0 + b[1] * h * m0 + b[2] * p1 + b[3] * h * m1) / std::pow(h, T(order));
+  V const unit = order == 0   ? seed_hermite<0>(p0, h * m0, p1, h * m1, u)
+                 : order == 1 ? seed_hermite<1>(p0, h * m0, p1, h * m1, u)
+                 : order == 2 ? seed_hermite<2>(p0, h * m0, p1, h * m1, u)
+                              : seed_hermite<3>(p0, h * m0, p1, h * m1, u);
+  return unit / std::pow(h, T(order));
 }
 
 template <typename T>

@@ -343,9 +343,7 @@ class RotationCurve {
         x[j] = T(j);
       }
     }
-    // The span sets the period of a loop and the scale of the knot index.
-    if (!std::isfinite(x.back() - x.front()) ||
-        !std::isfinite(T(2 * count) / (x.back() - x.front()))) {
+    if (!detail::KnotIndex<T>::spans(x)) {
       return refuse({ErrorCode::not_representable, count - 1, 0, 0});
     }
     std::vector<detail::Quat<T>> q(n);

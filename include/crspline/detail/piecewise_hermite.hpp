@@ -161,9 +161,7 @@ struct PiecewiseHermite {
   // knots and tangents are set; the caller has validated points and knots.
   [[nodiscard]] std::optional<CurveError> finish() {
     std::size_t const count = knots.size() - 1;
-    // The span sets the period of a loop and the scale of the knot index.
-    if (!std::isfinite(knots.back() - knots.front()) ||
-        !std::isfinite(T(2 * count) / (knots.back() - knots.front()))) {
+    if (!KnotIndex<T>::spans(knots)) {
       return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
     }
     if (!fits_everywhere()) {

@@ -71,6 +71,14 @@ class KnotIndex {
 
   KnotIndex() = default;
 
+  // Whether knots can be indexed (and a loop on them wrapped): their span
+  // and the grid's scale, 2 segments / span, both finite. Each knot step
+  // being finite does not make the span so.
+  [[nodiscard]] static bool spans(std::span<T const> knots) noexcept {
+    T const span = knots.back() - knots.front();
+    return std::isfinite(span) && std::isfinite(T(2 * (knots.size() - 1)) / span);
+  }
+
   // Fills `buckets` (bucket_count(knots.size() - 1) of them), which the
   // index then reads: it does not own them.
   KnotIndex(std::span<T const> knots, std::span<Bucket> buckets) noexcept : buckets_(buckets) {

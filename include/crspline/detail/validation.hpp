@@ -32,6 +32,25 @@ template <scalar T>
   return std::nullopt;
 }
 
+// Every coordinate finite: one branch-free pass first; only a failure looks
+// for the vector and component to name, with the code `not_finite`.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> check_finite(std::span<glm::vec<L, T, Q> const> vectors,
+                                                     ErrorCode not_finite) noexcept {
+  static_assert(sizeof(glm::vec<L, T, Q>) == L * sizeof(T));
+  if (vectors.empty() || std::isfinite(largest_magnitude(&vectors[0][0], vectors.size() * L))) {
+    return std::nullopt;
+  }
+  for (std::size_t i = 0; i < vectors.size(); ++i) {
+    glm::length_t const c = first_non_finite(vectors[i]);
+    if (c != L) {
+      return CurveError{not_finite, i, static_cast<std::size_t>(c),
+                        static_cast<double>(vectors[i][c])};
+    }
+  }
+  return std::nullopt;
+}
+
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::optional<CurveError> check_points(std::span<glm::vec<L, T, Q> const> points,
                                                      bool closed) noexcept {
@@ -44,20 +63,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   if (points.size() > most) {
     return CurveError{ErrorCode::too_many_points, most, points.size(), 0};
   }
-  // One branch-free pass over every coordinate first; only a failure looks
-  // for the point and component to name.
-  static_assert(sizeof(glm::vec<L, T, Q>) == L * sizeof(T));
-  if (std::isfinite(largest_magnitude(&points[0][0], points.size() * L))) {
-    return std::nullopt;
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    glm::length_t const c = first_non_finite(points[i]);
-    if (c != L) {
-      return CurveError{ErrorCode::point_not_finite, i, static_cast<std::size_t>(c),
-                        static_cast<double>(points[i][c])};
-    }
-  }
-  return std::nullopt;
+  return check_finite(points, ErrorCode::point_not_finite);
 }
 
 template <scalar T>
@@ -103,18 +109,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   if (tangents.size() != points) {
     return CurveError{ErrorCode::tangent_count_mismatch, points, tangents.size(), 0};
   }
-  static_assert(sizeof(glm::vec<L, T, Q>) == L * sizeof(T));
-  if (tangents.empty() || std::isfinite(largest_magnitude(&tangents[0][0], tangents.size() * L))) {
-    return std::nullopt;
-  }
-  for (std::size_t i = 0; i < tangents.size(); ++i) {
-    glm::length_t const c = first_non_finite(tangents[i]);
-    if (c != L) {
-      return CurveError{not_finite, i, static_cast<std::size_t>(c),
-                        static_cast<double>(tangents[i][c])};
-    }
-  }
-  return std::nullopt;
+  return check_finite(tangents, not_finite);
 }
 
 // Names what refused the input in the error's message.
