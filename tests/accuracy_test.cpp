@@ -2,6 +2,7 @@
 // the same curve in double, and double results against exact
 // transformations. Bounds are multiples of the scalar's epsilon times the
 // data's own scale, as the documentation states them.
+#include <algorithm>
 #include <crspline/catmull_rom_curve.hpp>
 #include <crspline/measured.hpp>
 
@@ -131,13 +132,15 @@ TEST_CASE("Key-frame times far from zero (an hour in) lose nothing in double", "
   CatmullRomCurve<3, double> const early(keys, p);
   CatmullRomCurve<3, double> const later(late, p);
   for (std::size_t i = 0; i <= 200; ++i) {
-    double const x = keys.front() + (keys.back() - keys.front()) * double(i) / 200;
+    double const x = std::min(keys.front() + (keys.back() - keys.front()) * double(i) / 200,
+                              keys.back());
     // x + start rounds to the ulp of 1e5 (1.5e-11 s): positions move by at
     // most that times the velocity.
     double const speed = glm::length(early.derivative(x));
-    CHECK(max_abs_diff(later.position(x + start), early.position(x)) <=
+    double const late_x = std::min(x + start, late.back());  // in the domain, after rounding
+    CHECK(max_abs_diff(later.position(late_x), early.position(x)) <=
           (speed + 1) * 64 * eps_d * start);
-    CHECK(max_abs_diff(later.derivative(x + start), early.derivative(x)) <= 1e-6 * (speed + 1));
+    CHECK(max_abs_diff(later.derivative(late_x), early.derivative(x)) <= 1e-6 * (speed + 1));
   }
 }
 

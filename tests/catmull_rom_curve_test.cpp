@@ -402,14 +402,16 @@ TEST_CASE("Points-only loops close with the distance from the last point to the 
   }
 }
 
-TEST_CASE("Open curves clamp the parameter; NaN in gives NaN out", "[curve]") {
+TEST_CASE("Open curves hold their ends by default; NaN in gives NaN out", "[curve]") {
   std::vector<glm::vec3> const p{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 1, 2}};
   CatmullRomCurve const curve(p, CurveOptions<float>{.alpha = 0.5f});
   CHECK(curve.position(-10.0f) == p.front());
   CHECK(curve.position(curve.t_max() + 1.0f) == p.back());
   CHECK(curve.position(-std::numeric_limits<float>::infinity()) == p.front());
   CHECK(curve.position(std::numeric_limits<float>::infinity()) == p.back());
-  CHECK(curve.derivative(-1.0f) == curve.derivative(0.0f));
+  // Held still past the ends (Extrapolation::clamp): no velocity there.
+  CHECK(curve.derivative(-1.0f) == glm::vec3(0));
+  CHECK(curve.derivative(0.0f) != glm::vec3(0));
   float const nan = std::numeric_limits<float>::quiet_NaN();
   CHECK(crspline::test::is_nan(curve.position(nan)));
   CHECK(crspline::test::is_nan(curve.derivative<2>(nan)));

@@ -113,7 +113,7 @@ TEMPLATE_TEST_CASE("Every rule reproduces a straight line", "[rules]", (Config<1
     T const scale = T(20) + T(2) * std::fabs(k.back());
     for (std::size_t r = 0; r < curves.size(); ++r) {
       for (T u : {T(0), T(0.13), T(0.5), T(0.91), T(1)}) {
-        T const x = k.front() + u * (k.back() - k.front());
+        T const x = std::min(k.front() + u * (k.back() - k.front()), k.back());
         INFO(names[r] << " n " << n << " x " << x << ": " << str(curves[r].position(x)) << " want "
                       << str(a + x * b));
         CHECK(near(curves[r].position(x), a + x * b, T(256) * eps<T>() * scale));
@@ -152,7 +152,7 @@ TEMPLATE_TEST_CASE("A not-a-knot spline reproduces a cubic polynomial, as do giv
     T const span = k.back() - k.front();
     T const scale = T(10) * std::pow(T(1) + std::fabs(k.front()) + span, T(3));
     for (T u : {T(0), T(0.21), T(0.5), T(0.68), T(1)}) {
-      T const x = k.front() + u * span;
+      T const x = std::min(k.front() + u * span, k.back());
       for (int order = 0; order < 4; ++order) {
         INFO("n " << n << " x " << x << " order " << order << ": not-a-knot "
                   << str(derivative_of(nak, x, order)) << " given "

@@ -112,8 +112,14 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
     return adopt(build(knots, points, options), options, error);
   }
 
-  /// @brief The options the curve was built with.
-  [[nodiscard]] options_type const& options() const noexcept { return options_; }
+  /// @brief The options the curve was built with, and its extrapolation now
+  /// (`set_extrapolation` changes `before` and `after`).
+  [[nodiscard]] options_type options() const noexcept {
+    options_type options = options_;
+    options.before = this->before();
+    options.after = this->after();
+    return options;
+  }
 
   /// @brief A copy as the plain `HermiteCurve` it is (the same values everywhere),
   /// for code that stores curves of every kind as one type.
@@ -166,6 +172,8 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
       built.error = detail::build_piecewise(points, options.closed, false, knots,
                                             tangent_rule(options), built.core);
     }
+    built.core.before = options.before;
+    built.core.after = options.after;
     return built;
   }
 
@@ -179,6 +187,8 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
           points, options.closed, false, detail::given_knots(knots, points.size(), options.closed),
           tangent_rule(options), built.core);
     }
+    built.core.before = options.before;
+    built.core.after = options.after;
     return built;
   }
 

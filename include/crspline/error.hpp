@@ -41,6 +41,12 @@ enum class ErrorCode {
   key_not_finite,             ///< `RotationCurve`: a key has a NaN or infinite component
   key_zero_length,            ///< `RotationCurve`: a key is the zero quaternion (no rotation)
   alpha_with_rotations,       ///< `RotationCurve`: options.alpha != 0 (rotations take alpha 0)
+  extrapolation_on_loop,      ///< a loop with an extrapolation other than clamp (loops wrap);
+                              ///< index 0: before, 1: after
+  extrapolation_with_rotations,  ///< `RotationCurve`: an extrapolation other than clamp
+                                 ///< (index 0: before, 1: after)
+  point_index_out_of_range,   ///< an edit names point index, but the curve has count points
+                              ///< (count + 1 places to insert)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -175,6 +181,22 @@ struct CurveError {
                       "%soption alpha = %g: rotation curves take alpha = 0 (uniform or key-frame "
                       "knots)",
                       prefix, value);
+        break;
+      case ErrorCode::extrapolation_on_loop:
+        std::snprintf(buffer, sizeof buffer,
+                      "%soption %s: a loop wraps its parameter and takes only "
+                      "Extrapolation::clamp",
+                      prefix, index == 0 ? "before" : "after");
+        break;
+      case ErrorCode::extrapolation_with_rotations:
+        std::snprintf(buffer, sizeof buffer,
+                      "%soption %s: rotation curves hold their end keys (Extrapolation::clamp) "
+                      "or wrap",
+                      prefix, index == 0 ? "before" : "after");
+        break;
+      case ErrorCode::point_index_out_of_range:
+        std::snprintf(buffer, sizeof buffer, "%spoint %zu does not exist: the curve has %zu points",
+                      prefix, index, count);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

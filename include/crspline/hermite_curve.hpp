@@ -18,6 +18,7 @@
 #include "detail/validation.hpp"
 #include "error.hpp"
 #include "hermite_segment.hpp"
+#include "options.hpp"
 
 namespace crspline {
 
@@ -187,6 +188,24 @@ class HermiteCurve {
   /// @brief True for a loop.
   [[nodiscard]] bool closed() const noexcept { return core_.closed; }
 
+  /// @brief What the curve does before t_min() (`Extrapolation::clamp` unless set).
+  [[nodiscard]] Extrapolation before() const noexcept { return core_.before; }
+
+  /// @brief What the curve does after t_max() (`Extrapolation::clamp` unless set).
+  [[nodiscard]] Extrapolation after() const noexcept { return core_.after; }
+
+  /// @brief Chooses what an open curve does outside [t_min(), t_max()]: see
+  /// `Extrapolation` for the definitions. Nothing is recomputed.
+  /// @pre the curve is open, or both modes are `Extrapolation::clamp` (a loop wraps)
+  /// @throws InvalidCurveError (`extrapolation_on_loop`), leaving the curve unchanged
+  void set_extrapolation(Extrapolation before, Extrapolation after) {
+    if (auto e = detail::check_extrapolation(before, after, core_.closed)) {
+      detail::raise(*e);
+    }
+    core_.before = before;
+    core_.after = after;
+  }
+
   /// @brief Segment i on the unit parameter: its tangents are the curve-parameter
   /// derivatives times the knot interval.
   /// @pre i < segment_count(); a larger i gives the last segment (never out of bounds)
@@ -222,16 +241,18 @@ class HermiteCurve {
 
   /// @brief The position at curve parameter x.
   ///
-  /// An open curve clamps x to [t_min(), t_max()]; a loop wraps x with the
-  /// period t_max() - t_min(). NaN in gives NaN out.
+  /// Outside [t_min(), t_max()] a loop wraps x with the period t_max() -
+  /// t_min(), and an open curve follows `before()` and `after()` (by default
+  /// it holds its end points). NaN in gives NaN out.
   [[nodiscard]] vec_type position(T x) const noexcept { return core_.template derivative<0>(x); }
 
   /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
   ///
   /// The segment's unit-parameter derivative divided by h^Order, h the knot
-  /// interval (the chain rule). Past the ends of an open curve the
-  /// parameter is clamped, so derivatives there are those at the end. NaN in
-  /// gives NaN out, for every order.
+  /// interval (the chain rule). Outside [t_min(), t_max()] they follow the
+  /// extrapolation: zero beyond a clamped end, the end tangent (and zero
+  /// higher orders) beyond a linear one, the repeated curve's otherwise. NaN
+  /// in gives NaN out, for every order.
   /// @tparam Order 0 (the position), 1, 2 or 3; other orders do not compile
   template <int Order = 1>
   requires derivative_order<Order>
@@ -255,11 +276,26 @@ class HermiteCurve {
   requires derivative_order<Order>
   void sample(std::span<vec_type> out) const noexcept { core_.template sample<Order>(out); }
 
+  /// @brief Writes out.size() values at parameters evenly spaced from x0 to
+  /// x1, both included (one value: at x0), through the extrapolation rules
+  /// outside [t_min(), t_max()].
+  ///
+  /// 60 frames a second from t0 is `sample(out, t0, t0 + (out.size() - 1) / 60.0)`.
+  /// The same values as `derivative<Order>` at x0 + i (x1 - x0) / (out.size() - 1);
+  /// the samples inside the domain are computed segment by segment, as by
+  /// `sample(out)`. Allocation-free.
+  /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
+  template <int Order = 0>
+  requires derivative_order<Order>
+  void sample(std::span<vec_type> out, T x0, T x1) const noexcept {
+    core_.template sample<Order>(out, x0, x1);
+  }
+
   /// @brief Writes the value at each parameter of xs into out.
   ///
   /// Any order is correct; sorted parameters are fastest, because a cursor
-  /// stays on the current segment. Parameters are clamped or wrapped as in
-  /// `position`. Allocation-free.
+  /// stays on the current segment. Parameters outside the domain are wrapped
+  /// or extrapolated as in `position`. Allocation-free.
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   /// @throws std::invalid_argument if xs and out differ in size, before writing anything
   template <int Order = 0>

@@ -1,11 +1,23 @@
 /// @file
 /// @brief The choices a curve is built with: `CurveOptions` (Catmull-Rom), `SplineEnd`
-/// (cubic splines) and `Tcb` (Kochanek-Bartels keys).
+/// (cubic splines), `Tcb` (Kochanek-Bartels keys) and `Extrapolation`.
 #pragma once
 
 #include "concepts.hpp"
 
 namespace crspline {
+
+/// @brief What an open curve does outside [t_min(), t_max()], before its first
+/// knot or after its last (Maya's pre- and post-infinity, Unreal's extrapolation).
+///
+/// With a = t_min(), b = t_max() and the period P = b - a:
+enum class Extrapolation {
+  clamp,         ///< holds the end point; every derivative is zero (the default)
+  linear,        ///< continues along the end tangent: p(b) + (x - b) p'(b)
+  cycle,         ///< repeats the curve: p(x - k P), k laps away
+  cycle_offset,  ///< repeats it, shifted each lap by p(b) - p(a): p(x - k P) + k (p(b) - p(a))
+  oscillate,     ///< runs it back and forth: forwards on even laps, backwards on odd ones
+};
 
 /// @brief How a `CatmullRomCurve` turns its points into a curve.
 ///
@@ -24,6 +36,10 @@ struct CurveOptions {
   T alpha = T(0);
   /// @brief True for a loop: one more segment runs from the last point back to the first.
   bool closed = false;
+  /// @brief What the curve does before t_min(): an open curve only (a loop wraps).
+  Extrapolation before = Extrapolation::clamp;
+  /// @brief What the curve does after t_max(): an open curve only (a loop wraps).
+  Extrapolation after = Extrapolation::clamp;
 };
 
 /// @brief The end conditions of `cubic_spline`, named as scipy's `CubicSpline` `bc_type`.

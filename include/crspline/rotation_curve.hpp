@@ -325,6 +325,10 @@ class RotationCurve {
     if (options_.alpha != T(0)) {
       return refuse({ErrorCode::alpha_with_rotations, 0, 0, static_cast<double>(options_.alpha)});
     }
+    if (options_.before != Extrapolation::clamp || options_.after != Extrapolation::clamp) {
+      return refuse({ErrorCode::extrapolation_with_rotations,
+                     options_.before != Extrapolation::clamp ? 0u : 1u, 0, 0});
+    }
     bool const closed = options_.closed;
     std::size_t const n = keys.size();
     std::size_t const needed = closed ? 3 : 2;

@@ -17,6 +17,7 @@
 
 #include "../concepts.hpp"
 #include "../error.hpp"
+#include "../options.hpp"
 #include "batch_kernels.hpp"
 #include "glm_vectors.hpp"
 #include "power_form.hpp"
@@ -52,6 +53,8 @@ struct PiecewiseHermite {
   std::span<Bucket> buckets;                 // the lookup's
   KnotIndex<T> index;
   bool closed = false;
+  Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
+  Extrapolation after = Extrapolation::clamp;
   std::unique_ptr<std::byte[]> storage;
 
   static_assert(std::is_trivially_copyable_v<vec_type> &&
@@ -61,7 +64,8 @@ struct PiecewiseHermite {
   PiecewiseHermite() = default;
   ~PiecewiseHermite() = default;
 
-  PiecewiseHermite(PiecewiseHermite const& other) : closed(other.closed) {
+  PiecewiseHermite(PiecewiseHermite const& other)
+      : closed(other.closed), before(other.before), after(other.after) {
     if (!other.storage) {
       return;
     }
@@ -89,6 +93,8 @@ struct PiecewiseHermite {
         buckets(std::exchange(other.buckets, {})),
         index(std::exchange(other.index, {})),
         closed(other.closed),
+        before(other.before),
+        after(other.after),
         storage(std::move(other.storage)) {}
 
   PiecewiseHermite& operator=(PiecewiseHermite const& other) {
@@ -108,6 +114,8 @@ struct PiecewiseHermite {
       buckets = std::exchange(other.buckets, {});
       index = std::exchange(other.index, {});
       closed = other.closed;
+      before = other.before;
+      after = other.after;
       storage = std::move(other.storage);
     }
     return *this;
@@ -311,8 +319,10 @@ struct PiecewiseHermite {
     if (knots.empty()) {
       return vec_type(quiet_nan());
     }
-    Location const at = locate(x);
-    return evaluate_in<Order>(at.index, at.x);
+    if (x >= knots.front() && x <= knots.back()) [[likely]] {
+      return evaluate_in<Order>(index.find(knots, x), x);
+    }
+    return outside<Order>(x);
   }
 
   // Position and derivatives 1 to 3 at x from one lookup.
@@ -321,9 +331,98 @@ struct PiecewiseHermite {
       vec_type const nan(quiet_nan());
       return {nan, nan, nan, nan};
     }
-    Location const at = locate(x);
-    return {evaluate_in<0>(at.index, at.x), evaluate_in<1>(at.index, at.x),
-            evaluate_in<2>(at.index, at.x), evaluate_in<3>(at.index, at.x)};
+    if (!(x >= knots.front() && x <= knots.back())) [[unlikely]] {
+      return {outside<0>(x), outside<1>(x), outside<2>(x), outside<3>(x)};
+    }
+    std::size_t const j = index.find(knots, x);
+    return {evaluate_in<0>(j, x), evaluate_in<1>(j, x), evaluate_in<2>(j, x),
+            evaluate_in<3>(j, x)};
+  }
+
+  // The value at x outside [t_min, t_max] (or NaN): a loop wraps, an open
+  // curve follows its extrapolation on that side. Out of line: the rare path.
+  template <int Order>
+  [[nodiscard]] [[gnu::noinline]] vec_type outside(T x) const noexcept {
+    T const lo = knots.front();
+    T const hi = knots.back();
+    if (std::isnan(x)) {
+      return vec_type(quiet_nan());
+    }
+    if (closed) {
+      T const w = outside_domain(x, lo, hi, true);
+      return evaluate_in<Order>(index.find(knots, w), w);
+    }
+    bool const low = x < lo;
+    T const end = low ? lo : hi;
+    std::size_t const end_segment = low ? 0 : segment_count() - 1;
+    switch (low ? before : after) {
+      case Extrapolation::linear:
+        if constexpr (Order == 0) {
+          return along_tangent(evaluate_in<0>(end_segment, end), evaluate_in<1>(end_segment, end),
+                               x - end);
+        } else if constexpr (Order == 1) {
+          return evaluate_in<1>(end_segment, end);
+        } else {
+          return vec_type(T(0));
+        }
+      case Extrapolation::cycle:
+      case Extrapolation::cycle_offset:
+      case Extrapolation::oscillate:
+        return repeated<Order>(x, low ? before : after);
+      case Extrapolation::clamp:
+      default:
+        if constexpr (Order == 0) {
+          return points[low ? 0 : points.size() - 1];
+        } else {
+          return vec_type(T(0));
+        }
+    }
+  }
+
+  // p + s d, where a zero component of d stays p's even when s is infinite.
+  [[nodiscard]] static vec_type along_tangent(vec_type const& p, vec_type const& d, T s) noexcept {
+    vec_type out = p;
+    for (glm::length_t c = 0; c < L; ++c) {
+      if (d[c] != T(0)) {
+        out[c] += s * d[c];
+      }
+    }
+    return out;
+  }
+
+  // The cycling modes: x = a + k P + r with r in [0, P), read at a + r
+  // (cycle, cycle_offset, and oscillate on even laps) or at b - r
+  // (oscillate on odd laps, where odd derivatives change sign).
+  // An infinite x has no lap and gives NaN.
+  template <int Order>
+  [[nodiscard]] vec_type repeated(T x, Extrapolation mode) const noexcept {
+    T const lo = knots.front();
+    T const hi = knots.back();
+    T const period = hi - lo;
+    T const offset = x - lo;
+    if (!std::isfinite(offset)) {
+      return vec_type(quiet_nan());
+    }
+    T r = std::fmod(offset, period);
+    if (r < T(0)) {
+      r += period;
+    }
+    if (r >= period) {
+      r = T(0);
+    }
+    T const laps = std::round((offset - r) / period);
+    bool const backwards = mode == Extrapolation::oscillate && std::fmod(laps, T(2)) != T(0);
+    T const at = backwards ? hi - r : std::min(lo + r, hi);
+    vec_type value = evaluate_in<Order>(index.find(knots, at), at);
+    if (backwards && Order % 2 == 1) {
+      value = -value;
+    }
+    if constexpr (Order == 0) {
+      if (mode == Extrapolation::cycle_offset) {
+        value += laps * (points[points.size() - 1] - points[0]);
+      }
+    }
+    return value;
   }
 
   template <int Order>
@@ -337,36 +436,92 @@ struct PiecewiseHermite {
       std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
       return;
     }
-    std::span<T const> const k(knots);
-    T const lo = k.front();
-    T const hi = k.back();
-    T const step = (hi - lo) / T(n - 1);
-    auto const at = [&](std::size_t i) { return lo + T(i) * step; };
-    std::size_t const inner = n - 1;  // the last sample is set exactly at hi below
-    std::size_t const last = segment_count() - 1;
+    T const lo = knots.front();
+    T const hi = knots.back();
+    // The last sample is set exactly at hi.
+    sample_inside<Order>(lo, (hi - lo) / T(n - 1), 0, n - 1, 0, out.data());
+    out[n - 1] = evaluate_in<Order>(segment_count() - 1, hi);
+  }
+
+  // out.size() values at x0 + i (x1 - x0) / (n - 1), the last exactly at x1:
+  // the samples inside [t_min, t_max) segment by segment, as `sample` does,
+  // the others (and every sample of a descending or non-finite range) one by one.
+  template <int Order>
+  void sample(std::span<vec_type> out, T x0, T x1) const noexcept {
+    std::size_t const n = out.size();
+    if (n == 0) {
+      return;
+    }
+    if (knots.empty() || n == 1) {
+      out[0] = derivative<Order>(x0);
+      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      return;
+    }
+    T const lo = knots.front();
+    T const hi = knots.back();
+    T const step = (x1 - x0) / T(n - 1);
+    auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
     std::size_t begin = 0;
-    for (std::size_t j = 0; j <= last && begin < inner; ++j) {
-      std::size_t end = inner;
+    std::size_t end = 0;
+    if (step > T(0) && std::isfinite(step) && std::isfinite(x0)) {
+      // The samples in [lo, hi): at() is monotonic, so two binary searches.
+      auto const first_at_least = [&](T bound) {
+        std::size_t a = 0;
+        std::size_t b = n - 1;
+        while (a < b) {
+          std::size_t const m = a + (b - a) / 2;
+          if (at(m) < bound) {
+            a = m + 1;
+          } else {
+            b = m;
+          }
+        }
+        return a;
+      };
+      begin = first_at_least(lo);
+      end = std::max(begin, first_at_least(hi));
+    }
+    for (std::size_t i = 0; i < begin; ++i) {
+      out[i] = derivative<Order>(at(i));
+    }
+    if (end > begin) {
+      sample_inside<Order>(x0, step, begin, end, index.find(knots, at(begin)), out.data());
+    }
+    for (std::size_t i = end; i + 1 < n; ++i) {
+      out[i] = derivative<Order>(at(i));
+    }
+    out[n - 1] = derivative<Order>(x1);
+  }
+
+  // Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
+  // the first in segment j: each segment's run through the vectorized kernel.
+  template <int Order>
+  void sample_inside(T x0, T step, std::size_t begin, std::size_t end, std::size_t j,
+                     vec_type* out) const noexcept {
+    std::span<T const> const k(knots);
+    auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
+    std::size_t const last = segment_count() - 1;
+    for (; j <= last && begin < end; ++j) {
+      std::size_t stop = end;
       if (j < last) {
         // First sample at or past knot j + 1, from an estimate corrected
         // with the same arithmetic `at` uses.
         T const knot = k[j + 1];
-        T const guess = std::ceil((knot - lo) / step);
-        end = guess >= T(inner) ? inner : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
-        end = std::max(end, begin);
-        while (end > begin && at(end - 1) >= knot) {
-          --end;
+        T const guess = std::ceil((knot - x0) / step);
+        stop = guess >= T(end) ? end : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
+        stop = std::max(stop, begin);
+        while (stop > begin && at(stop - 1) >= knot) {
+          --stop;
         }
-        while (end < inner && at(end) < knot) {
-          ++end;
+        while (stop < end && at(stop) < knot) {
+          ++stop;
         }
       }
-      if (end > begin) {
-        evaluate_segment<Order>(power(j), k[j], k[j + 1], lo, step, begin, end, out.data());
+      if (stop > begin) {
+        evaluate_segment<Order>(power(j), k[j], k[j + 1], x0, step, begin, stop, out);
       }
-      begin = end;
+      begin = stop;
     }
-    out[n - 1] = evaluate_in<Order>(last, hi);
   }
 
   template <int Order>
@@ -387,9 +542,15 @@ struct PiecewiseHermite {
     int misses = 0;
     std::size_t j = 0;
     std::size_t i = 0;
+    T const lo = k.front();
+    T const hi = k.back();
     while (i < n) {
-      T const raw = x_in[i];
-      T const x = into_domain(raw);
+      T const x = x_in[i];
+      if (!(x >= lo && x <= hi)) [[unlikely]] {
+        out[i] = outside<Order>(x);
+        ++i;
+        continue;
+      }
       std::size_t next = j;
       bool const scattered = misses > threshold;
       if (scattered) {
@@ -405,7 +566,7 @@ struct PiecewiseHermite {
       // end excludes t_max so that the end point stays exact.
       T const run_end = k[j + 1];
       std::size_t e = i;
-      if (!scattered && x == raw && x < run_end) {
+      if (!scattered && x < run_end) {
         e = run_length(x_in, i, n, k[j], run_end);
       }
       if (e > i) {

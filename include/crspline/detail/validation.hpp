@@ -17,6 +17,17 @@
 
 namespace crspline::detail {
 
+// A loop wraps, so it has nothing to extrapolate.
+[[nodiscard]] inline std::optional<CurveError> check_extrapolation(Extrapolation before,
+                                                                   Extrapolation after,
+                                                                   bool closed) noexcept {
+  if (closed && (before != Extrapolation::clamp || after != Extrapolation::clamp)) {
+    return CurveError{ErrorCode::extrapolation_on_loop, before != Extrapolation::clamp ? 0u : 1u,
+                      0, 0};
+  }
+  return std::nullopt;
+}
+
 template <scalar T>
 [[nodiscard]] std::optional<CurveError> check_options(CurveOptions<T> const& options,
                                                       bool explicit_knots) noexcept {
@@ -29,7 +40,7 @@ template <scalar T>
   if (explicit_knots && options.alpha != T(0)) {
     return CurveError{ErrorCode::alpha_with_knots, 0, 0, static_cast<double>(options.alpha)};
   }
-  return std::nullopt;
+  return check_extrapolation(options.before, options.after, options.closed);
 }
 
 // Every coordinate finite: one branch-free pass first; only a failure looks
