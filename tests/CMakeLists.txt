@@ -22,6 +22,7 @@ add_executable(
   accuracy_test.cpp
   batch_test.cpp
   catmull_rom_curve_test.cpp
+  edit_test.cpp
   extrapolation_test.cpp
   geometry_test.cpp
   curve_errors_test.cpp

@@ -15,6 +15,7 @@
 
 #include "concepts.hpp"
 #include "detail/catmull_rom.hpp"
+#include "detail/local_edit.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -80,7 +81,7 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
   /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
   CatmullRomCurve(std::span<T const> knots, std::span<vec_type const> points,
                   options_type options = {})
-      : base_type(or_raise(build(knots, points, options))), options_(options) {}
+      : base_type(or_raise(build(knots, points, options))), options_(options), keyed_(true) {}
 
   /// @brief The same as the key-frame span constructor, from braced lists.
   CatmullRomCurve(std::initializer_list<T> knots, std::initializer_list<vec_type> points,
@@ -109,7 +110,11 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
                                                                  std::span<vec_type const> points,
                                                                  options_type options = {},
                                                                  CurveError* error = nullptr) {
-    return adopt(build(knots, points, options), options, error);
+    std::optional<CatmullRomCurve> curve = adopt(build(knots, points, options), options, error);
+    if (curve) {
+      curve->keyed_ = true;
+    }
+    return curve;
   }
 
   /// @brief The options the curve was built with, and its extrapolation now
@@ -120,6 +125,53 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
     options.after = this->after();
     return options;
   }
+
+  /// @brief True for a key-frame curve (built with knots), false when the
+  /// knots come from the points.
+  [[nodiscard]] bool keyed() const noexcept { return keyed_; }
+
+  /// @brief Moves point i to p, recomputing only what depends on it.
+  ///
+  /// The tangents of points i - 1, i and i + 1 and the four segments that
+  /// use them. On a points-only curve with alpha > 0 the two knot steps
+  /// beside point i follow, and the later knots shift with them (one pass
+  /// over the knots and the lookup). The curve then equals one built afresh
+  /// from the edited points (to rounding, in the shifted knots).
+  /// @pre i < points().size(); p finite; with alpha > 0, p differs from its neighbours
+  /// @throws InvalidCurveError, leaving the curve unchanged
+  void set_point(std::size_t i, vec_type const& p) { edit(detail::Edit::set, i, p, T(0)); }
+
+  /// @brief Inserts p before point i (i == points().size() appends) on a
+  /// points-only curve; the knots follow from the points.
+  ///
+  /// Moves the points, tangents and segments after i by one (in place while
+  /// there is room, which grows by half when used up), recomputes the
+  /// tangents beside p and the segments that use them, and the knots and
+  /// the lookup.
+  /// @pre !keyed(); i <= points().size(); the point rules of the constructor
+  /// @throws InvalidCurveError, leaving the curve unchanged
+  void insert_point(std::size_t i, vec_type const& p) {
+    if (keyed_) {
+      detail::raise({ErrorCode::insert_knot_mismatch, i, 1, 0});
+    }
+    edit(detail::Edit::insert, i, p, T(0));
+  }
+
+  /// @brief Inserts p, reached at parameter `knot`, before point i of a key-frame curve.
+  /// @pre keyed(); i <= points().size(); knot finite, between knots()[i - 1]
+  ///   and knots()[i] (of those that exist); p finite
+  /// @throws InvalidCurveError, leaving the curve unchanged
+  void insert_point(std::size_t i, T knot, vec_type const& p) {
+    if (!keyed_) {
+      detail::raise({ErrorCode::insert_knot_mismatch, i, 0, 0});
+    }
+    edit(detail::Edit::insert, i, p, knot);
+  }
+
+  /// @brief Removes point i (and its knot, on a key-frame curve).
+  /// @pre i < points().size(); at least 2 points remain (3 for a loop)
+  /// @throws InvalidCurveError, leaving the curve unchanged
+  void erase_point(std::size_t i) { edit(detail::Edit::erase, i, vec_type(T(0)), T(0)); }
 
   /// @brief A copy as the plain `HermiteCurve` it is (the same values everywhere),
   /// for code that stores curves of every kind as one type.
@@ -192,7 +244,23 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
     return built;
   }
 
+  void edit(detail::Edit kind, std::size_t i, vec_type const& p, T knot) {
+    core_type& core = this->core();
+    if (core.knots.empty()) {
+      detail::raise({ErrorCode::too_few_points, options_.closed ? 3u : 2u, 0, 0});
+    }
+    options_type const options = options_;
+    auto const tangent = [&options](core_type& c, std::size_t j) {
+      c.tangents[j] = detail::catmull_rom_tangent(std::span<vec_type const>(c.points),
+                                                  std::span<T const>(c.knots), j, options);
+    };
+    if (auto e = detail::edit_point(core, kind, i, p, keyed_, knot, options.alpha, tangent)) {
+      detail::raise(*e);
+    }
+  }
+
   options_type options_;
+  bool keyed_ = false;
 };
 
 /// @brief Deduces the curve type from a contiguous range of GLM vectors:

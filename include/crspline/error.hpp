@@ -47,6 +47,8 @@ enum class ErrorCode {
                                  ///< (index 0: before, 1: after)
   point_index_out_of_range,   ///< an edit names point index, but the curve has count points
                               ///< (count + 1 places to insert)
+  insert_knot_mismatch,       ///< `insert_point`: a key-frame curve without the new knot
+                              ///< (count 1), or a points-only curve with one (count 0)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -197,6 +199,12 @@ struct CurveError {
       case ErrorCode::point_index_out_of_range:
         std::snprintf(buffer, sizeof buffer, "%spoint %zu does not exist: the curve has %zu points",
                       prefix, index, count);
+        break;
+      case ErrorCode::insert_knot_mismatch:
+        std::snprintf(buffer, sizeof buffer, "%s%s", prefix,
+                      count == 1 ? "insert_point: a key-frame curve needs the new point's knot"
+                                 : "insert_point: a points-only curve computes its knots, so "
+                                   "it takes no knot");
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

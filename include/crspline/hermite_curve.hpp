@@ -307,6 +307,10 @@ class HermiteCurve {
     core_.template evaluate<Order>(xs, out);
   }
 
+ protected:
+  /// @brief The evaluation data, for a derived curve's edits.
+  [[nodiscard]] core_type& core() noexcept { return core_; }
+
  private:
   [[nodiscard]] static core_type build_or_raise(std::span<T const> knots,
                                                 std::span<vec_type const> points,

@@ -52,6 +52,7 @@ struct PiecewiseHermite {
   std::span<std::array<vec_type, 3>> upper;  // a1, a2, a3 of each segment
   std::span<Bucket> buckets;                 // the lookup's
   KnotIndex<T> index;
+  std::size_t capacity = 0;  // points the storage has room for
   bool closed = false;
   Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
   Extrapolation after = Extrapolation::clamp;
@@ -92,6 +93,7 @@ struct PiecewiseHermite {
         upper(std::exchange(other.upper, {})),
         buckets(std::exchange(other.buckets, {})),
         index(std::exchange(other.index, {})),
+        capacity(std::exchange(other.capacity, 0)),
         closed(other.closed),
         before(other.before),
         after(other.after),
@@ -113,6 +115,7 @@ struct PiecewiseHermite {
       upper = std::exchange(other.upper, {});
       buckets = std::exchange(other.buckets, {});
       index = std::exchange(other.index, {});
+      capacity = std::exchange(other.capacity, 0);
       closed = other.closed;
       before = other.before;
       after = other.after;
@@ -127,24 +130,89 @@ struct PiecewiseHermite {
 
   // Lays out n points and tangents (twice n tangents when broken), count
   // segments' coefficients, count + 1 knots and the lookup's buckets in one
-  // block; the values are left for the builder to write.
-  void allocate(std::size_t n, std::size_t count, bool broken = false) {
+  // block, each section with room for `room` points (at least n: edits
+  // insert into the room without reallocating); the values are left for the
+  // builder to write.
+  void allocate(std::size_t n, std::size_t count, bool broken = false, std::size_t room = 0) {
+    room = std::max(room, n);
     constexpr std::size_t align = alignof(std::max_align_t);
     static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
     auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
-    std::size_t const at_tangents = rounded(n * sizeof(vec_type));
-    std::size_t const at_in = at_tangents + rounded(n * sizeof(vec_type));
-    std::size_t const at_upper = at_in + (broken ? rounded(n * sizeof(vec_type)) : 0);
-    std::size_t const at_knots = at_upper + rounded(count * sizeof(std::array<vec_type, 3>));
-    std::size_t const at_buckets = at_knots + rounded((count + 1) * sizeof(T));
-    std::size_t const total = at_buckets + KnotIndex<T>::bucket_count(count) * sizeof(Bucket);
+    std::size_t const at_tangents = rounded(room * sizeof(vec_type));
+    std::size_t const at_in = at_tangents + rounded(room * sizeof(vec_type));
+    std::size_t const at_upper = at_in + (broken ? rounded(room * sizeof(vec_type)) : 0);
+    std::size_t const at_knots = at_upper + rounded(room * sizeof(std::array<vec_type, 3>));
+    std::size_t const at_buckets = at_knots + rounded((room + 1) * sizeof(T));
+    std::size_t const total = at_buckets + KnotIndex<T>::bucket_count(room) * sizeof(Bucket);
     storage = std::make_unique_for_overwrite<std::byte[]>(total);
-    points = place<vec_type>(0, n);
-    tangents = place<vec_type>(at_tangents, n);
-    in_tangents = broken ? place<vec_type>(at_in, n) : tangents;
-    upper = place<std::array<vec_type, 3>>(at_upper, count);
-    knots = place<T>(at_knots, count + 1);
-    buckets = place<Bucket>(at_buckets, KnotIndex<T>::bucket_count(count));
+    capacity = room;
+    points = place<vec_type>(0, room).first(n);
+    tangents = place<vec_type>(at_tangents, room).first(n);
+    in_tangents = broken ? place<vec_type>(at_in, room).first(n) : tangents;
+    upper = place<std::array<vec_type, 3>>(at_upper, room).first(count);
+    knots = place<T>(at_knots, room + 1).first(count + 1);
+    buckets = place<Bucket>(at_buckets, KnotIndex<T>::bucket_count(room))
+                  .first(KnotIndex<T>::bucket_count(count));
+  }
+
+  // Inserts (open) or removes (!open) point i, knot i and segment s,
+  // moving what follows; the new slots hold stale values for the caller to
+  // write. The inverse of each other, exactly. Reallocates (with half as much
+  // room again) only when the room is used up.
+  void move_tail(bool open, std::size_t i, std::size_t s) {
+    std::size_t const n = points.size();
+    std::size_t const count = upper.size();
+    if (open && n + 1 > capacity) {
+      PiecewiseHermite bigger;
+      bigger.allocate(n, count, broken(), n + n / 2 + 1);
+      std::copy(points.begin(), points.end(), bigger.points.begin());
+      std::copy(tangents.begin(), tangents.end(), bigger.tangents.begin());
+      if (broken()) {
+        std::copy(in_tangents.begin(), in_tangents.end(), bigger.in_tangents.begin());
+      }
+      std::copy(upper.begin(), upper.end(), bigger.upper.begin());
+      std::copy(knots.begin(), knots.end(), bigger.knots.begin());
+      bigger.closed = closed;
+      bigger.before = before;
+      bigger.after = after;
+      *this = std::move(bigger);
+    }
+    auto const shift = [open](auto& span, std::size_t at) {
+      using U = typename std::remove_reference_t<decltype(span)>::value_type;
+      std::size_t const size = span.size();
+      if (open) {
+        span = std::span<U>(span.data(), size + 1);
+        std::copy_backward(span.begin() + static_cast<std::ptrdiff_t>(at), span.end() - 1,
+                           span.end());
+      } else {
+        std::copy(span.begin() + static_cast<std::ptrdiff_t>(at) + 1, span.end(),
+                  span.begin() + static_cast<std::ptrdiff_t>(at));
+        span = span.first(size - 1);
+      }
+    };
+    bool const was_broken = broken();
+    shift(points, i);
+    shift(tangents, i);
+    if (was_broken) {
+      shift(in_tangents, i);
+    } else {
+      in_tangents = tangents;
+    }
+    shift(upper, s);
+    shift(knots, i);
+    buckets = std::span<Bucket>(buckets.data(), KnotIndex<T>::bucket_count(upper.size()));
+  }
+
+  // Segment j's power form from its points, tangents and knots.
+  void update_segment(std::size_t j) noexcept {
+    std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
+    T const h = knots[j + 1] - knots[j];
+    PowerSegment<L, T, Q> const a =
+        hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
+    std::array<vec_type, 3>& u = upper[j];
+    for (std::size_t k = 0; k < 3; ++k) {
+      u[k] = a[k + 1];
+    }
   }
 
   // Starts the lifetime of count objects of type U at byte offset `at`
@@ -240,10 +308,17 @@ struct PiecewiseHermite {
     return std::isfinite(bound) && bound < std::numeric_limits<T>::max() / T(2);
   }
 
-  // The exact test, segment by segment, naming the first that fails.
+  // The exact test, segment by segment, naming the first that fails: all of
+  // them, or those from `first` on (wrapping round a loop), `count` of them.
   [[nodiscard]] std::optional<CurveError> check_each_segment() const noexcept {
-    std::size_t const count = knots.size() - 1;
-    for (std::size_t j = 0; j < count; ++j) {
+    return check_segments(0, knots.size() - 1);
+  }
+
+  [[nodiscard]] std::optional<CurveError> check_segments(std::size_t first,
+                                                         std::size_t count) const noexcept {
+    std::size_t const segments = knots.size() - 1;
+    for (std::size_t step = 0; step < count; ++step) {
+      std::size_t const j = (first + step) % segments;
       std::array<vec_type, 4> const c = controls(j);
       std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
       if (!all_finite(c[1]) || !all_finite(c[3]) || !all_finite(tangents[j]) ||

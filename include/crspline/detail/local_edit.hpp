@@ -1,0 +1,244 @@
+/// @file
+/// @brief Edits with local update: set, insert or erase one point of a curve whose tangent
+/// rule reads only the neighbours, recomputing only the tangents and segments it changes.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "../concepts.hpp"
+#include "../error.hpp"
+#include "catmull_rom.hpp"
+#include "piecewise_hermite.hpp"
+#include "segment_lookup.hpp"
+#include "vec_math.hpp"
+
+namespace crspline::detail {
+
+enum class Edit { set, insert, erase };
+
+// One edit of point i. Key-frame curves (`keyed`) gain or lose the knot
+// `knot` with the point; points-only curves recompute the knot steps the
+// edit changes from the points by `alpha` (the rest of the knots shift with
+// them), as make_knots would. tangent(core, j) rewrites tangent j by the
+// curve's rule from its neighbours. The edit is made in place and checked
+// as a fresh build checks; a refusal undoes it exactly.
+template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
+[[nodiscard]] std::optional<CurveError> edit_point(PiecewiseHermite<L, T, Q>& core, Edit edit,
+                                                   std::size_t i, glm::vec<L, T, Q> const& p,
+                                                   bool keyed, T knot, T alpha,
+                                                   Tangent const& tangent) {
+  using vec_type = glm::vec<L, T, Q>;
+  std::size_t const n = core.points.size();
+  bool const closed = core.closed;
+  std::size_t const needed = closed ? 3 : 2;
+  if (edit == Edit::insert ? i > n : i >= n) {
+    return CurveError{ErrorCode::point_index_out_of_range, i, n, 0};
+  }
+  if (edit == Edit::insert && n + 1 > std::numeric_limits<std::uint32_t>::max() - 1) {
+    return CurveError{ErrorCode::too_many_points, std::numeric_limits<std::uint32_t>::max() - 1,
+                      n + 1, 0};
+  }
+  if (edit == Edit::erase && n - 1 < needed) {
+    return CurveError{ErrorCode::too_few_points, needed, n - 1, 0};
+  }
+  if (edit != Edit::erase) {
+    glm::length_t const c = first_non_finite(p);
+    if (c != L) {
+      return CurveError{ErrorCode::point_not_finite, i, static_cast<std::size_t>(c),
+                        static_cast<double>(p[c])};
+    }
+  }
+  if (keyed && edit == Edit::insert) {
+    if (!std::isfinite(knot)) {
+      return CurveError{ErrorCode::knot_not_finite, i, 0, static_cast<double>(knot)};
+    }
+    if (i > 0 && !(knot > core.knots[i - 1])) {
+      return CurveError{ErrorCode::knots_not_increasing, i, 0, static_cast<double>(knot)};
+    }
+    if (i < core.knots.size() && !(core.knots[i] > knot)) {
+      return CurveError{ErrorCode::knots_not_increasing, i + 1, 0,
+                        static_cast<double>(core.knots[i])};
+    }
+  }
+
+  // The segment that comes or goes: an open curve's first (point 0) or last
+  // (the end point) one, otherwise the one that starts at point i.
+  std::size_t const seg = closed ? i : std::min(i, edit == Edit::insert ? n - 1 : n - 2);
+  bool const knots_move = !keyed && (edit != Edit::set || alpha != T(0));
+  std::vector<T> old_knots;
+  if (knots_move) {
+    old_knots.assign(core.knots.begin(), core.knots.end());
+  }
+  struct Removed {
+    vec_type point, tangent, in_tangent;
+    std::array<vec_type, 3> upper;
+    T knot;
+  } removed{};
+  vec_type const old_point = edit == Edit::set ? core.points[i] : vec_type(T(0));
+  if (edit == Edit::insert) {
+    core.move_tail(true, i, seg);
+    core.points[i] = p;
+    if (keyed) {
+      core.knots[i] = knot;
+    }
+  } else if (edit == Edit::erase) {
+    removed = {core.points[i], core.tangents[i], core.in_tangents[i], core.upper[seg],
+               core.knots[i]};
+    core.move_tail(false, i, seg);
+  } else {
+    core.points[i] = p;
+  }
+  std::size_t const m = core.points.size();
+  std::size_t const count = core.upper.size();
+
+  // Point j's index if it exists (wrapping round a loop); m otherwise.
+  auto const wrap = [&](std::ptrdiff_t j) -> std::size_t {
+    auto const size = static_cast<std::ptrdiff_t>(m);
+    if (closed) {
+      return static_cast<std::size_t>((j % size + size) % size);
+    }
+    return j >= 0 && j < size ? static_cast<std::size_t>(j) : m;
+  };
+  auto const at = static_cast<std::ptrdiff_t>(i);
+  // The tangents the edit changes; an erase's point i is the old point i + 1.
+  std::array<std::size_t, 3> changed{wrap(at - 1), wrap(at), wrap(at + 1)};
+  std::size_t const changed_count = edit == Edit::erase ? 2 : 3;
+  // The segments on either side of each: (j - 1, j), the interval before and after.
+  std::array<std::size_t, 6> segments{};
+  std::size_t segment_count = 0;
+  for (std::size_t c = 0; c < changed_count; ++c) {
+    if (changed[c] == m) {
+      continue;
+    }
+    auto const j = static_cast<std::ptrdiff_t>(changed[c]);
+    for (std::size_t s : {wrap(j - 1), changed[c]}) {
+      if (s < count && std::find(segments.begin(), segments.begin() + segment_count, s) ==
+                           segments.begin() + segment_count) {
+        segments[segment_count++] = s;
+      }
+    }
+  }
+  std::array<vec_type, 3> saved_tangents{};
+  std::array<std::array<vec_type, 3>, 6> saved_upper{};
+  for (std::size_t c = 0; c < changed_count; ++c) {
+    if (changed[c] != m) {
+      saved_tangents[c] = core.tangents[changed[c]];
+    }
+  }
+  for (std::size_t s = 0; s < segment_count; ++s) {
+    saved_upper[s] = core.upper[segments[s]];
+  }
+
+  auto const undo = [&] {
+    for (std::size_t c = 0; c < changed_count; ++c) {
+      if (changed[c] != m) {
+        core.tangents[changed[c]] = saved_tangents[c];
+      }
+    }
+    for (std::size_t s = 0; s < segment_count; ++s) {
+      core.upper[segments[s]] = saved_upper[s];
+    }
+    if (edit == Edit::insert) {
+      core.move_tail(false, i, seg);
+    } else if (edit == Edit::erase) {
+      core.move_tail(true, i, seg);
+      core.points[i] = removed.point;
+      core.tangents[i] = removed.tangent;
+      core.in_tangents[i] = removed.in_tangent;
+      core.upper[seg] = removed.upper;
+      core.knots[i] = removed.knot;
+    } else {
+      core.points[i] = old_point;
+    }
+    if (knots_move) {
+      std::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
+    }
+    core.index = KnotIndex<T>(core.knots, core.buckets);
+  };
+
+  if (knots_move) {
+    core.knots[0] = T(0);  // where points-only knots start, even when point 0 goes
+    // Intervals (new numbering) whose step the edit changes; the others keep
+    // theirs, read from the old knots.
+    std::size_t const before = wrap(at - 1);
+    auto const is_changed = [&](std::size_t j) {
+      return j == before || (edit != Edit::erase && j == i);
+    };
+    auto const old_interval = [&](std::size_t j) {
+      if (edit == Edit::insert) {
+        return j < i ? j : j - 1;
+      }
+      return edit == Edit::erase && j >= i ? j + 1 : j;
+    };
+    std::size_t const first = i == 0 ? 0 : i - 1;
+    for (std::size_t j = first; j < count; ++j) {
+      std::size_t const next = j + 1 == m ? 0 : j + 1;
+      T step(1);
+      if (alpha == T(0)) {
+        core.knots[j + 1] = T(j + 1);
+        if (core.knots[j + 1] == core.knots[j]) {
+          undo();
+          return CurveError{ErrorCode::knot_precision_lost, j + 1,
+                            static_cast<std::size_t>(std::numeric_limits<T>::digits),
+                            static_cast<double>(core.knots[j])};
+        }
+        continue;
+      }
+      if (is_changed(j)) {
+        step = knot_step(core.points[next] - core.points[j], alpha);
+        if (!(step > T(0)) || !std::isfinite(step)) {
+          T const distance = robust_length(core.points[next] - core.points[j]);
+          undo();
+          if (!std::isfinite(distance)) {
+            return CurveError{ErrorCode::not_representable, j, 0, 0};
+          }
+          return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+        }
+      } else {
+        std::size_t const o = old_interval(j);
+        step = old_knots[o + 1] - old_knots[o];
+      }
+      core.knots[j + 1] = core.knots[j] + step;
+      if (!std::isfinite(core.knots[j + 1]) || !(core.knots[j + 1] > core.knots[j])) {
+        bool const overflow = !std::isfinite(core.knots[j + 1]);
+        T const distance = robust_length(core.points[next] - core.points[j]);
+        undo();
+        if (overflow) {
+          return CurveError{ErrorCode::not_representable, j, 0, 0};
+        }
+        return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+      }
+    }
+  }
+  if (!KnotIndex<T>::spans(core.knots)) {
+    undo();
+    return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
+  }
+  for (std::size_t c = 0; c < changed_count; ++c) {
+    if (changed[c] != m) {
+      tangent(core, changed[c]);
+    }
+  }
+  for (std::size_t s = 0; s < segment_count; ++s) {
+    core.update_segment(segments[s]);
+  }
+  for (std::size_t s = 0; s < segment_count; ++s) {
+    if (auto e = core.check_segments(segments[s], 1)) {
+      undo();
+      return e;
+    }
+  }
+  if (edit != Edit::set || knots_move) {
+    core.index = KnotIndex<T>(core.knots, core.buckets);
+  }
+  return std::nullopt;
+}
+
+}  // namespace crspline::detail
