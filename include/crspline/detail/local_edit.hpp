@@ -72,8 +72,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
   // (the end point) one, otherwise the one that starts at point i.
   std::size_t const seg = closed ? i : std::min(i, edit == Edit::insert ? n - 1 : n - 2);
   bool const knots_move = !keyed && (edit != Edit::set || alpha != T(0));
+  // Uniform knots are 0, 1, 2, ... again after any edit; others are kept to undo the shift.
+  bool const uniform = !keyed && alpha == T(0);
   std::vector<T> old_knots;
-  if (knots_move) {
+  if (knots_move && !uniform) {
     old_knots.assign(core.knots.begin(), core.knots.end());
   }
   struct Removed {
@@ -157,7 +159,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     } else {
       core.points[i] = old_point;
     }
-    if (knots_move) {
+    if (knots_move && uniform) {
+      for (std::size_t j = 0; j < core.knots.size(); ++j) {
+        core.knots[j] = T(j);
+      }
+    } else if (knots_move) {
       std::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
     }
     core.index = KnotIndex<T>(core.knots, core.buckets);
@@ -178,19 +184,21 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
       return edit == Edit::erase && j >= i ? j + 1 : j;
     };
     std::size_t const first = i == 0 ? 0 : i - 1;
-    for (std::size_t j = first; j < count; ++j) {
+    if (uniform) {
+      // Exact integers this far, as make_knots writes them; past that it refuses.
+      if (count >= (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
+        undo();
+        return CurveError{ErrorCode::knot_precision_lost, count,
+                          static_cast<std::size_t>(std::numeric_limits<T>::digits),
+                          static_cast<double>(count - 1)};
+      }
+      for (std::size_t j = first; j <= count; ++j) {
+        core.knots[j] = T(j);
+      }
+    }
+    for (std::size_t j = first; j < count && !uniform; ++j) {
       std::size_t const next = j + 1 == m ? 0 : j + 1;
       T step(1);
-      if (alpha == T(0)) {
-        core.knots[j + 1] = T(j + 1);
-        if (core.knots[j + 1] == core.knots[j]) {
-          undo();
-          return CurveError{ErrorCode::knot_precision_lost, j + 1,
-                            static_cast<std::size_t>(std::numeric_limits<T>::digits),
-                            static_cast<double>(core.knots[j])};
-        }
-        continue;
-      }
       if (is_changed(j)) {
         step = knot_step(core.points[next] - core.points[j], alpha);
         if (!(step > T(0)) || !std::isfinite(step)) {

@@ -80,31 +80,54 @@ class KnotIndex {
   }
 
   // Fills `buckets` (bucket_count(knots.size() - 1) of them), which the
-  // index then reads: it does not own them.
+  // index then reads: it does not own them. Three passes without a branch
+  // on the data: every bucket empty; each interior knot counted in its
+  // bucket, from the last to the first so that the smallest one stays as
+  // the bucket's knot; the counts summed into each bucket's first segment.
+  // (One pass that walks buckets and knots together mispredicts wherever
+  // the knots are uneven: twice the time on centripetal knots.)
   KnotIndex(std::span<T const> knots, std::span<Bucket> buckets) noexcept : buckets_(buckets) {
     std::size_t const segments = knots.size() - 1;
     std::size_t const count = 2 * segments;
+    if (integers(knots)) {
+      // Segment j is [j, j + 1): the lookup is a conversion, no buckets read.
+      unit_segments_ = segments;
+      return;
+    }
     lo_ = knots.front();
     scale_ = T(count) / (knots.back() - knots.front());
-    // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
-    // Each knot's bucket is computed once; buckets between knots are empty.
-    std::size_t i = 1;
-    std::size_t next = i < segments ? bucket_of(knots[i]) : count;
+    T const none = std::numeric_limits<T>::infinity();
     for (std::size_t b = 0; b < count; ++b) {
-      Bucket& bucket = buckets_[b];
-      bucket.first = static_cast<std::uint32_t>(i - 1);
-      bucket.knot = std::numeric_limits<T>::infinity();
-      if (next != b) {
-        continue;  // empty: x is never >= the knot
-      }
-      bucket.knot = knots[i];
-      while (next == b) {
-        ++i;
-        next = i < segments ? bucket_of(knots[i]) : count;
-      }
+      buckets_[b] = Bucket{none, 0};
     }
-    buckets_[count] =
-        Bucket{std::numeric_limits<T>::infinity(), static_cast<std::uint32_t>(segments - 1)};
+    // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
+    for (std::size_t i = segments - 1; i >= 1; --i) {
+      Bucket& bucket = buckets_[bucket_of(knots[i])];
+      bucket.knot = knots[i];
+      ++bucket.first;
+    }
+    std::uint32_t before = 0;  // interior knots in the buckets so far
+    for (std::size_t b = 0; b < count; ++b) {
+      std::uint32_t const held = buckets_[b].first;
+      buckets_[b].first = before;
+      before += held;
+    }
+    buckets_[count] = Bucket{none, static_cast<std::uint32_t>(segments - 1)};
+  }
+
+  // True for the knots 0, 1, 2, ... (uniform points-only curves, and key
+  // frames at whole seconds): exact in T, so floor(x) is the segment. One
+  // counting pass without early exit, which vectorizes.
+  [[nodiscard]] static bool integers(std::span<T const> knots) noexcept {
+    if (knots.front() != T(0) || knots.back() != T(knots.size() - 1) ||
+        knots.size() >= (std::size_t(1) << std::numeric_limits<T>::digits)) {
+      return false;
+    }
+    std::size_t equal = 0;
+    for (std::size_t i = 0; i < knots.size(); ++i) {
+      equal += static_cast<std::size_t>(knots[i] == T(i));
+    }
+    return equal == knots.size();
   }
 
   // The same index reading buckets copied elsewhere (by a curve's copy).
@@ -113,6 +136,12 @@ class KnotIndex {
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
   // one at kn), the first for NaN.
   [[nodiscard]] std::size_t find(std::span<T const> knots, T x) const noexcept {
+    if (unit_segments_ != 0) {
+      if (!(x >= T(0))) {
+        return 0;
+      }
+      return x < T(unit_segments_) ? static_cast<std::size_t>(x) : unit_segments_ - 1;
+    }
     T const u = (x - lo_) * scale_;
     if (!(u >= T(0))) {
       return 0;
@@ -141,6 +170,7 @@ class KnotIndex {
   std::span<Bucket> buckets_;
   T lo_ = T(0);
   T scale_ = T(0);
+  std::size_t unit_segments_ = 0;  // segments on the knots 0, 1, 2, ...; 0 for the buckets
 };
 
 }  // namespace crspline::detail
