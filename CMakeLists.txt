@@ -46,6 +46,7 @@ target_sources(
             include/crspline/detail/cubic_spline.hpp
             include/crspline/detail/differential.hpp
             include/crspline/detail/dual.hpp
+            include/crspline/detail/flatten.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
             include/crspline/detail/kochanek_bartels.hpp

@@ -24,6 +24,7 @@ add_executable(
   catmull_rom_curve_test.cpp
   edit_test.cpp
   extrapolation_test.cpp
+  flatten_test.cpp
   geometry_test.cpp
   curve_errors_test.cpp
   hermite_segment_test.cpp

@@ -257,6 +257,18 @@ namespace detail {
 #endif
 }
 
+// A call whose argument is out of range (not a construction error).
+[[noreturn]] inline void raise_argument(char const* what, double value) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "crspline::%s, got %g", what, value);
+#if CRSPLINE_HAS_EXCEPTIONS
+  throw std::invalid_argument(buffer);
+#else
+  std::fprintf(stderr, "%s\n", buffer);
+  std::abort();
+#endif
+}
+
 }  // namespace detail
 
 }  // namespace crspline

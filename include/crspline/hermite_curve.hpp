@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <optional>
 #include <ranges>
 #include <span>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "concepts.hpp"
+#include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
@@ -305,6 +308,41 @@ class HermiteCurve {
       detail::raise_size_mismatch("evaluate", xs.size(), out.size());
     }
     core_.template evaluate<Order>(xs, out);
+  }
+
+  /// @brief A polyline from the first point to the last (round a loop, back
+  /// to the first) that no point of the curve is farther than `tolerance` from.
+  ///
+  /// Adaptive: each segment is split where it bends, greedily into the
+  /// longest pieces whose chord is provably within the tolerance (the convex
+  /// hull of the piece's Bezier controls, or Wang's bound). Never more points
+  /// than Wang's formula gives for uniform subdivision of each segment's
+  /// Bezier, ceil(sqrt(3 M / (4 tolerance))) pieces with M its larger second
+  /// difference (in practice far fewer), plus the first point. The curve's
+  /// points are vertices, exactly. Segments are capped at 2^24 pieces.
+  /// @throws std::invalid_argument if tolerance is not positive and finite
+  [[nodiscard]] std::vector<vec_type> flatten(T tolerance) const {
+    std::vector<vec_type> out;
+    flatten(tolerance, std::back_inserter(out));
+    return out;
+  }
+
+  /// @brief `flatten(tolerance)` written to `out`, allocating nothing itself.
+  /// @return the iterator past the last point written
+  /// @throws std::invalid_argument if tolerance is not positive and finite, before writing
+  template <std::output_iterator<vec_type const&> Out>
+  Out flatten(T tolerance, Out out) const {
+    if (!(tolerance > T(0)) || !std::isfinite(tolerance)) {
+      detail::raise_argument("flatten: the tolerance must be positive and finite", tolerance);
+    }
+    if (core_.knots.empty()) {
+      return out;
+    }
+    *out++ = core_.points[0];
+    for (std::size_t j = 0; j < segment_count(); ++j) {
+      out = detail::flatten_segment(core_.controls(j), tolerance, std::move(out));
+    }
+    return out;
   }
 
  protected:
