@@ -176,3 +176,44 @@ TEST_CASE("A moved-from Measured answers NaN and can be assigned again", "[measu
   CHECK(a.length() == length);
   // NOLINTEND(bugprone-use-after-move)
 }
+
+TEST_CASE("Loops: arc lengths count laps, parameter_at_length wraps, the seam is t_min",
+          "[measured][loop]") {
+  // A circle of radius 10 through 8 points: one lap is close to 20 pi.
+  std::vector<glm::dvec2> p;
+  for (int i = 0; i < 8; ++i) {
+    double const a = 2 * 3.141592653589793 * i / 8;
+    p.emplace_back(10 * std::cos(a), 10 * std::sin(a));
+  }
+  crspline::Measured const loop(CatmullRomCurve<2, double>(p, {.alpha = 0.5, .closed = true}));
+  double const lap = loop.length();
+  double const period = loop.t_max() - loop.t_min();
+  CHECK(std::fabs(lap - 20 * 3.141592653589793) < 0.05 * lap);
+  double const x0 = loop.t_min() + 0.3 * period;
+  double const x1 = loop.t_min() + 0.8 * period;
+  double const inside = loop.length(x0, x1);
+  for (int k : {1, 2, 5}) {
+    INFO("laps " << k);
+    CHECK(std::fabs(loop.length(x0, x1 + k * period) - (k * lap + inside)) < 1e-9 * k * lap);
+    CHECK(std::fabs(loop.length(x0 - k * period, x1) - (k * lap + inside)) < 1e-9 * k * lap);
+    CHECK(std::fabs(loop.length(x1 + k * period, x0) + (k * lap + inside)) < 1e-9 * k * lap);
+  }
+  // A car 1,000 m along a lap of ~63 m: on its 16th lap, and still moving.
+  for (double s : {1000.0, 3.5 * lap, -0.25 * lap, lap}) {
+    INFO("s " << s);
+    double const x = loop.parameter_at_length(s);
+    double const r = s - std::floor(s / lap) * lap;
+    CHECK(glm::length(loop.position(x) - loop.position(loop.parameter_at_length(r))) < 1e-7);
+    CHECK(std::fabs(loop.length(loop.t_min(), x) - s) < 1e-8 * (1 + std::fabs(s)));
+  }
+  CHECK(loop.parameter_at_length(2000.0) > loop.parameter_at_length(1000.0));
+  CHECK(std::isnan(loop.parameter_at_length(std::numeric_limits<double>::infinity())));
+  // The seam point: t_min, not t_max.
+  auto const seam = loop.closest(p[0]);
+  CHECK(seam.parameter == loop.t_min());
+  CHECK(seam.distance < 1e-12);
+  // Open curves keep clamping.
+  crspline::Measured const open{CatmullRomCurve<2, double>(p)};
+  CHECK(open.parameter_at_length(1000.0) == open.t_max());
+  CHECK(open.length(open.t_min(), open.t_max() + 5) == open.length());
+}

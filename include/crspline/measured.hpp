@@ -124,8 +124,11 @@ class Measured : public Curve {
   /// relative error of about `default_length_tolerance<T>`.
   [[nodiscard]] T length() const noexcept { return arc_.empty() ? quiet_nan() : arc_.back(); }
 
-  /// @brief The arc length between parameters x0 and x1 (clamped to the domain,
-  /// no wrapping), negative when x1 < x0.
+  /// @brief The arc length between parameters x0 and x1, negative when x1 < x0.
+  ///
+  /// An open curve clamps both to the domain. On a loop they may lie on any
+  /// lap: the length counts the laps between them, so a car that went from
+  /// t_min() round twice and on to x has driven 2 length() + length(t_min(), x).
   /// @param x0 where to start
   /// @param x1 where to end
   /// @param tolerance relative error wanted; pieces of whole segments reuse the
@@ -136,6 +139,14 @@ class Measured : public Curve {
       return quiet_nan();
     }
     tolerance = std::fmax(tolerance, minimum_length_tolerance<T>);
+    if (this->closed() && !(inside(x0) && inside(x1))) {
+      if (!std::isfinite(x0) || !std::isfinite(x1)) {
+        return quiet_nan();
+      }
+      Lap const a = lap(x0);
+      Lap const b = lap(x1);
+      return (b.count - a.count) * arc_.back() + length(a.x, b.x, tolerance);
+    }
     T sign(1);
     if (x1 < x0) {
       std::swap(x0, x1);
@@ -172,13 +183,31 @@ class Measured : public Curve {
   }
 
   /// @brief The parameter at arc length s from the start: the inverse of
-  /// `length(t_min(), x)`, s clamped to [0, length()] (the ends exactly), NaN for NaN.
+  /// `length(t_min(), x)`, NaN for NaN.
   ///
-  /// Safeguarded Newton on the exact speed inside the segment the
-  /// construction-time length table points to.
+  /// An open curve clamps s to [0, length()] (the ends exactly). On a loop
+  /// any s is a distance driven: s = k length() + r gives the parameter k
+  /// laps on, t_min() + k (t_max() - t_min()) plus that of r (negative s
+  /// drives backwards), which `position` wraps. Safeguarded Newton on the
+  /// exact speed inside the segment the construction-time length table points to.
   [[nodiscard]] T parameter_at_length(T s) const noexcept {
     if (arc_.empty() || std::isnan(s)) {
       return quiet_nan();
+    }
+    if (this->closed() && !(s >= T(0) && s < arc_.back())) {
+      if (!std::isfinite(s)) {
+        return quiet_nan();
+      }
+      T const total = arc_.back();
+      T r = std::fmod(s, total);
+      if (r < T(0)) {
+        r += total;
+      }
+      if (!(r < total)) {
+        r = T(0);
+      }
+      T const laps = std::round((s - r) / total);
+      return laps * (this->t_max() - this->t_min()) + parameter_at_length(r);
     }
     if (!(s > T(0))) {
       return this->t_min();
@@ -264,7 +293,10 @@ class Measured : public Curve {
             best_j = j;
           }
         });
-    T const x = at_local(best_j, best[0]);
+    T x = at_local(best_j, best[0]);
+    if (this->closed() && x == this->t_max()) {
+      x = this->t_min();  // the seam: the loop's parameter starts there
+    }
     vec_type const point = this->position(x);
     // A distance beyond T's range (coordinates near its maximum) saturates.
     return {x, point, std::fmin(detail::robust_length(point - q), std::numeric_limits<T>::max())};
@@ -285,6 +317,29 @@ class Measured : public Curve {
   Measured(Curve&& curve, [[maybe_unused]] Unchecked tag) : Curve(std::move(curve)) {}
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
+
+  [[nodiscard]] bool inside(T x) const noexcept {
+    return x >= this->t_min() && x <= this->t_max();
+  }
+
+  // A loop's parameter x as whole laps from t_min() and the parameter in
+  // [t_min(), t_max()) it reaches on its lap.
+  struct Lap {
+    T count;
+    T x;
+  };
+  [[nodiscard]] Lap lap(T x) const noexcept {
+    T const lo = this->t_min();
+    T const period = this->t_max() - lo;
+    T r = std::fmod(x - lo, period);
+    if (r < T(0)) {
+      r += period;
+    }
+    if (!(r < period)) {
+      r = T(0);
+    }
+    return {std::round((x - lo - r) / period), std::min(lo + r, this->t_max())};
+  }
 
   [[nodiscard]] std::size_t segments() const noexcept { return arc_.size() - 1; }
 
