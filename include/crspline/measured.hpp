@@ -194,11 +194,11 @@ class Measured : public Curve {
     if (arc_.empty() || std::isnan(s)) {
       return quiet_nan();
     }
-    if (this->closed() && !(s >= T(0) && s < arc_.back())) {
+    T const total = arc_.back();
+    if (this->closed() && total > T(0) && !(s >= T(0) && s < total)) {
       if (!std::isfinite(s)) {
         return quiet_nan();
       }
-      T const total = arc_.back();
       T r = std::fmod(s, total);
       if (r < T(0)) {
         r += total;
@@ -207,18 +207,9 @@ class Measured : public Curve {
         r = T(0);
       }
       T const laps = std::round((s - r) / total);
-      return laps * (this->t_max() - this->t_min()) + parameter_at_length(r);
+      return laps * (this->t_max() - this->t_min()) + parameter_in_lap(r);
     }
-    if (!(s > T(0))) {
-      return this->t_min();
-    }
-    if (!(s < arc_.back())) {
-      return this->t_max();
-    }
-    std::size_t const j = segment_at_length(s);
-    std::array<T, 2> const found =
-        detail::solve_length(velocity(j), minima_[j], s - arc_[j], length_tolerance(j), T(0), T(0));
-    return at_local(j, found[0]);
+    return parameter_in_lap(s);
   }
 
   /// @brief Writes out.size() points evenly spaced by arc length, both ends
@@ -398,6 +389,20 @@ class Measured : public Curve {
     T const k0 = k[j];
     T const k1 = k[j + 1];
     return t >= T(1) ? k1 : std::clamp(k0 + t * (k1 - k0), k0, k1);
+  }
+
+  // parameter_at_length for s clamped to [0, length()].
+  [[nodiscard]] T parameter_in_lap(T s) const noexcept {
+    if (!(s > T(0))) {
+      return this->t_min();
+    }
+    if (!(s < arc_.back())) {
+      return this->t_max();
+    }
+    std::size_t const j = segment_at_length(s);
+    std::array<T, 2> const found =
+        detail::solve_length(velocity(j), minima_[j], s - arc_[j], length_tolerance(j), T(0), T(0));
+    return at_local(j, found[0]);
   }
 
   // The segment holding arc length s in [0, length()]; the last for length().

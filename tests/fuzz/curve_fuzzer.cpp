@@ -215,8 +215,10 @@ void check_measured(FuzzedDataProvider& in, Curve const& made,
     require(finite(curve.template derivative<3>(x)), "third derivative is finite");
     require(finite(crspline::unit_tangent(curve, x)), "unit tangent is finite");
     require(std::isfinite(crspline::curvature(curve, x)), "curvature is finite");
-    T const a = curve.length(curve.t_min(), x);
-    T const b = curve.length(x, curve.t_max());
+    // Split inside the domain: on a loop a parameter beyond it counts laps.
+    T const split = std::clamp(x, curve.t_min(), curve.t_max());
+    T const a = curve.length(curve.t_min(), split);
+    T const b = curve.length(split, curve.t_max());
     require(std::isfinite(a) && std::isfinite(b), "partial lengths are finite");
     require(a >= T(0) && b >= T(0), "partial lengths are non-negative");
     T const slack = T(1e-4) * total + T(1e3) * std::numeric_limits<T>::min();
