@@ -66,6 +66,26 @@ crspline_example_test(resample_points_3d COMMAND $<TARGET_FILE:resample_points> 
 crspline_example_test(resample_points_by_parameter COMMAND $<TARGET_FILE:resample_points> -n 3
                       --parameter EXIT 0 STDIN ${data}/square.csv EXPECT "^0,0\n4,0\n4,4\n$")
 crspline_example_test(resample_points_coincident COMMAND $<TARGET_FILE:resample_points> EXIT 1
-                      STDIN ${data}/coincident.csv EXPECT "<stdin>: crspline::CatmullRomCurve: points 1 and 2 are 0 apart")
+                      STDIN ${data}/coincident.csv EXPECT "<stdin>:3: crspline::CatmullRomCurve: points 1 and 2 are 0 apart.*\\(points 1 and 2 are lines 2 and 3\\)")
+crspline_example_test(resample_points_file COMMAND $<TARGET_FILE:resample_points> -n 3
+                      --parameter ${data}/square.csv EXIT 0 EXPECT "^0,0\n4,0\n4,4\n$")
+crspline_example_test(resample_points_missing_file COMMAND $<TARGET_FILE:resample_points>
+                      ${data}/nope.csv EXIT 1 EXPECT "nope.csv: cannot open the file")
+# The CSV reader: a '+', tabs and spaces are numbers' company, a header only
+# comes first and has no number, nothing is dropped without a word.
+crspline_example_test(resample_points_signs_and_tabs COMMAND $<TARGET_FILE:resample_points> -n 3 --alpha 0
+                      --parameter ${data}/signs.csv EXIT 0 EXPECT "^1,0\n2,1\n3,4\n$")
+crspline_example_test(resample_points_out_of_range COMMAND $<TARGET_FILE:resample_points>
+                      ${data}/out_of_range.csv EXIT 1 EXPECT "out_of_range.csv:1: '1e400' is out of the range of a double")
+crspline_example_test(resample_points_late_header COMMAND $<TARGET_FILE:resample_points>
+                      ${data}/late_header.csv EXIT 1 EXPECT "late_header.csv:2: expected 2 or 3 numbers separated by commas, got 'x,y'")
+crspline_example_test(resample_points_not_finite COMMAND $<TARGET_FILE:resample_points>
+                      ${data}/not_finite.csv EXIT 1 EXPECT "not_finite.csv:4: crspline::CatmullRomCurve: point 1 has a non-finite coordinate \\(y = nan\\) \\(point 1 is line 4\\)")
+crspline_example_test(svg_curves_3d COMMAND $<TARGET_FILE:svg_curves> ${data}/helix.csv EXIT 0
+                      EXPECT "3D points drawn in x-y")
+foreach(example IN LISTS CRSPLINE_EXAMPLES)
+  crspline_example_test(${example}_help COMMAND $<TARGET_FILE:${example}> --help EXIT 0
+                        EXPECT "^usage: ${example}")
+endforeach()
 crspline_example_test(resample_points_bad_count COMMAND $<TARGET_FILE:resample_points> -n many
                       EXIT 2 STDIN ${data}/square.csv EXPECT "-n wants a whole number")

@@ -177,6 +177,15 @@ int main(int argc, char** argv) {
   std::string output;
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf(
+          "usage: animation_channels [-o FILE.svg | --gltf]\n"
+          "Draws one animation channel with holds and steps through four tangent rules\n"
+          "(Catmull-Rom, natural cubic spline, Akima, PCHIP) as an SVG on standard output\n"
+          "or in FILE.svg; with --gltf, plays a glTF CUBICSPLINE sampler at 60 frames a\n"
+          "second as CSV (frame, time, x, y, z).\n");
+      return 0;
+    }
     if (arg == "--gltf" && argc == 2) {
       return play_gltf();
     }

@@ -134,6 +134,14 @@ void print_svg(Rig const& rig) {
 int main(int argc, char** argv) {
   bool svg = false;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf(
+          "usage: camera_rail [--svg]\n"
+          "A camera at constant speed on a closed rail, rolling by PCHIP keys and looking\n"
+          "by RotationCurve keys: time, position, rail and look quaternions and angular\n"
+          "speed as CSV at 30 frames a second, or with --svg a top view.\n");
+      return 0;
+    }
     if (std::strcmp(argv[i], "--svg") == 0) {
       svg = true;
     } else {

@@ -1,13 +1,14 @@
-// A filter for shell pipelines: reads points (x,y or x,y,z per line) from
-// standard input, fits a Catmull-Rom curve through them and writes COUNT
-// points evenly spaced along it by arc length (with --parameter: evenly in
-// the curve parameter), in the same number of columns.
+// A filter for shell pipelines: reads points (x,y or x,y,z per line) from a
+// file or standard input, fits a Catmull-Rom curve through them and writes
+// COUNT points evenly spaced along it by arc length (with --parameter:
+// evenly in the curve parameter), in the same number of columns.
 //
-//   resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] < in.csv > out.csv
+//   resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] [FILE] > out.csv
 #include <crspline/crspline.hpp>
 
 #include <charconv>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <system_error>
@@ -17,10 +18,19 @@
 
 namespace {
 
+constexpr char usage_text[] =
+    "usage: resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] [FILE]\n"
+    "Fits a Catmull-Rom curve through the points of FILE (standard input without\n"
+    "one) and prints COUNT points along it, evenly spaced by arc length, as CSV\n"
+    "with the input's columns.\n"
+    "  -n COUNT     how many points, at least 2 (default 100)\n"
+    "  --alpha A    knot parametrization in [0, 1]: 0 uniform, 0.5 centripetal\n"
+    "               (default), 1 chordal\n"
+    "  --closed     a loop through the last point back to the first\n"
+    "  --parameter  evenly spaced in the curve parameter instead of by length\n";
+
 int usage() {
-  std::fprintf(stderr,
-               "usage: resample_points [-n COUNT] [--alpha A] [--closed] [--parameter] < "
-               "points.csv\n");
+  std::fputs(usage_text, stderr);
   return 2;
 }
 
@@ -36,8 +46,13 @@ int main(int argc, char** argv) {
   std::size_t count = 100;
   crspline::CurveOptions<double> options{.alpha = 0.5};
   bool by_parameter = false;
+  std::string input;
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("%s%s", usage_text, examples::csv_format);
+      return 0;
+    }
     if ((arg == "-n" || arg == "--alpha") && i + 1 == argc) {
       return usage();
     }
@@ -58,14 +73,25 @@ int main(int argc, char** argv) {
       options.closed = true;
     } else if (arg == "--parameter") {
       by_parameter = true;
+    } else if (!arg.empty() && arg[0] != '-' && input.empty()) {
+      input = arg;
     } else {
       std::fprintf(stderr, "resample_points: unknown argument '%s'\n", arg.c_str());
       return usage();
     }
   }
 
+  std::string const source = input.empty() ? "<stdin>" : input;
+  std::ifstream file;
+  if (!input.empty()) {
+    file.open(input);
+    if (!file) {
+      std::fprintf(stderr, "resample_points: %s: cannot open the file\n", input.c_str());
+      return 1;
+    }
+  }
   std::string error;
-  auto const table = examples::read_points(std::cin, "<stdin>", error);
+  auto const table = examples::read_points(input.empty() ? std::cin : file, source, error);
   if (!table) {
     std::fprintf(stderr, "resample_points: %s\n", error.c_str());
     return 1;
@@ -74,7 +100,8 @@ int main(int argc, char** argv) {
   auto const curve =
       crspline::CatmullRomCurve<3, double>::try_create(table->points, options, &curve_error);
   if (!curve) {
-    std::fprintf(stderr, "resample_points: <stdin>: %s\n", curve_error.message().c_str());
+    std::fprintf(stderr, "resample_points: %s\n",
+                 examples::where(curve_error, *table, source).c_str());
     return 1;
   }
   std::vector<glm::dvec3> out(count);
@@ -85,7 +112,8 @@ int main(int argc, char** argv) {
     auto const measured =
         crspline::Measured<crspline::CatmullRomCurve<3, double>>::try_create(*curve, &curve_error);
     if (!measured) {
-      std::fprintf(stderr, "resample_points: <stdin>: %s\n", curve_error.message().c_str());
+      std::fprintf(stderr, "resample_points: %s: %s\n", source.c_str(),
+                   curve_error.message().c_str());
       return 1;
     }
     measured->sample_by_length(out);

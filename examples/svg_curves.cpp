@@ -3,19 +3,23 @@
 // legend. Paths are the curves' exact cubic Beziers, not polylines.
 //
 //   svg_curves                 built-in points (uniform forms a loop there)
-//   svg_curves points.csv      your points (x,y per line)
+//   svg_curves points.csv      your points (x,y or x,y,z per line; 3D drawn in x-y)
 //   svg_curves -o out.svg ...  write to a file instead of stdout
 #include <crspline/crspline.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <span>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "csv_points.hpp"
 
@@ -39,60 +43,37 @@ std::vector<glm::dvec2> built_in_points() {
   return {{0, 0}, {1, 3}, {1.3, 3.1}, {4, 0}, {5.5, 2.5}, {7, 0.5}};
 }
 
+// World coordinates to pixels: y up in the world, down in SVG.
 struct Frame {
   double scale;
-  double dx;
-  double dy;
-  double height;
+  glm::dvec2 origin;  // the pixel of world (0, 0)
   [[nodiscard]] glm::dvec2 map(glm::dvec2 p) const {
-    return {dx + scale * p.x, height - (dy + scale * p.y)};
+    return {origin.x + scale * p.x, origin.y - scale * p.y};
   }
 };
 
-Frame fit(std::vector<glm::dvec2> const& points, double width, double height, double margin) {
-  glm::dvec2 lo = points.front();
-  glm::dvec2 hi = points.front();
-  for (auto const& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  glm::dvec2 const size = glm::max(hi - lo, glm::dvec2(1e-9));
-  double const scale = std::min((width - 2 * margin) / size.x, (height - 2 * margin - 60) / size.y);
-  return {scale, margin - scale * lo.x, margin - scale * lo.y, height};
+// The frame that fits the box lo..hi into the pixel rectangle at `at` of
+// size `size`, centred, with `margin` pixels inside it.
+Frame fit(glm::dvec2 lo, glm::dvec2 hi, glm::dvec2 at, glm::dvec2 size, double margin) {
+  glm::dvec2 const extent = glm::max(hi - lo, glm::dvec2(1e-9));
+  glm::dvec2 const room = size - 2.0 * margin;
+  double const scale = std::min(room.x / extent.x, room.y / extent.y);
+  glm::dvec2 const centre = 0.5 * (lo + hi);
+  glm::dvec2 const middle = at + 0.5 * size;
+  return {scale, {middle.x - scale * centre.x, middle.y + scale * centre.y}};
 }
 
-std::string draw(std::vector<glm::dvec2> const& points) {
-  double const width = 800;
-  double const height = 520;
-  // Fit the frame to the curves too: uniform loops stray outside the points.
-  std::vector<glm::dvec2> extent = points;
-  for (Style const& style : kStyles) {
-    crspline::CatmullRomCurve<2, double> const curve(points, {.alpha = style.alpha});
-    std::vector<glm::dvec2> samples(200);
-    curve.sample(samples);
-    extent.insert(extent.end(), samples.begin(), samples.end());
+// The points, then for each curve its tangents at the knots and its exact
+// Bezier path: the points under the curves, so that loops stay visible.
+void draw_curves(std::ostream& svg, std::vector<glm::dvec2> const& points, Frame const& frame,
+                 double marker) {
+  for (auto const& p : points) {
+    glm::dvec2 const q = frame.map(p);
+    svg << "<circle cx=\"" << q.x << "\" cy=\"" << q.y << "\" r=\"" << marker
+        << "\" fill=\"#bbb\" stroke=\"#555\" stroke-width=\"1\"/>\n";
   }
-  Frame const frame = fit(extent, width, height, 40);
-  std::ostringstream svg;
-  svg.precision(6);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  double legend_y = 24;
   for (Style const& style : kStyles) {
     crspline::CatmullRomCurve<2, double> const curve(points, {.alpha = style.alpha});
-    svg << "<path fill=\"none\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\" d=\"";
-    auto const beziers = curve.to_beziers();
-    glm::dvec2 const start = frame.map(beziers.front()[0]);
-    svg << "M " << start.x << ' ' << start.y;
-    for (auto const& b : beziers) {
-      glm::dvec2 const c1 = frame.map(b[1]);
-      glm::dvec2 const c2 = frame.map(b[2]);
-      glm::dvec2 const end = frame.map(b[3]);
-      svg << " C " << c1.x << ' ' << c1.y << ", " << c2.x << ' ' << c2.y << ", " << end.x << ' '
-          << end.y;
-    }
-    svg << "\"/>\n";
     // Tangents at the knots: the derivative scaled to the neighbouring interval.
     for (std::size_t j = 0; j < points.size(); ++j) {
       double const h = j + 1 < points.size() ? curve.knots()[j + 1] - curve.knots()[j]
@@ -102,25 +83,119 @@ std::string draw(std::vector<glm::dvec2> const& points) {
       svg << "<line x1=\"" << a.x << "\" y1=\"" << a.y << "\" x2=\"" << b.x << "\" y2=\"" << b.y
           << "\" stroke=\"" << style.colour << "\" stroke-width=\"1\" opacity=\"0.7\"/>\n";
     }
-    svg << "<line x1=\"" << width - 250 << "\" y1=\"" << legend_y << "\" x2=\"" << width - 220
-        << "\" y2=\"" << legend_y << "\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\"/>\n"
-        << "<text x=\"" << width - 212 << "\" y=\"" << legend_y + 4
-        << "\" font-family=\"sans-serif\" font-size=\"13\">" << style.name << "</text>\n";
-    legend_y += 20;
+    svg << "<path fill=\"none\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\" d=\"";
+    auto const beziers = curve.to_beziers();
+    glm::dvec2 const start = frame.map(beziers.front()[0]);
+    svg << "M " << start.x << ' ' << start.y;
+    for (auto const& bz : beziers) {
+      glm::dvec2 const c1 = frame.map(bz[1]);
+      glm::dvec2 const c2 = frame.map(bz[2]);
+      glm::dvec2 const end = frame.map(bz[3]);
+      svg << " C " << c1.x << ' ' << c1.y << ", " << c2.x << ' ' << c2.y << ", " << end.x << ' '
+          << end.y;
+    }
+    svg << "\"/>\n";
+  }
+}
+
+// The picture: a legend band at the top; below it the whole plot on the
+// left and, on the right, the closest pair of points magnified (where
+// uniform curves loop). Neither the legend nor the inset covers a curve.
+std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
+  double const width = 900;
+  double const height = 440;
+  double const band = 64;  // the legend's
+  double const split = 560;  // where the inset starts
+  // Fit the frame to the curves too: uniform loops stray outside the points.
+  glm::dvec2 lo = points.front();
+  glm::dvec2 hi = points.front();
+  for (Style const& style : kStyles) {
+    crspline::CatmullRomCurve<2, double> const curve(points, {.alpha = style.alpha});
+    std::vector<glm::dvec2> samples(400);
+    curve.sample(samples);
+    for (auto const& p : samples) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   }
   for (auto const& p : points) {
-    glm::dvec2 const q = frame.map(p);
-    svg << "<circle cx=\"" << q.x << "\" cy=\"" << q.y
-        << "\" r=\"4.5\" fill=\"black\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
-  svg << "<text x=\"" << width - 250 << "\" y=\"" << legend_y + 4
-      << "\" font-family=\"sans-serif\" font-size=\"13\">thin lines: tangents at the knots</text>\n"
+  Frame const whole = fit(lo, hi, {0, band}, {split, height - band}, 24);
+  // The inset: around the closest pair...
+  std::size_t pair = 0;
+  for (std::size_t j = 1; j + 1 < points.size(); ++j) {
+    if (glm::distance(points[j], points[j + 1]) < glm::distance(points[pair], points[pair + 1])) {
+      pair = j;
+    }
+  }
+  // ... around the uniform curve's segment between them, loop and all.
+  crspline::CatmullRomCurve<2, double> const uniform(points);
+  std::vector<glm::dvec2> piece(101);
+  uniform.sample(std::span<glm::dvec2>(piece), uniform.knots()[pair], uniform.knots()[pair + 1]);
+  glm::dvec2 piece_lo = piece.front();
+  glm::dvec2 piece_hi = piece.front();
+  for (auto const& p : piece) {
+    piece_lo = glm::min(piece_lo, p);
+    piece_hi = glm::max(piece_hi, p);
+  }
+  glm::dvec2 const centre = 0.5 * (piece_lo + piece_hi);
+  double const reach = std::max(0.75 * std::max(piece_hi.x - piece_lo.x, piece_hi.y - piece_lo.y),
+                                0.02 * glm::length(hi - lo));
+  glm::dvec2 const inset_at(split + 20, band + 16);
+  glm::dvec2 const inset_size(width - split - 40, height - band - 60);
+  Frame const zoom =
+      fit(centre - glm::dvec2(reach), centre + glm::dvec2(reach), inset_at, inset_size, 0);
+
+  std::ostringstream svg;
+  svg.precision(6);
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<line x1=\"0\" y1=\"" << band << "\" x2=\"" << width << "\" y2=\"" << band
+      << "\" stroke=\"#ddd\"/>\n";
+  draw_curves(svg, points, whole, 6);
+  // The inset's region on the plot, and the inset itself, clipped to its frame.
+  glm::dvec2 const r0 = whole.map(centre + glm::dvec2(-reach, reach));
+  double const side = 2 * reach * whole.scale;
+  svg << "<rect x=\"" << r0.x << "\" y=\"" << r0.y << "\" width=\"" << side << "\" height=\""
+      << side << "\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n"
+      << "<clipPath id=\"inset\"><rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y
+      << "\" width=\"" << inset_size.x << "\" height=\"" << inset_size.y << "\"/></clipPath>\n"
+      << "<g clip-path=\"url(#inset)\">\n";
+  draw_curves(svg, points, zoom, 7);
+  svg << "</g>\n<rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y << "\" width=\""
+      << inset_size.x << "\" height=\"" << inset_size.y
+      << "\" fill=\"none\" stroke=\"#888\"/>\n"
+      << "<text x=\"" << inset_at.x << "\" y=\"" << inset_at.y + inset_size.y + 22
+      << "\" font-family=\"sans-serif\" font-size=\"13\">the dashed square, magnified "
+      << std::lround(zoom.scale / whole.scale) << "x</text>\n";
+  double legend_x = 20;
+  for (Style const& style : kStyles) {
+    svg << "<line x1=\"" << legend_x << "\" y1=\"22\" x2=\"" << legend_x + 30
+        << "\" y2=\"22\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\"/>\n"
+        << "<text x=\"" << legend_x + 38
+        << "\" y=\"26\" font-family=\"sans-serif\" font-size=\"13\">" << style.name
+        << "</text>\n";
+    legend_x += 250;
+  }
+  svg << "<circle cx=\"35\" cy=\"46\" r=\"5\" fill=\"#bbb\" stroke=\"#555\"/>\n"
+      << "<text x=\"58\" y=\"50\" font-family=\"sans-serif\" font-size=\"13\">the points; "
+         "thin lines: tangents at the knots"
+      << (flattened_3d ? "; 3D points drawn in x-y (z ignored)" : "") << "</text>\n"
       << "</svg>\n";
   return svg.str();
 }
 
+constexpr char usage_text[] =
+    "usage: svg_curves [-o FILE] [POINTS.csv]\n"
+    "Draws uniform, centripetal and chordal Catmull-Rom curves through the points\n"
+    "(built-in ones without a file) as an SVG on standard output, or in FILE.\n"
+    "3D points (x,y,z) are drawn in x-y.\n";
+
 int usage() {
-  std::fprintf(stderr, "usage: svg_curves [-o FILE] [POINTS.csv]\n");
+  std::fputs(usage_text, stderr);
   return 2;
 }
 
@@ -131,6 +206,10 @@ int main(int argc, char** argv) {
   std::string input;
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("%s%s", usage_text, examples::csv_format);
+      return 0;
+    }
     if (arg == "-o") {
       if (i + 1 == argc) {
         return usage();
@@ -147,6 +226,8 @@ int main(int argc, char** argv) {
   }
 
   std::vector<glm::dvec2> points = built_in_points();
+  examples::PointTable table;
+  bool flattened_3d = false;
   if (!input.empty()) {
     std::ifstream file(input);
     if (!file) {
@@ -154,18 +235,15 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::string error;
-    auto const table = examples::read_points(file, input, error);
-    if (!table) {
+    auto read = examples::read_points(file, input, error);
+    if (!read) {
       std::fprintf(stderr, "svg_curves: %s\n", error.c_str());
       return 1;
     }
-    if (table->columns != 2) {
-      std::fprintf(stderr, "svg_curves: %s: expected x,y per line (2 columns), got %d\n",
-                   input.c_str(), table->columns);
-      return 1;
-    }
+    table = std::move(*read);
+    flattened_3d = table.columns == 3;
     points.clear();
-    for (auto const& p : table->points) {
+    for (auto const& p : table.points) {
       points.emplace_back(p.x, p.y);
     }
   }
@@ -173,12 +251,13 @@ int main(int argc, char** argv) {
   for (Style const& style : kStyles) {
     crspline::CurveError error{};
     if (!crspline::CatmullRomCurve<2, double>::try_create(points, {.alpha = style.alpha}, &error)) {
-      std::fprintf(stderr, "svg_curves: %s: %s\n",
-                   input.empty() ? "built-in points" : input.c_str(), error.message().c_str());
+      std::string const where = input.empty() ? "built-in points: " + error.message()
+                                              : examples::where(error, table, input);
+      std::fprintf(stderr, "svg_curves: %s\n", where.c_str());
       return 1;
     }
   }
-  std::string const svg = draw(points);
+  std::string const svg = draw(points, flattened_3d);
   if (output.empty()) {
     std::fwrite(svg.data(), 1, svg.size(), stdout);
     return 0;
