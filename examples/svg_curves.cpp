@@ -122,7 +122,6 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  Frame const whole = fit(lo, hi, {0, band}, {split, height - band}, 24);
   // The inset: around the closest pair...
   std::size_t pair = 0;
   for (std::size_t j = 1; j + 1 < points.size(); ++j) {
@@ -147,6 +146,9 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
   glm::dvec2 const inset_size(width - split - 40, height - band - 60);
   Frame const zoom =
       fit(centre - glm::dvec2(reach), centre + glm::dvec2(reach), inset_at, inset_size, 0);
+  // Only worth it when it magnifies: otherwise the plot takes the whole width.
+  bool const inset = zoom.scale >= 3 * fit(lo, hi, {0, band}, {split, height - band}, 24).scale;
+  Frame const whole = fit(lo, hi, {0, band}, {inset ? split : width, height - band}, 24);
 
   std::ostringstream svg;
   svg.precision(6);
@@ -154,23 +156,32 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
       << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<line x1=\"0\" y1=\"" << band << "\" x2=\"" << width << "\" y2=\"" << band
-      << "\" stroke=\"#ddd\"/>\n";
+      << "\" stroke=\"#ddd\"/>\n"
+      << "<clipPath id=\"plot\"><rect x=\"0\" y=\"" << band << "\" width=\""
+      << (inset ? split : width) << "\" height=\"" << height - band << "\"/></clipPath>\n"
+      << "<g clip-path=\"url(#plot)\">\n";
   draw_curves(svg, points, whole, 6);
-  // The inset's region on the plot, and the inset itself, clipped to its frame.
-  glm::dvec2 const r0 = whole.map(centre + glm::dvec2(-reach, reach));
-  double const side = 2 * reach * whole.scale;
-  svg << "<rect x=\"" << r0.x << "\" y=\"" << r0.y << "\" width=\"" << side << "\" height=\""
-      << side << "\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n"
-      << "<clipPath id=\"inset\"><rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y
-      << "\" width=\"" << inset_size.x << "\" height=\"" << inset_size.y << "\"/></clipPath>\n"
-      << "<g clip-path=\"url(#inset)\">\n";
-  draw_curves(svg, points, zoom, 7);
-  svg << "</g>\n<rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y << "\" width=\""
-      << inset_size.x << "\" height=\"" << inset_size.y
-      << "\" fill=\"none\" stroke=\"#888\"/>\n"
-      << "<text x=\"" << inset_at.x << "\" y=\"" << inset_at.y + inset_size.y + 22
-      << "\" font-family=\"sans-serif\" font-size=\"13\">the dashed square, magnified "
-      << std::lround(zoom.scale / whole.scale) << "x</text>\n";
+  if (inset) {
+    // The inset's region on the plot.
+    glm::dvec2 const r0 = whole.map(centre + glm::dvec2(-reach, reach));
+    double const side = 2 * reach * whole.scale;
+    svg << "<rect x=\"" << r0.x << "\" y=\"" << r0.y << "\" width=\"" << side << "\" height=\""
+        << side << "\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
+  }
+  svg << "</g>\n";
+  if (inset) {
+    // The inset itself, clipped to its frame.
+    svg << "<clipPath id=\"inset\"><rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y
+        << "\" width=\"" << inset_size.x << "\" height=\"" << inset_size.y << "\"/></clipPath>\n"
+        << "<g clip-path=\"url(#inset)\">\n";
+    draw_curves(svg, points, zoom, 7);
+    svg << "</g>\n<rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y << "\" width=\""
+        << inset_size.x << "\" height=\"" << inset_size.y
+        << "\" fill=\"none\" stroke=\"#888\"/>\n"
+        << "<text x=\"" << inset_at.x << "\" y=\"" << inset_at.y + inset_size.y + 22
+        << "\" font-family=\"sans-serif\" font-size=\"13\">the dashed square, magnified "
+        << std::lround(zoom.scale / whole.scale) << "x</text>\n";
+  }
   double legend_x = 20;
   for (Style const& style : kStyles) {
     svg << "<line x1=\"" << legend_x << "\" y1=\"22\" x2=\"" << legend_x + 30
