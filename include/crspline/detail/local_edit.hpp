@@ -84,8 +84,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     T knot;
   } removed{};
   vec_type const old_point = edit == Edit::set ? core.points[i] : vec_type(T(0));
+  bool reallocated = false;
   if (edit == Edit::insert) {
-    core.move_tail(true, i, seg);
+    reallocated = core.move_tail(true, i, seg);
     core.points[i] = p;
     if (keyed) {
       core.knots[i] = knot;
@@ -166,7 +167,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     } else if (knots_move) {
       std::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
     }
-    core.index = KnotIndex<T>(core.knots, core.buckets);
+    core.reindex();
   };
 
   if (knots_move) {
@@ -243,8 +244,17 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
       return e;
     }
   }
-  if (edit != Edit::set || knots_move) {
-    core.index = KnotIndex<T>(core.knots, core.buckets);
+  // The lookup: in place where only an interior knot came or went (key
+  // frames), rebuilt where the knots moved.
+  bool const interior = i > 0 && i < core.knots.size() - (edit == Edit::insert ? 1 : 0);
+  bool updated = false;
+  if (keyed && interior && !reallocated && edit == Edit::insert) {
+    updated = core.index.insert_interior(core.knots, i);
+  } else if (keyed && interior && edit == Edit::erase) {
+    updated = core.index.erase_interior(core.knots, removed.knot);
+  }
+  if (!updated && (edit != Edit::set || knots_move)) {
+    core.reindex();
   }
   return std::nullopt;
 }

@@ -78,9 +78,13 @@ struct PiecewiseHermite {
       std::copy(other.in_tangents.begin(), other.in_tangents.end(), in_tangents.begin());
     }
     std::copy(other.upper.begin(), other.upper.end(), upper.begin());
-    std::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
-    index = other.index;
-    index.rebind(buckets);
+    if (other.buckets.size() == buckets.size()) {
+      std::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
+      index = other.index;
+      index.rebind(buckets);
+    } else {
+      index = KnotIndex<T>(knots, buckets);  // an edited curve's grid: built afresh
+    }
   }
 
   // The views move with the allocation; the source is left empty, which
@@ -158,8 +162,10 @@ struct PiecewiseHermite {
   // Inserts (open) or removes (!open) point i, knot i and segment s,
   // moving what follows; the new slots hold stale values for the caller to
   // write. The inverse of each other, exactly. Reallocates (with half as much
-  // room again) only when the room is used up.
-  void move_tail(bool open, std::size_t i, std::size_t s) {
+  // room again) only when the room is used up, and then says so: the lookup
+  // has to be rebuilt (reindex). The lookup is left as it was.
+  bool move_tail(bool open, std::size_t i, std::size_t s) {
+    bool reallocated = false;
     std::size_t const n = points.size();
     std::size_t const count = upper.size();
     if (open && n + 1 > capacity) {
@@ -176,6 +182,7 @@ struct PiecewiseHermite {
       bigger.before = before;
       bigger.after = after;
       *this = std::move(bigger);
+      reallocated = true;
     }
     auto const shift = [open](auto& span, std::size_t at) {
       using U = typename std::remove_reference_t<decltype(span)>::value_type;
@@ -200,7 +207,13 @@ struct PiecewiseHermite {
     }
     shift(upper, s);
     shift(knots, i);
+    return reallocated;
+  }
+
+  // The lookup built afresh over the knots, with a grid for their number.
+  void reindex() noexcept {
     buckets = std::span<Bucket>(buckets.data(), KnotIndex<T>::bucket_count(upper.size()));
+    index = KnotIndex<T>(knots, buckets);
   }
 
   // Segment j's power form from its points, tangents and knots.

@@ -130,6 +130,44 @@ class KnotIndex {
     return equal == knots.size();
   }
 
+  // Updates the grid in place after interior knot i (0 < i < segments, the
+  // ends unchanged) was inserted into `knots`: one more knot in its bucket,
+  // every later bucket's first segment one further on. False (nothing
+  // changed) when the grid must be rebuilt instead: knots 0, 1, 2, ..., or
+  // fewer buckets than segments.
+  [[nodiscard]] bool insert_interior(std::span<T const> knots, std::size_t i) noexcept {
+    std::size_t const count = buckets_.size() - 1;
+    if (!same_grid(knots) || count < knots.size() - 1) {
+      return false;
+    }
+    std::size_t const b = bucket_of(knots[i]);
+    for (std::size_t c = b + 1; c <= count; ++c) {
+      ++buckets_[c].first;
+    }
+    if (knots[i] < buckets_[b].knot) {
+      buckets_[b].knot = knots[i];
+    }
+    return true;
+  }
+
+  // The same after the interior knot `removed` was erased from `knots`;
+  // false when the grid must be rebuilt (it has grown to over four buckets a segment).
+  [[nodiscard]] bool erase_interior(std::span<T const> knots, T removed) noexcept {
+    std::size_t const count = buckets_.size() - 1;
+    if (!same_grid(knots) || count > 4 * (knots.size() - 1)) {
+      return false;
+    }
+    std::size_t const b = bucket_of(removed);
+    for (std::size_t c = b + 1; c <= count; ++c) {
+      --buckets_[c].first;
+    }
+    if (buckets_[b].knot == removed) {
+      std::uint32_t const held = buckets_[b + 1].first - buckets_[b].first;
+      buckets_[b].knot = held > 0 ? knots[buckets_[b].first + 1] : std::numeric_limits<T>::infinity();
+    }
+    return true;
+  }
+
   // The same index reading buckets copied elsewhere (by a curve's copy).
   void rebind(std::span<Bucket> buckets) noexcept { buckets_ = buckets; }
 
@@ -161,6 +199,12 @@ class KnotIndex {
   [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
     std::size_t const count = buckets_.size() - 1;
     return u < T(count) ? static_cast<std::size_t>(u) : count - 1;
+  }
+
+  // True when the bucket grid still spans knots: built over the same ends.
+  [[nodiscard]] bool same_grid(std::span<T const> knots) const noexcept {
+    return unit_segments_ == 0 && !buckets_.empty() && knots.front() == lo_ &&
+           T(buckets_.size() - 1) / (knots.back() - knots.front()) == scale_;
   }
 
   [[nodiscard]] std::size_t bucket_of(T knot) const noexcept {
