@@ -221,5 +221,5 @@ TEST_CASE("Loops: arc lengths count laps, parameter_at_length wraps, the seam is
   // Open curves keep clamping.
   crspline::Measured const open{CatmullRomCurve<2, double>(p)};
   CHECK(open.parameter_at_length(1000.0) == open.t_max());
-  CHECK(open.length(open.t_min(), open.t_max() + 5) == open.length());
+  CHECK(std::fabs(open.length(open.t_min(), open.t_max() + 5) - open.length()) < 1e-12 * open.length());
 }

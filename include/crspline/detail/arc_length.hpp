@@ -47,6 +47,32 @@ struct Velocity {
     glm::vec<L, T, Q> const v = d[0] + t * (d[1] + t * d[2]);
     return std::sqrt(glm::dot(v, v));
   }
+
+  // The same at t[0 .. n-1], into out: the squared speeds in a loop
+  // without calls, which the compiler vectorizes, then their roots.
+  void scaled_speeds(T const* t, T* out, std::size_t n) const noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+      T squares(0);
+      for (glm::length_t c = 0; c < L; ++c) {
+        T const v = d[0][c] + t[i] * (d[1][c] + t[i] * d[2][c]);
+        squares += v * v;
+      }
+      out[i] = squares;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = std::sqrt(out[i]);
+    }
+  }
+};
+
+// The speed as quadrature reads it: one parameter, or many at once.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct SpeedOf {
+  Velocity<L, T, Q> const& velocity;
+  [[nodiscard]] T operator()(T t) const noexcept { return velocity.scaled_speed(t); }
+  void many(T const* t, T* out, std::size_t n) const noexcept {
+    velocity.scaled_speeds(t, out, n);
+  }
 };
 
 // The local minima of the segment's speed in (0, 1), the roots of
@@ -125,7 +151,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     }
   }
   cuts[count++] = t1;
-  auto const f = [&](T t) { return v.scaled_speed(t); };
+  SpeedOf<L, T, Q> const f{v};
   T const scaled_tolerance = tolerance * v.scale.factor;
   T total(0);
   for (std::size_t i = 0; i + 1 < count; ++i) {

@@ -139,24 +139,25 @@ struct PiecewiseHermite {
   // builder to write.
   void allocate(std::size_t n, std::size_t count, bool broken = false, std::size_t room = 0) {
     room = std::max(room, n);
+    std::size_t const segment_room = count + (room - n);  // no slack unless asked for
     constexpr std::size_t align = alignof(std::max_align_t);
     static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
     auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
     std::size_t const at_tangents = rounded(room * sizeof(vec_type));
     std::size_t const at_in = at_tangents + rounded(room * sizeof(vec_type));
     std::size_t const at_upper = at_in + (broken ? rounded(room * sizeof(vec_type)) : 0);
-    std::size_t const at_knots = at_upper + rounded(room * sizeof(std::array<vec_type, 3>));
-    std::size_t const at_buckets = at_knots + rounded((room + 1) * sizeof(T));
-    std::size_t const total = at_buckets + KnotIndex<T>::bucket_count(room) * sizeof(Bucket);
+    std::size_t const at_knots = at_upper + rounded(segment_room * sizeof(std::array<vec_type, 3>));
+    std::size_t const at_buckets = at_knots + rounded((segment_room + 1) * sizeof(T));
+    std::size_t const bucket_room = KnotIndex<T>::bucket_count(segment_room);
+    std::size_t const total = at_buckets + bucket_room * sizeof(Bucket);
     storage = std::make_unique_for_overwrite<std::byte[]>(total);
     capacity = room;
     points = place<vec_type>(0, room).first(n);
     tangents = place<vec_type>(at_tangents, room).first(n);
     in_tangents = broken ? place<vec_type>(at_in, room).first(n) : tangents;
-    upper = place<std::array<vec_type, 3>>(at_upper, room).first(count);
-    knots = place<T>(at_knots, room + 1).first(count + 1);
-    buckets = place<Bucket>(at_buckets, KnotIndex<T>::bucket_count(room))
-                  .first(KnotIndex<T>::bucket_count(count));
+    upper = place<std::array<vec_type, 3>>(at_upper, segment_room).first(count);
+    knots = place<T>(at_knots, segment_room + 1).first(count + 1);
+    buckets = place<Bucket>(at_buckets, bucket_room).first(KnotIndex<T>::bucket_count(count));
   }
 
   // Inserts (open) or removes (!open) point i, knot i and segment s,

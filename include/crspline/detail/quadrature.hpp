@@ -40,16 +40,32 @@ struct RuleResult {
   T gauss;    // the embedded 10-point estimate; |kronrod - gauss| bounds the error
 };
 
-// Both rules over [a, b] for f, with 21 evaluations.
+// Both rules over [a, b] for f, with 21 evaluations: all 21 abscissae first,
+// then f at all of them (in one call to f.many where f has it, a loop the
+// compiler can vectorize), then the sums.
 template <scalar T, typename F>
 [[nodiscard]] RuleResult<T> gauss_kronrod(F const& f, T a, T b) noexcept {
   T const half = (b - a) / T(2);
   T const mid = a + half;
-  T kronrod = T(kronrod_weights[10]) * f(mid);
-  T gauss(0);  // the 10-point rule has no centre node
+  std::array<T, 21> x{};
+  x[0] = mid;
   for (std::size_t i = 0; i < 10; ++i) {
     T const offset = half * T(kronrod_nodes[i]);
-    T const sum = f(mid - offset) + f(mid + offset);
+    x[2 * i + 1] = mid - offset;
+    x[2 * i + 2] = mid + offset;
+  }
+  std::array<T, 21> y{};
+  if constexpr (requires { f.many(x.data(), y.data(), x.size()); }) {
+    f.many(x.data(), y.data(), x.size());
+  } else {
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      y[k] = f(x[k]);
+    }
+  }
+  T kronrod = T(kronrod_weights[10]) * y[0];
+  T gauss(0);  // the 10-point rule has no centre node
+  for (std::size_t i = 0; i < 10; ++i) {
+    T const sum = y[2 * i + 1] + y[2 * i + 2];
     kronrod += T(kronrod_weights[i]) * sum;
     if (i % 2 == 1) {
       gauss += T(gauss_weights[i / 2]) * sum;
