@@ -254,7 +254,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     updated = core.index.erase_interior(core.knots, removed.knot);
   }
   if (!updated && (edit != Edit::set || knots_move)) {
-    core.reindex();
+    core.reindex(uniform && core.knots.size() < (std::size_t(1) << std::numeric_limits<T>::digits));
   }
   return std::nullopt;
 }

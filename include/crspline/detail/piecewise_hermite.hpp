@@ -211,10 +211,11 @@ struct PiecewiseHermite {
     return reallocated;
   }
 
-  // The lookup built afresh over the knots, with a grid for their number.
-  void reindex() noexcept {
+  // The lookup built afresh over the knots, with a grid for their number
+  // (none when the caller knows the knots are 0, 1, 2, ...).
+  void reindex(bool known_integers = false) noexcept {
     buckets = std::span<Bucket>(buckets.data(), KnotIndex<T>::bucket_count(upper.size()));
-    index = KnotIndex<T>(knots, buckets);
+    index = KnotIndex<T>(knots, buckets, known_integers);
   }
 
   // Segment j's power form from its points, tangents and knots.
