@@ -26,6 +26,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "random_walk.hpp"
+
 #if CRSPLINE_BENCH_BOOST
 #  include <boost/math/interpolators/catmull_rom.hpp>
 #  include <cmath>
@@ -77,21 +79,7 @@ namespace {
 using V = glm::vec3;
 using Curve = crspline::CatmullRomCurve<3, float>;
 
-std::vector<V> make_points(std::size_t n) {
-  std::mt19937 rng(2024);
-  std::uniform_real_distribution<float> step(-1, 1);
-  std::vector<V> points(n);
-  V p(0);
-  for (auto& q : points) {
-    // No drift: the walk stays near the origin, where float is fine enough
-    // that consecutive points do not coincide even at a million of them.
-    for (glm::length_t c = 0; c < 3; ++c) {
-      p[c] += step(rng);
-    }
-    q = p;
-  }
-  return points;
-}
+std::vector<V> make_points(std::size_t n) { return bench::random_walk(n); }
 
 void finish(benchmark::State& state, std::size_t points, std::int64_t held) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *

@@ -14,24 +14,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "random_walk.hpp"
+
 namespace {
 
 using V = glm::vec3;
 using Curve = crspline::CatmullRomCurve<3, float>;
 
-std::vector<V> make_points(std::size_t n) {
-  std::mt19937 rng(2024);
-  std::uniform_real_distribution<float> step(-1, 1);
-  std::vector<V> points(n);
-  V p(0);
-  for (auto& q : points) {
-    for (glm::length_t c = 0; c < 3; ++c) {
-      p[c] += step(rng);
-    }
-    q = p;
-  }
-  return points;
-}
+std::vector<V> make_points(std::size_t n) { return bench::random_walk(n); }
 
 std::vector<float> make_knots(std::size_t n) {
   std::vector<float> knots(n);

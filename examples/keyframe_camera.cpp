@@ -63,49 +63,54 @@ void print_svg(std::vector<Sample> const& samples, std::vector<double> const& ti
   double const t1 = samples.back().time;
   auto const px = [&](double t) { return left + (t - t0) / (t1 - t0) * (width - left - right); };
   auto const py = [&](double v) { return height - bottom - v / v_max * (height - top - bottom); };
-  std::printf("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-              "font-family=\"sans-serif\" font-size=\"12\">\n",
-              width, height);
+  std::printf(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n",
+      width, height);
   std::printf("<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
   // Speed ticks and grid.
   for (double v = 0; v <= v_max + 1e-9; v += v_step) {
-    std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#eee\"/>\n",
-                left, py(v), width - right, py(v));
-    std::printf("<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%g</text>\n", left - 6,
-                py(v) + 4, v);
+    std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#eee\"/>\n", left,
+                py(v), width - right, py(v));
+    std::printf("<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%g</text>\n", left - 6, py(v) + 4,
+                v);
   }
   // Key frames: dashed lines, labelled with their times above the plot.
   for (std::size_t k = 0; k < times.size(); ++k) {
     double const x = px(times[k]);
-    std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#999\" "
-                "stroke-dasharray=\"4 3\"/>\n",
-                x, top, x, height - bottom);
+    std::printf(
+        "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#999\" "
+        "stroke-dasharray=\"4 3\"/>\n",
+        x, top, x, height - bottom);
     std::printf("<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" fill=\"#555\">key %zu</text>\n",
                 x, top - 6, k);
   }
   // Time ticks.
   for (double t = std::ceil(t0); t <= t1 + 1e-9; t += 1) {
-    std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n",
-                px(t), height - bottom, px(t), height - bottom + 5);
+    std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n", px(t),
+                height - bottom, px(t), height - bottom + 5);
     std::printf("<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%g</text>\n", px(t),
                 height - bottom + 18, t);
   }
   // Axes and their names.
-  std::printf("<polyline fill=\"none\" stroke=\"black\" points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\"/>\n",
-              left, top, left, height - bottom, width - right, height - bottom);
+  std::printf(
+      "<polyline fill=\"none\" stroke=\"black\" points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\"/>\n", left,
+      top, left, height - bottom, width - right, height - bottom);
   std::printf("<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">time (s)</text>\n",
               0.5 * (left + width - right), height - 12);
-  std::printf("<text x=\"16\" y=\"%.2f\" text-anchor=\"middle\" "
-              "transform=\"rotate(-90 16 %.2f)\">speed (units/s)</text>\n",
-              0.5 * (top + height - bottom), 0.5 * (top + height - bottom));
+  std::printf(
+      "<text x=\"16\" y=\"%.2f\" text-anchor=\"middle\" "
+      "transform=\"rotate(-90 16 %.2f)\">speed (units/s)</text>\n",
+      0.5 * (top + height - bottom), 0.5 * (top + height - bottom));
   std::printf("<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" points=\"");
   for (Sample const& s : samples) {
     std::printf("%.2f,%.2f ", px(s.time), py(glm::length(s.velocity)));
   }
   std::printf("\"/>\n");
-  std::printf("<text x=\"%.2f\" y=\"18\">Camera speed through key frames at uneven times "
-              "(peak %.2f units/s)</text>\n",
-              left, top_speed);
+  std::printf(
+      "<text x=\"%.2f\" y=\"18\">Camera speed through key frames at uneven times "
+      "(peak %.2f units/s)</text>\n",
+      left, top_speed);
   std::printf("</svg>\n");
 }
 

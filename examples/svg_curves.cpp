@@ -104,7 +104,7 @@ void draw_curves(std::ostream& svg, std::vector<glm::dvec2> const& points, Frame
 std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
   double const width = 900;
   double const height = 440;
-  double const band = 64;  // the legend's
+  double const band = 64;    // the legend's
   double const split = 560;  // where the inset starts
   // Fit the frame to the curves too: uniform loops stray outside the points.
   glm::dvec2 lo = points.front();
@@ -176,8 +176,7 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
         << "<g clip-path=\"url(#inset)\">\n";
     draw_curves(svg, points, zoom, 7);
     svg << "</g>\n<rect x=\"" << inset_at.x << "\" y=\"" << inset_at.y << "\" width=\""
-        << inset_size.x << "\" height=\"" << inset_size.y
-        << "\" fill=\"none\" stroke=\"#888\"/>\n"
+        << inset_size.x << "\" height=\"" << inset_size.y << "\" fill=\"none\" stroke=\"#888\"/>\n"
         << "<text x=\"" << inset_at.x << "\" y=\"" << inset_at.y + inset_size.y + 22
         << "\" font-family=\"sans-serif\" font-size=\"13\">the dashed square, magnified "
         << std::lround(zoom.scale / whole.scale) << "x</text>\n";
@@ -187,8 +186,7 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
     svg << "<line x1=\"" << legend_x << "\" y1=\"22\" x2=\"" << legend_x + 30
         << "\" y2=\"22\" stroke=\"" << style.colour << "\" stroke-width=\"2.5\"/>\n"
         << "<text x=\"" << legend_x + 38
-        << "\" y=\"26\" font-family=\"sans-serif\" font-size=\"13\">" << style.name
-        << "</text>\n";
+        << "\" y=\"26\" font-family=\"sans-serif\" font-size=\"13\">" << style.name << "</text>\n";
     legend_x += 250;
   }
   svg << "<circle cx=\"35\" cy=\"46\" r=\"5\" fill=\"#bbb\" stroke=\"#555\"/>\n"

@@ -132,8 +132,8 @@ TEST_CASE("Key-frame times far from zero (an hour in) lose nothing in double", "
   CatmullRomCurve<3, double> const early(keys, p);
   CatmullRomCurve<3, double> const later(late, p);
   for (std::size_t i = 0; i <= 200; ++i) {
-    double const x = std::min(keys.front() + (keys.back() - keys.front()) * double(i) / 200,
-                              keys.back());
+    double const x =
+        std::min(keys.front() + (keys.back() - keys.front()) * double(i) / 200, keys.back());
     // x + start rounds to the ulp of 1e5 (1.5e-11 s): positions move by at
     // most that times the velocity.
     double const speed = glm::length(early.derivative(x));

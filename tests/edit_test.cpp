@@ -49,8 +49,8 @@ void check_same(Curve const& edited, Curve const& fresh, double tolerance) {
   // Positions at the same parameters, a few per segment and the ends.
   std::size_t const steps = 4 * fresh.segment_count();
   for (std::size_t s = 0; s <= steps; ++s) {
-    T const x = std::min(fresh.t_min() + (fresh.t_max() - fresh.t_min()) * T(s) / T(steps),
-                         fresh.t_max());
+    T const x =
+        std::min(fresh.t_min() + (fresh.t_max() - fresh.t_min()) * T(s) / T(steps), fresh.t_max());
     REQUIRE(near(edited.position(x), fresh.position(x), tol * 1000));
     if (tolerance == 0) {  // shifted knots may move t_max by an ulp, and a loop wraps past it
       REQUIRE(edited.find_segment(x) == fresh.find_segment(x));
@@ -73,8 +73,8 @@ TEST_CASE("Random edit sequences equal fresh builds: points-only, every alpha, o
         std::size_t const n = p.size();
         glm::dvec3 const q = crspline::test::random_points<3, double>(rng, 1)[0];
         int const what = std::uniform_int_distribution<int>(0, 2)(rng);
-        INFO("alpha " << alpha << " closed " << closed << " step " << step << " n " << n
-                      << " op " << what);
+        INFO("alpha " << alpha << " closed " << closed << " step " << step << " n " << n << " op "
+                      << what);
         if (what == 0) {
           std::size_t const i = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
           curve.set_point(i, q);
@@ -95,8 +95,7 @@ TEST_CASE("Random edit sequences equal fresh builds: points-only, every alpha, o
   }
 }
 
-TEST_CASE("Random edit sequences equal fresh builds: key-frame curves, open and closed",
-          "[edit]") {
+TEST_CASE("Random edit sequences equal fresh builds: key-frame curves, open and closed", "[edit]") {
   std::mt19937 rng(7);
   for (bool closed : {false, true}) {
     std::vector<glm::dvec3> p = crspline::test::random_points<3, double>(rng, 6);
@@ -151,46 +150,99 @@ TEST_CASE("A refused edit throws, names the problem and leaves the curve unchang
   };
   for (bool closed : {false, true}) {
     CatmullRomCurve<2> curve(p, {.alpha = 0.5f, .closed = closed});
-    refused(curve, [&](auto& c) { c.set_point(1, {nan, 0}); }, ErrorCode::point_not_finite);
-    refused(curve, [&](auto& c) { c.set_point(4, {0, 0}); }, ErrorCode::point_index_out_of_range);
-    refused(curve, [&](auto& c) { c.set_point(2, p[1]); }, ErrorCode::zero_knot_interval);
-    refused(curve, [&](auto& c) { c.insert_point(2, p[1]); }, ErrorCode::zero_knot_interval);
-    refused(curve, [&](auto& c) { c.insert_point(5, {9, 9}); },
-            ErrorCode::point_index_out_of_range);
-    refused(curve, [&](auto& c) { c.insert_point(1, 0.5f, {9, 9}); },
-            ErrorCode::insert_knot_mismatch);
+    refused(
+        curve,
+        [&](auto& c) {
+          c.set_point(1, {nan, 0});
+        },
+        ErrorCode::point_not_finite);
+    refused(
+        curve,
+        [&](auto& c) {
+          c.set_point(4, {0, 0});
+        },
+        ErrorCode::point_index_out_of_range);
+    refused(
+        curve, [&](auto& c) { c.set_point(2, p[1]); }, ErrorCode::zero_knot_interval);
+    refused(
+        curve, [&](auto& c) { c.insert_point(2, p[1]); }, ErrorCode::zero_knot_interval);
+    refused(
+        curve,
+        [&](auto& c) {
+          c.insert_point(5, {9, 9});
+        },
+        ErrorCode::point_index_out_of_range);
+    refused(
+        curve,
+        [&](auto& c) {
+          c.insert_point(1, 0.5f, {9, 9});
+        },
+        ErrorCode::insert_knot_mismatch);
     // A far point: refused as a fresh build of the edited points refuses it.
     std::vector<glm::vec2> far = p;
     far[0] = {3e38f, 0};
     crspline::CurveError fresh;
     CHECK_FALSE(CatmullRomCurve<2>::try_create(far, curve.options(), &fresh));
-    refused(curve, [&](auto& c) { c.set_point(0, far[0]); }, fresh.code);
+    refused(
+        curve, [&](auto& c) { c.set_point(0, far[0]); }, fresh.code);
     far[0] = {3e38f, 3e38f};
     CHECK_FALSE(CatmullRomCurve<2>::try_create(far, curve.options(), &fresh));
-    refused(curve, [&](auto& c) { c.set_point(0, far[0]); }, fresh.code);
+    refused(
+        curve, [&](auto& c) { c.set_point(0, far[0]); }, fresh.code);
     // Erasing point 2 leaves points 1 and 3 side by side; make them coincide first.
     CatmullRomCurve<2> twins(std::vector<glm::vec2>{{0, 0}, {1, 1}, {5, 5}, {1, 1}, {2, 0}},
                              {.alpha = 0.5f, .closed = closed});
-    refused(twins, [&](auto& c) { c.erase_point(2); }, ErrorCode::zero_knot_interval);
+    refused(
+        twins, [&](auto& c) { c.erase_point(2); }, ErrorCode::zero_knot_interval);
   }
   // Uniform knots: the tangents overflow, which only the segment check sees.
   CatmullRomCurve<2> uniform(p);
-  refused(uniform, [&](auto& c) { c.set_point(2, {3e38f, -3e38f}); },
-          ErrorCode::not_representable);
-  refused(uniform, [&](auto& c) { c.insert_point(2, {-3e38f, 3e38f}); },
-          ErrorCode::not_representable);
+  refused(
+      uniform,
+      [&](auto& c) {
+        c.set_point(2, {3e38f, -3e38f});
+      },
+      ErrorCode::not_representable);
+  refused(
+      uniform,
+      [&](auto& c) {
+        c.insert_point(2, {-3e38f, 3e38f});
+      },
+      ErrorCode::not_representable);
   CatmullRomCurve<2> two(std::vector<glm::vec2>{{0, 0}, {1, 1}});
-  refused(two, [&](auto& c) { c.erase_point(0); }, ErrorCode::too_few_points);
+  refused(
+      two, [&](auto& c) { c.erase_point(0); }, ErrorCode::too_few_points);
   CatmullRomCurve<2> loop(p, {.closed = true});
   loop.erase_point(0);
-  refused(loop, [&](auto& c) { c.erase_point(0); }, ErrorCode::too_few_points);
+  refused(
+      loop, [&](auto& c) { c.erase_point(0); }, ErrorCode::too_few_points);
 
   std::vector<float> const k{0, 1, 2, 3};
   CatmullRomCurve<2> keys(k, p);
-  refused(keys, [&](auto& c) { c.insert_point(2, 1.0f, {9, 9}); }, ErrorCode::knots_not_increasing);
-  refused(keys, [&](auto& c) { c.insert_point(2, 2.5f, {9, 9}); }, ErrorCode::knots_not_increasing);
-  refused(keys, [&](auto& c) { c.insert_point(2, nan, {9, 9}); }, ErrorCode::knot_not_finite);
-  refused(keys, [&](auto& c) { c.insert_point(2, {9, 9}); }, ErrorCode::insert_knot_mismatch);
+  refused(
+      keys,
+      [&](auto& c) {
+        c.insert_point(2, 1.0f, {9, 9});
+      },
+      ErrorCode::knots_not_increasing);
+  refused(
+      keys,
+      [&](auto& c) {
+        c.insert_point(2, 2.5f, {9, 9});
+      },
+      ErrorCode::knots_not_increasing);
+  refused(
+      keys,
+      [&](auto& c) {
+        c.insert_point(2, nan, {9, 9});
+      },
+      ErrorCode::knot_not_finite);
+  refused(
+      keys,
+      [&](auto& c) {
+        c.insert_point(2, {9, 9});
+      },
+      ErrorCode::insert_knot_mismatch);
   // Key-frame curves may repeat points: only the knots space them.
   keys.set_point(1, p[0]);
   CHECK(keys.position(1.0f) == p[0]);

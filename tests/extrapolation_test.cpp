@@ -162,8 +162,7 @@ TEST_CASE("Extrapolation joins: linear, cycle_offset and oscillate are continuou
   CHECK(clamped.derivative<1>(3.0f) != glm::vec2(0));
 }
 
-TEST_CASE("Extrapolation: NaN and infinities, loops refuse, set_extrapolation",
-          "[extrapolation]") {
+TEST_CASE("Extrapolation: NaN and infinities, loops refuse, set_extrapolation", "[extrapolation]") {
   std::vector<glm::vec3> const p{{0, 0, 0}, {1, 2, 0}, {3, 1, 1}, {4, 4, 2}};
   float const inf = std::numeric_limits<float>::infinity();
   for (Extrapolation mode : all_modes) {
@@ -180,8 +179,8 @@ TEST_CASE("Extrapolation: NaN and infinities, loops refuse, set_extrapolation",
     }
   }
   crspline::CurveError error;
-  CHECK_FALSE(CatmullRomCurve<3>::try_create(
-      p, {.closed = true, .after = Extrapolation::cycle}, &error));
+  CHECK_FALSE(
+      CatmullRomCurve<3>::try_create(p, {.closed = true, .after = Extrapolation::cycle}, &error));
   CHECK(error.code == crspline::ErrorCode::extrapolation_on_loop);
   CHECK(error.index == 1);
   CHECK(crspline::test::contains(error.message(), "option after"));
@@ -237,9 +236,8 @@ TEMPLATE_TEST_CASE("sample(out, x0, x1) equals position at the evenly spaced par
   std::mt19937 rng(17);
   std::vector<V> const p = crspline::test::random_points<3, T>(rng, 30);
   for (T alpha : {T(0), T(0.5)}) {
-    CatmullRomCurve const c(p, {.alpha = alpha,
-                                .before = Extrapolation::oscillate,
-                                .after = Extrapolation::linear});
+    CatmullRomCurve const c(
+        p, {.alpha = alpha, .before = Extrapolation::oscillate, .after = Extrapolation::linear});
     T const a = c.t_min();
     T const b = c.t_max();
     struct Range {
@@ -247,9 +245,9 @@ TEMPLATE_TEST_CASE("sample(out, x0, x1) equals position at the evenly spaced par
       std::size_t n;
     };
     for (Range r : {Range{a, b, 101}, Range{a - T(3), b + T(4), 997}, Range{a + T(1.3), T(2.2), 7},
-                    Range{T(1) / T(60), T(1) / T(60) + T(599) / T(60), 600},
-                    Range{b, a, 33}, Range{b + 1, b + 2, 5}, Range{a - 2, a - 1, 3},
-                    Range{a, a, 4}, Range{a + 1, b * T(0.999), 5000}}) {
+                    Range{T(1) / T(60), T(1) / T(60) + T(599) / T(60), 600}, Range{b, a, 33},
+                    Range{b + 1, b + 2, 5}, Range{a - 2, a - 1, 3}, Range{a, a, 4},
+                    Range{a + 1, b * T(0.999), 5000}}) {
       std::vector<V> out(r.n);
       c.sample(std::span<V>(out), r.x0, r.x1);
       T const step = (r.x1 - r.x0) / T(r.n - 1);

@@ -37,9 +37,10 @@ template <typename Curve, typename T>
 std::size_t wang_bound(Curve const& curve, T tolerance) {
   std::size_t total = 1;
   for (auto const& b : curve.to_beziers()) {
-    T const m = std::max(glm::length(b[0] - T(2) * b[1] + b[2]),
-                         glm::length(b[1] - T(2) * b[2] + b[3]));
-    total += std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(T(0.75) * m / tolerance))));
+    T const m =
+        std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
+    total += std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(std::sqrt(T(0.75) * m / tolerance))));
   }
   return total;
 }

@@ -213,13 +213,14 @@ TEST_CASE("Loops: arc lengths count laps, parameter_at_length wraps, the seam is
   CHECK(seam.parameter == loop.t_min());
   CHECK(seam.distance < 1e-12);
   // A loop that stays put has no laps to count (found by the fuzzer: recursion).
-  crspline::Measured const still{CatmullRomCurve<2, double>(
-      std::vector<glm::dvec2>(3, glm::dvec2(1, 2)), {.closed = true})};
+  crspline::Measured const still{
+      CatmullRomCurve<2, double>(std::vector<glm::dvec2>(3, glm::dvec2(1, 2)), {.closed = true})};
   CHECK(still.length() == 0);
   CHECK(still.parameter_at_length(5.0) == still.t_max());
   CHECK(still.parameter_at_length(-5.0) == still.t_min());
   // Open curves keep clamping.
   crspline::Measured const open{CatmullRomCurve<2, double>(p)};
   CHECK(open.parameter_at_length(1000.0) == open.t_max());
-  CHECK(std::fabs(open.length(open.t_min(), open.t_max() + 5) - open.length()) < 1e-12 * open.length());
+  CHECK(std::fabs(open.length(open.t_min(), open.t_max() + 5) - open.length()) <
+        1e-12 * open.length());
 }

@@ -28,27 +28,27 @@ enum class ErrorCode {
   not_representable,     ///< the tangents or knots overflow the scalar type
   knot_precision_lost,   ///< uniform knots (alpha = 0): knot index would round to knot
                          ///< index - 1, past 2^digits points of the scalar type
-  length_not_representable,   ///< `Measured`: the curve's arc length overflows the scalar type
-  tangent_count_mismatch,     ///< explicit tangents: not one per point
-  tangent_not_finite,         ///< a tangent (an out-tangent, when broken) is NaN or infinite
-  in_tangent_not_finite,      ///< broken tangents: an in-tangent is NaN or infinite
-  value_count_mismatch,       ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
-                              ///< per key
-  end_derivative_not_finite,  ///< `cubic_spline`: a given end derivative is NaN or infinite
-  tcb_count_mismatch,         ///< `kochanek_bartels`: not one Tcb per point
-  tcb_out_of_range,           ///< `kochanek_bartels`: a tension, continuity or bias outside
-                              ///< [-1, 1] (or NaN)
-  key_not_finite,             ///< `RotationCurve`: a key has a NaN or infinite component
-  key_zero_length,            ///< `RotationCurve`: a key is the zero quaternion (no rotation)
-  alpha_with_rotations,       ///< `RotationCurve`: options.alpha != 0 (rotations take alpha 0)
-  extrapolation_on_loop,      ///< a loop with an extrapolation other than clamp (loops wrap);
-                              ///< index 0: before, 1: after
+  length_not_representable,      ///< `Measured`: the curve's arc length overflows the scalar type
+  tangent_count_mismatch,        ///< explicit tangents: not one per point
+  tangent_not_finite,            ///< a tangent (an out-tangent, when broken) is NaN or infinite
+  in_tangent_not_finite,         ///< broken tangents: an in-tangent is NaN or infinite
+  value_count_mismatch,          ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
+                                 ///< per key
+  end_derivative_not_finite,     ///< `cubic_spline`: a given end derivative is NaN or infinite
+  tcb_count_mismatch,            ///< `kochanek_bartels`: not one Tcb per point
+  tcb_out_of_range,              ///< `kochanek_bartels`: a tension, continuity or bias outside
+                                 ///< [-1, 1] (or NaN)
+  key_not_finite,                ///< `RotationCurve`: a key has a NaN or infinite component
+  key_zero_length,               ///< `RotationCurve`: a key is the zero quaternion (no rotation)
+  alpha_with_rotations,          ///< `RotationCurve`: options.alpha != 0 (rotations take alpha 0)
+  extrapolation_on_loop,         ///< a loop with an extrapolation other than clamp (loops wrap);
+                                 ///< index 0: before, 1: after
   extrapolation_with_rotations,  ///< `RotationCurve`: an extrapolation other than clamp
                                  ///< (index 0: before, 1: after)
-  point_index_out_of_range,   ///< an edit names point index, but the curve has count points
-                              ///< (count + 1 places to insert)
-  insert_knot_mismatch,       ///< `insert_point`: a key-frame curve without the new knot
-                              ///< (count 1), or a points-only curve with one (count 0)
+  point_index_out_of_range,      ///< an edit names point index, but the curve has count points
+                                 ///< (count + 1 places to insert)
+  insert_knot_mismatch,          ///< `insert_point`: a key-frame curve without the new knot
+                                 ///< (count 1), or a points-only curve with one (count 0)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -185,16 +185,12 @@ struct CurveError {
                       prefix, value);
         break;
       case ErrorCode::extrapolation_on_loop:
-        std::snprintf(buffer, sizeof buffer,
-                      "%soption %s: a loop wraps its parameter and takes only "
-                      "Extrapolation::clamp",
-                      prefix, index == 0 ? "before" : "after");
-        break;
       case ErrorCode::extrapolation_with_rotations:
-        std::snprintf(buffer, sizeof buffer,
-                      "%soption %s: rotation curves hold their end keys (Extrapolation::clamp) "
-                      "or wrap",
-                      prefix, index == 0 ? "before" : "after");
+        std::snprintf(buffer, sizeof buffer, "%soption %s: %s", prefix,
+                      index == 0 ? "before" : "after",
+                      code == ErrorCode::extrapolation_on_loop
+                          ? "a loop wraps its parameter and takes only Extrapolation::clamp"
+                          : "rotation curves hold their end keys (Extrapolation::clamp) or wrap");
         break;
       case ErrorCode::point_index_out_of_range:
         std::snprintf(buffer, sizeof buffer, "%spoint %zu does not exist: the curve has %zu points",

@@ -309,9 +309,7 @@ class Measured : public Curve {
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
 
-  [[nodiscard]] bool inside(T x) const noexcept {
-    return x >= this->t_min() && x <= this->t_max();
-  }
+  [[nodiscard]] bool inside(T x) const noexcept { return x >= this->t_min() && x <= this->t_max(); }
 
   // A loop's parameter x as whole laps from t_min() and the parameter in
   // [t_min(), t_max()) it reaches on its lap.

@@ -70,9 +70,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 struct SpeedOf {
   Velocity<L, T, Q> const& velocity;
   [[nodiscard]] T operator()(T t) const noexcept { return velocity.scaled_speed(t); }
-  void many(T const* t, T* out, std::size_t n) const noexcept {
-    velocity.scaled_speeds(t, out, n);
-  }
+  void many(T const* t, T* out, std::size_t n) const noexcept { velocity.scaled_speeds(t, out, n); }
 };
 
 // The local minima of the segment's speed in (0, 1), the roots of

@@ -23,7 +23,8 @@ namespace crspline::detail {
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::size_t wang_pieces(std::array<glm::vec<L, T, Q>, 4> const& b,
                                       T tolerance) noexcept {
-  T const m = std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
+  T const m =
+      std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
   T const n = std::ceil(std::sqrt(T(0.75) * m / tolerance));
   constexpr T cap = T(1 << 24);
   return n >= T(1) ? static_cast<std::size_t>(std::min(n, cap)) : 1;
@@ -47,7 +48,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // the controls' offsets from the chord's thirds, at most 3/4 max |e|.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T chord_error(std::array<glm::vec<L, T, Q>, 4> const& c) noexcept {
-  T const m = std::max(glm::length(c[0] - T(2) * c[1] + c[2]), glm::length(c[1] - T(2) * c[2] + c[3]));
+  T const m =
+      std::max(glm::length(c[0] - T(2) * c[1] + c[2]), glm::length(c[1] - T(2) * c[2] + c[3]));
   T const hull = std::max(distance_to_chord(c[1], c[0], c[3]), distance_to_chord(c[2], c[0], c[3]));
   T const e = std::max(glm::length(c[1] - (T(2) * c[0] + c[3]) / T(3)),
                        glm::length(c[2] - (c[0] + T(2) * c[3]) / T(3)));

@@ -218,9 +218,9 @@ struct PiecewiseHermite {
     index = KnotIndex<T>(knots, buckets, known_integers);
   }
 
-  // Segment j's power form from its points, tangents and knots.
-  void update_segment(std::size_t j) noexcept {
-    std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
+  // Segment j's power form from its points, tangents and knots (next: the
+  // point it ends at).
+  void write_segment(std::size_t j, std::size_t next) noexcept {
     T const h = knots[j + 1] - knots[j];
     PowerSegment<L, T, Q> const a =
         hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
@@ -228,6 +228,10 @@ struct PiecewiseHermite {
     for (std::size_t k = 0; k < 3; ++k) {
       u[k] = a[k + 1];
     }
+  }
+
+  void update_segment(std::size_t j) noexcept {
+    write_segment(j, j + 1 == points.size() ? 0 : j + 1);
   }
 
   // Starts the lifetime of count objects of type U at byte offset `at`
@@ -265,20 +269,11 @@ struct PiecewiseHermite {
     // forwarding stall on every segment); spelled out, construction ran 2x faster.
     // The closing segment of a loop apart, so that the loop has no wrap.
     std::size_t const n = points.size();
-    auto const put = [&](std::size_t j, std::size_t next) {
-      T const h = knots[j + 1] - knots[j];
-      PowerSegment<L, T, Q> const a =
-          hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
-      std::array<vec_type, 3>& u = upper[j];
-      for (std::size_t k = 0; k < 3; ++k) {
-        u[k] = a[k + 1];
-      }
-    };
     for (std::size_t j = 0; j + 1 < n; ++j) {
-      put(j, j + 1);
+      write_segment(j, j + 1);
     }
     if (count == n) {
-      put(n - 1, 0);
+      write_segment(n - 1, 0);
     }
     index = KnotIndex<T>(knots, buckets);
     return std::nullopt;
@@ -425,8 +420,7 @@ struct PiecewiseHermite {
       return {outside<0>(x), outside<1>(x), outside<2>(x), outside<3>(x)};
     }
     std::size_t const j = index.find(knots, x);
-    return {evaluate_in<0>(j, x), evaluate_in<1>(j, x), evaluate_in<2>(j, x),
-            evaluate_in<3>(j, x)};
+    return {evaluate_in<0>(j, x), evaluate_in<1>(j, x), evaluate_in<2>(j, x), evaluate_in<3>(j, x)};
   }
 
   // The value at x outside [t_min, t_max] (or NaN): a loop wraps, an open

@@ -81,13 +81,13 @@ class KnotIndex {
 
   // Fills `buckets` (bucket_count(knots.size() - 1) of them), which the
   // index then reads: it does not own them; not at all when the knots are
-  // 0, 1, 2, ... (the caller may say so: `known_integers`, and then they must be). Three passes without a branch
-  // on the data: every bucket empty; each interior knot counted in its
-  // bucket, from the last to the first so that the smallest one stays as
-  // the bucket's knot; the counts summed into each bucket's first segment.
-  // (One pass that walks buckets and knots together mispredicts wherever
-  // the knots are uneven: twice the time on centripetal knots.)
-  KnotIndex(std::span<T const> knots, std::span<Bucket> buckets, bool known_integers = false) noexcept
+  // 0, 1, 2, ... (the caller may say so: `known_integers`, and then they must be). Three passes
+  // without a branch on the data: every bucket empty; each interior knot counted in its bucket,
+  // from the last to the first so that the smallest one stays as the bucket's knot; the counts
+  // summed into each bucket's first segment. (One pass that walks buckets and knots together
+  // mispredicts wherever the knots are uneven: twice the time on centripetal knots.)
+  KnotIndex(std::span<T const> knots, std::span<Bucket> buckets,
+            bool known_integers = false) noexcept
       : buckets_(buckets) {
     std::size_t const segments = knots.size() - 1;
     std::size_t const count = 2 * segments;
@@ -165,7 +165,8 @@ class KnotIndex {
     }
     if (buckets_[b].knot == removed) {
       std::uint32_t const held = buckets_[b + 1].first - buckets_[b].first;
-      buckets_[b].knot = held > 0 ? knots[buckets_[b].first + 1] : std::numeric_limits<T>::infinity();
+      buckets_[b].knot =
+          held > 0 ? knots[buckets_[b].first + 1] : std::numeric_limits<T>::infinity();
     }
     return true;
   }

@@ -22,8 +22,8 @@ namespace crspline::detail {
                                                                    Extrapolation after,
                                                                    bool closed) noexcept {
   if (closed && (before != Extrapolation::clamp || after != Extrapolation::clamp)) {
-    return CurveError{ErrorCode::extrapolation_on_loop, before != Extrapolation::clamp ? 0u : 1u,
-                      0, 0};
+    return CurveError{ErrorCode::extrapolation_on_loop, before != Extrapolation::clamp ? 0u : 1u, 0,
+                      0};
   }
   return std::nullopt;
 }
