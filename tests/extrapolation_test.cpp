@@ -17,10 +17,8 @@
 #include "test_framework.hpp"
 
 using crspline::CatmullRomCurve;
-using crspline::CurveOptions;
 using crspline::Extrapolation;
 using crspline::test::near;
-using crspline::test::str;
 
 namespace {
 
@@ -260,8 +258,9 @@ TEMPLATE_TEST_CASE("sample(out, x0, x1) equals position at the evenly spaced par
       CHECK(out.back() == c.position(r.x1));
       std::vector<V> velocity(r.n);
       c.template sample<1>(std::span<V>(velocity), r.x0, r.x1);
-      T const mid_x = r.x0 + T(r.n / 2) * step;
-      CHECK(near(velocity[r.n / 2], c.template derivative<1>(mid_x),
+      std::size_t const mid = r.n / 2;
+      T const mid_x = r.x0 + T(mid) * step;
+      CHECK(near(velocity[mid], c.template derivative<1>(mid_x),
                  T(1e3) * std::numeric_limits<T>::epsilon() * T(30)));
     }
     // Over the whole domain it is sample(out), value for value.

@@ -333,7 +333,8 @@ class HermiteCurve {
   template <std::output_iterator<vec_type const&> Out>
   Out flatten(T tolerance, Out out) const {
     if (!(tolerance > T(0)) || !std::isfinite(tolerance)) {
-      detail::raise_argument("flatten: the tolerance must be positive and finite", tolerance);
+      detail::raise_argument("flatten: the tolerance must be positive and finite",
+                             static_cast<double>(tolerance));
     }
     if (core_.knots.empty()) {
       return out;
