@@ -274,5 +274,14 @@ TEMPLATE_TEST_CASE("sample(out, x0, x1) equals position at the evenly spaced par
     c.sample(std::span<V>(one), a + T(0.5), b);
     CHECK(one[0] == c.position(a + T(0.5)));
     c.sample(std::span<V>(), a, b);
+    // Infinite and NaN ends: the first sample is x0, the last x1, the rest one by one.
+    std::vector<V> far(5);
+    T const inf = std::numeric_limits<T>::infinity();
+    c.sample(std::span<V>(far), a, inf);
+    CHECK(far.front() == c.position(a));
+    CHECK(far.back() == c.position(inf));
+    c.sample(std::span<V>(far), std::numeric_limits<T>::quiet_NaN(), b);
+    CHECK(crspline::test::is_nan(far.front()));
+    CHECK(far.back() == c.position(b));
   }
 }

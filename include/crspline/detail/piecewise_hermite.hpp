@@ -544,7 +544,8 @@ struct PiecewiseHermite {
     T const lo = knots.front();
     T const hi = knots.back();
     T const step = (x1 - x0) / T(n - 1);
-    auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
+    // The first sample is x0 itself, even where 0 * step is NaN (x1 infinite).
+    auto const at = [&](std::size_t i) { return i == 0 ? x0 : x0 + T(i) * step; };
     std::size_t begin = 0;
     std::size_t end = 0;
     if (step > T(0) && std::isfinite(step) && std::isfinite(x0)) {
