@@ -52,6 +52,14 @@ struct Frame {
   }
 };
 
+// Grows the box lo..hi to hold every point.
+void extend(glm::dvec2& lo, glm::dvec2& hi, std::vector<glm::dvec2> const& points) {
+  for (auto const& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+}
+
 // The frame that fits the box lo..hi into the pixel rectangle at `at` of
 // size `size`, centred, with `margin` pixels inside it.
 Frame fit(glm::dvec2 lo, glm::dvec2 hi, glm::dvec2 at, glm::dvec2 size, double margin) {
@@ -113,15 +121,9 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
     crspline::CatmullRomCurve<2, double> const curve(points, {.alpha = style.alpha});
     std::vector<glm::dvec2> samples(400);
     curve.sample(samples);
-    for (auto const& p : samples) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    extend(lo, hi, samples);
   }
-  for (auto const& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
+  extend(lo, hi, points);
   // The inset: around the closest pair...
   std::size_t pair = 0;
   for (std::size_t j = 1; j + 1 < points.size(); ++j) {
@@ -135,10 +137,7 @@ std::string draw(std::vector<glm::dvec2> const& points, bool flattened_3d) {
   uniform.sample(std::span<glm::dvec2>(piece), uniform.knots()[pair], uniform.knots()[pair + 1]);
   glm::dvec2 piece_lo = piece.front();
   glm::dvec2 piece_hi = piece.front();
-  for (auto const& p : piece) {
-    piece_lo = glm::min(piece_lo, p);
-    piece_hi = glm::max(piece_hi, p);
-  }
+  extend(piece_lo, piece_hi, piece);
   glm::dvec2 const centre = 0.5 * (piece_lo + piece_hi);
   double const reach = std::max(0.75 * std::max(piece_hi.x - piece_lo.x, piece_hi.y - piece_lo.y),
                                 0.02 * glm::length(hi - lo));

@@ -20,6 +20,7 @@
 #include "detail/glm_vectors.hpp"
 #include "detail/scaling.hpp"
 #include "detail/segment_boxes.hpp"
+#include "detail/segment_lookup.hpp"
 #include "detail/vec_math.hpp"
 #include "error.hpp"
 
@@ -199,15 +200,8 @@ class Measured : public Curve {
       if (!std::isfinite(s)) {
         return quiet_nan();
       }
-      T r = std::fmod(s, total);
-      if (r < T(0)) {
-        r += total;
-      }
-      if (!(r < total)) {
-        r = T(0);
-      }
-      T const laps = std::round((s - r) / total);
-      return laps * (this->t_max() - this->t_min()) + parameter_in_lap(r);
+      detail::Laps<T> const laps = detail::whole_laps(s, total);
+      return laps.count * (this->t_max() - this->t_min()) + parameter_in_lap(laps.rest);
     }
     return parameter_in_lap(s);
   }
@@ -319,15 +313,8 @@ class Measured : public Curve {
   };
   [[nodiscard]] Lap lap(T x) const noexcept {
     T const lo = this->t_min();
-    T const period = this->t_max() - lo;
-    T r = std::fmod(x - lo, period);
-    if (r < T(0)) {
-      r += period;
-    }
-    if (!(r < period)) {
-      r = T(0);
-    }
-    return {std::round((x - lo - r) / period), std::min(lo + r, this->t_max())};
+    detail::Laps<T> const laps = detail::whole_laps(x - lo, this->t_max() - lo);
+    return {laps.count, std::min(lo + laps.rest, this->t_max())};
   }
 
   [[nodiscard]] std::size_t segments() const noexcept { return arc_.size() - 1; }

@@ -39,6 +39,48 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return std::pow(robust_length(d), alpha);
 }
 
+// The knot step |p(next) - p(j)|^alpha (alpha > 0) from point j into step,
+// or why there is none: the points coincide (or are too close to give a
+// representable step), or are too far apart for T.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> checked_knot_step(std::span<glm::vec<L, T, Q> const> points,
+                                                          std::size_t j, std::size_t next, T alpha,
+                                                          T& step) noexcept {
+  step = knot_step(points[next] - points[j], alpha);
+  if (step > T(0) && std::isfinite(step)) {
+    return std::nullopt;
+  }
+  T const distance = robust_length(points[next] - points[j]);
+  if (!std::isfinite(distance)) {
+    return CurveError{ErrorCode::not_representable, j, 0, 0};
+  }
+  return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+}
+
+// knots[j + 1] = knots[j] + step, or why it cannot be: the sum overflows, or
+// the positive step is lost against the size of the knot so far (uniform
+// knots past 2^digits; otherwise points j and next too close for it).
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<CurveError> append_knot(std::span<glm::vec<L, T, Q> const> points,
+                                                    std::span<T> knots, std::size_t j,
+                                                    std::size_t next, T step,
+                                                    bool uniform) noexcept {
+  knots[j + 1] = knots[j] + step;
+  if (!std::isfinite(knots[j + 1])) {
+    return CurveError{ErrorCode::not_representable, j, 0, 0};
+  }
+  if (knots[j + 1] > knots[j]) {
+    return std::nullopt;
+  }
+  if (uniform) {
+    return CurveError{ErrorCode::knot_precision_lost, j + 1,
+                      static_cast<std::size_t>(std::numeric_limits<T>::digits),
+                      static_cast<double>(knots[j])};
+  }
+  return CurveError{ErrorCode::zero_knot_interval, j, next,
+                    static_cast<double>(robust_length(points[next] - points[j]))};
+}
+
 // Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha into knots (one per
 // point, and the closing knot of a loop).
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -48,8 +90,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::size_t const n = points.size();
   std::size_t const intervals = knots.size() - 1;  // n - 1, or n for a loop
   knots[0] = T(0);
-  if (options.alpha == T(0) &&
-      intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
+  bool const uniform = options.alpha == T(0);
+  if (uniform && intervals < (std::size_t(1) << (std::numeric_limits<T>::digits - 1))) {
     // Uniform knots 0, 1, 2, ...: exact integers in T this far, as the sums below give.
     for (std::size_t j = 1; j <= intervals; ++j) {
       knots[j] = T(j);
@@ -59,29 +101,13 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   for (std::size_t j = 0; j < intervals; ++j) {
     std::size_t const next = j + 1 == n ? 0 : j + 1;
     T step(1);
-    if (options.alpha != T(0)) {
-      step = knot_step(points[next] - points[j], options.alpha);
-      if (!(step > T(0)) || !std::isfinite(step)) {
-        T const distance = robust_length(points[next] - points[j]);
-        if (!std::isfinite(distance)) {
-          return CurveError{ErrorCode::not_representable, j, 0, 0};
-        }
-        return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+    if (!uniform) {
+      if (auto e = checked_knot_step(points, j, next, options.alpha, step)) {
+        return e;
       }
     }
-    knots[j + 1] = knots[j] + step;
-    if (!std::isfinite(knots[j + 1])) {
-      return CurveError{ErrorCode::not_representable, j, 0, 0};
-    }
-    if (!(knots[j + 1] > knots[j])) {
-      // The step is positive but lost against the size of the knot so far.
-      if (options.alpha == T(0)) {
-        return CurveError{ErrorCode::knot_precision_lost, j + 1,
-                          static_cast<std::size_t>(std::numeric_limits<T>::digits),
-                          static_cast<double>(knots[j])};
-      }
-      return CurveError{ErrorCode::zero_knot_interval, j, next,
-                        static_cast<double>(robust_length(points[next] - points[j]))};
+    if (auto e = append_knot(points, knots, j, next, step, uniform)) {
+      return e;
     }
   }
   return std::nullopt;

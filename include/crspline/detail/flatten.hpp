@@ -16,6 +16,12 @@
 
 namespace crspline::detail {
 
+// The larger second difference of a cubic Bezier's controls: M in Wang's formula.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T second_difference(std::array<glm::vec<L, T, Q>, 4> const& b) noexcept {
+  return std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
+}
+
 // Wang's formula: the uniform pieces a cubic Bezier b0..b3 needs for every
 // piece to lie within `tolerance` of its chord, ceil(sqrt(3/4 M / tolerance))
 // with M the larger second difference of the control points. Capped (2^24
@@ -23,9 +29,7 @@ namespace crspline::detail {
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::size_t wang_pieces(std::array<glm::vec<L, T, Q>, 4> const& b,
                                       T tolerance) noexcept {
-  T const m =
-      std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
-  T const n = std::ceil(std::sqrt(T(0.75) * m / tolerance));
+  T const n = std::ceil(std::sqrt(T(0.75) * second_difference(b) / tolerance));
   constexpr T cap = T(1 << 24);
   return n >= T(1) ? static_cast<std::size_t>(std::min(n, cap)) : 1;
 }
@@ -48,8 +52,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // the controls' offsets from the chord's thirds, at most 3/4 max |e|.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T chord_error(std::array<glm::vec<L, T, Q>, 4> const& c) noexcept {
-  T const m =
-      std::max(glm::length(c[0] - T(2) * c[1] + c[2]), glm::length(c[1] - T(2) * c[2] + c[3]));
+  T const m = second_difference(c);
   T const hull = std::max(distance_to_chord(c[1], c[0], c[3]), distance_to_chord(c[2], c[0], c[3]));
   T const e = std::max(glm::length(c[1] - (T(2) * c[0] + c[3]) / T(3)),
                        glm::length(c[2] - (c[0] + T(2) * c[3]) / T(3)));

@@ -197,32 +197,23 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
         core.knots[j] = T(j);
       }
     }
+    std::span<vec_type const> const points(core.points);
     for (std::size_t j = first; j < count && !uniform; ++j) {
       std::size_t const next = j + 1 == m ? 0 : j + 1;
       T step(1);
+      std::optional<CurveError> e;
       if (is_changed(j)) {
-        step = knot_step(core.points[next] - core.points[j], alpha);
-        if (!(step > T(0)) || !std::isfinite(step)) {
-          T const distance = robust_length(core.points[next] - core.points[j]);
-          undo();
-          if (!std::isfinite(distance)) {
-            return CurveError{ErrorCode::not_representable, j, 0, 0};
-          }
-          return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
-        }
+        e = checked_knot_step(points, j, next, alpha, step);
       } else {
         std::size_t const o = old_interval(j);
         step = old_knots[o + 1] - old_knots[o];
       }
-      core.knots[j + 1] = core.knots[j] + step;
-      if (!std::isfinite(core.knots[j + 1]) || !(core.knots[j + 1] > core.knots[j])) {
-        bool const overflow = !std::isfinite(core.knots[j + 1]);
-        T const distance = robust_length(core.points[next] - core.points[j]);
+      if (!e) {
+        e = append_knot(points, core.knots, j, next, step, false);
+      }
+      if (e) {
         undo();
-        if (overflow) {
-          return CurveError{ErrorCode::not_representable, j, 0, 0};
-        }
-        return CurveError{ErrorCode::zero_knot_interval, j, next, static_cast<double>(distance)};
+        return e;
       }
     }
   }

@@ -487,14 +487,7 @@ struct PiecewiseHermite {
     if (!std::isfinite(offset)) {
       return vec_type(quiet_nan());
     }
-    T r = std::fmod(offset, period);
-    if (r < T(0)) {
-      r += period;
-    }
-    if (r >= period) {
-      r = T(0);
-    }
-    T const laps = std::round((offset - r) / period);
+    auto const [laps, r] = whole_laps(offset, period);
     bool const backwards = mode == Extrapolation::oscillate && std::fmod(laps, T(2)) != T(0);
     T const at = backwards ? hi - r : std::min(lo + r, hi);
     vec_type value = evaluate_in<Order>(index.find(knots, at), at);

@@ -36,6 +36,26 @@ template <scalar T>
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+// A finite offset as whole periods and the rest in [0, period): the lap
+// arithmetic of the cycling extrapolation modes and of a loop's arc lengths.
+template <scalar T>
+struct Laps {
+  T count;
+  T rest;
+};
+
+template <scalar T>
+[[nodiscard]] Laps<T> whole_laps(T offset, T period) noexcept {
+  T rest = std::fmod(offset, period);
+  if (rest < T(0)) {
+    rest += period;
+  }
+  if (!(rest < period)) {
+    rest = T(0);
+  }
+  return {std::round((offset - rest) / period), rest};
+}
+
 // x clamped (open) or wrapped (closed) into [lo, hi]; NaN stays NaN.
 template <scalar T>
 [[nodiscard]] T into_domain(T x, T lo, T hi, bool closed) noexcept {
