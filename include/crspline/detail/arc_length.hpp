@@ -49,7 +49,8 @@ struct Velocity {
   }
 
   // The same at t[0 .. n-1], into out: the squared speeds in a loop
-  // without calls, which the compiler vectorizes, then their roots.
+  // without calls, which the compiler vectorizes, then their roots, also
+  // several at a time.
   void scaled_speeds(T const* t, T* out, std::size_t n) const noexcept {
     for (std::size_t i = 0; i < n; ++i) {
       T squares(0);
@@ -59,9 +60,7 @@ struct Velocity {
       }
       out[i] = squares;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      out[i] = std::sqrt(out[i]);
-    }
+    sqrt_each(out, n);
   }
 };
 

@@ -62,15 +62,25 @@ template <scalar T, std::size_t N>
 }
 
 // The bracketed root of p in [lo, hi] (p changes sign once inside; b its
-// Bernstein coefficients there) to the last bits of T: Newton steps,
-// replaced by bisection whenever one would leave the shrinking bracket or
-// fails to halve it.
+// Bernstein coefficients there) to the last bits of T: Newton steps, each
+// at most half the one before, replaced by bisection whenever one would
+// leave the shrinking bracket or shrink more slowly than that (the
+// safeguard of Numerical Recipes' rtsafe). The search ends at a t where p
+// is within the rounding error of its own evaluation (there Horner's sign
+// says nothing more), or after a Newton step of at most two units in the
+// last place (near a simple root the next would be far smaller still).
+// Newton converging from one side never shrinks the bracket from the
+// other, so waiting for the bracket to close would bisect once per bit.
 template <scalar T, std::size_t N>
 [[nodiscard]] T refine_root(std::array<T, N> const& c, std::array<T, N> const& b, T lo,
                             T hi) noexcept {
   std::array<T, N - 1> d{};
-  for (std::size_t k = 1; k < N; ++k) {
-    d[k - 1] = T(k) * c[k];
+  std::array<T, N> magnitudes{};
+  for (std::size_t k = 0; k < N; ++k) {
+    magnitudes[k] = std::fabs(c[k]);
+    if (k > 0) {
+      d[k - 1] = T(k) * c[k];
+    }
   }
   // Which way p crosses: just right of lo p has the sign of the first
   // non-zero Bernstein coefficient. The values at the ends can say nothing
@@ -84,11 +94,14 @@ template <scalar T, std::size_t N>
       break;
     }
   }
+  T const ulps = T(2) * std::numeric_limits<T>::epsilon();
+  // Horner's rounding error is below 2 N eps sum |c_k| |t|^k.
+  T const noise = T(2 * N) * std::numeric_limits<T>::epsilon();
   T t = lo + (hi - lo) / T(2);
-  T width = hi - lo;
+  T step_before = hi - lo;  // the length of the step before this one
   for (int i = 0; i < 2 * std::numeric_limits<T>::digits; ++i) {
     T const f = horner(c, t);
-    if (f == T(0)) {
+    if (std::fabs(f) <= noise * horner(magnitudes, std::fabs(t))) {
       return t;
     }
     if ((f < T(0)) == rising) {
@@ -98,13 +111,17 @@ template <scalar T, std::size_t N>
     }
     T const slope = horner(d, t);
     T next = slope != T(0) ? t - f / slope : lo;
-    if (!(next > lo && next < hi) || hi - lo > width / T(2)) {
+    bool const newton = next > lo && next < hi && std::fabs(next - t) <= step_before / T(2);
+    if (!newton) {
       next = lo + (hi - lo) / T(2);
     }
-    width = hi - lo;
     if (!(next > lo && next < hi) || next == t) {
       return next == t ? t : lo + (hi - lo) / T(2);
     }
+    if (newton && std::fabs(next - t) <= ulps * std::fabs(next)) {
+      return next;
+    }
+    step_before = std::fabs(next - t);
     t = next;
   }
   return t;

@@ -42,23 +42,28 @@ struct RuleResult {
 
 // Both rules over [a, b] for f, with 21 evaluations: all 21 abscissae first,
 // then f at all of them (in one call to f.many where f has it, a loop the
-// compiler can vectorize), then the sums.
+// compiler can vectorize), then the sums. f.many gets three copies of the
+// centre more, 24 in all, so that vectors of 4 or 8 cover them with no
+// scalar remainder.
 template <scalar T, typename F>
 [[nodiscard]] RuleResult<T> gauss_kronrod(F const& f, T a, T b) noexcept {
   T const half = (b - a) / T(2);
   T const mid = a + half;
-  std::array<T, 21> x{};
+  std::array<T, 24> x{};
   x[0] = mid;
   for (std::size_t i = 0; i < 10; ++i) {
     T const offset = half * T(kronrod_nodes[i]);
     x[2 * i + 1] = mid - offset;
     x[2 * i + 2] = mid + offset;
   }
-  std::array<T, 21> y{};
+  x[21] = mid;
+  x[22] = mid;
+  x[23] = mid;
+  std::array<T, 24> y{};
   if constexpr (requires { f.many(x.data(), y.data(), x.size()); }) {
     f.many(x.data(), y.data(), x.size());
   } else {
-    for (std::size_t k = 0; k < x.size(); ++k) {
+    for (std::size_t k = 0; k < 21; ++k) {
       y[k] = f(x[k]);
     }
   }

@@ -12,6 +12,12 @@
 #include "../concepts.hpp"
 #include "glm_vectors.hpp"
 
+#if defined(__SSE2__) || defined(_M_X64)
+#  include <immintrin.h>
+#elif defined(__ARM_NEON) && defined(__aarch64__)
+#  include <arm_neon.h>
+#endif
+
 namespace crspline::detail {
 
 // The larger and the smaller of two numbers, one instruction each where
@@ -24,6 +30,50 @@ template <scalar T>
 template <scalar T>
 [[nodiscard]] constexpr T smaller(T a, T b) noexcept {
   return b < a ? b : a;
+}
+
+// x[i] = sqrt(x[i]) for i < n, several at a time. Compilers keep
+// std::sqrt scalar inside a loop unless told that errno need not be set
+// (-fno-math-errno), so the vector instructions are written out here: they
+// round exactly as std::sqrt does, and give NaN for NaN and negatives.
+template <scalar T>
+void sqrt_each(T* x, std::size_t n) noexcept {
+  // How many lanes the instructions below take at once; 1 where there are none.
+  constexpr std::size_t lanes = [] {
+#if defined(__AVX__)
+    return std::size_t(32 / sizeof(T));
+#elif defined(__SSE2__) || defined(_M_X64) || (defined(__ARM_NEON) && defined(__aarch64__))
+    return std::size_t(16 / sizeof(T));
+#else
+    return std::size_t(1);
+#endif
+  }();
+  constexpr bool vector = lanes > 1 && (std::is_same_v<T, float> || std::is_same_v<T, double>);
+  std::size_t const whole = vector ? n - n % lanes : 0;
+  for (std::size_t i = 0; i < whole; i += lanes) {
+#if defined(__AVX__)
+    if constexpr (std::is_same_v<T, float>) {
+      _mm256_storeu_ps(x + i, _mm256_sqrt_ps(_mm256_loadu_ps(x + i)));
+    } else if constexpr (std::is_same_v<T, double>) {
+      _mm256_storeu_pd(x + i, _mm256_sqrt_pd(_mm256_loadu_pd(x + i)));
+    }
+#elif defined(__SSE2__) || defined(_M_X64)
+    if constexpr (std::is_same_v<T, float>) {
+      _mm_storeu_ps(x + i, _mm_sqrt_ps(_mm_loadu_ps(x + i)));
+    } else if constexpr (std::is_same_v<T, double>) {
+      _mm_storeu_pd(x + i, _mm_sqrt_pd(_mm_loadu_pd(x + i)));
+    }
+#elif defined(__ARM_NEON) && defined(__aarch64__)
+    if constexpr (std::is_same_v<T, float>) {
+      vst1q_f32(x + i, vsqrtq_f32(vld1q_f32(x + i)));
+    } else if constexpr (std::is_same_v<T, double>) {
+      vst1q_f64(x + i, vsqrtq_f64(vld1q_f64(x + i)));
+    }
+#endif
+  }
+  for (std::size_t i = whole; i < n; ++i) {
+    x[i] = std::sqrt(x[i]);
+  }
 }
 
 // The index of the first non-finite component, or L when all are finite.
