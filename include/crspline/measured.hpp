@@ -59,7 +59,8 @@ template <scalar T>
 inline constexpr T minimum_length_tolerance = T(8) * std::numeric_limits<T>::epsilon();
 
 /// @brief A curve together with what its geometry queries need: an arc-length
-/// table, the speed minima of each segment and a tree of exact segment boxes.
+/// table, the speed minima of each segment, a tree of segment boxes and the
+/// curve's exact bounds.
 ///
 /// It is publicly the curve, so every evaluation call works unchanged; build
 /// it from a curve, copied or moved: `crspline::Measured m(curve)`. The tables
@@ -249,7 +250,8 @@ class Measured : public Curve {
 
   /// @brief The point of the curve nearest q, exactly: per segment, the roots
   /// of (c(t) - q) . c'(t) (degree 5) and the ends, over the segments whose
-  /// exact bounding box is nearer than the best point found so far, found
+  /// box (that of its Bezier control points, which holds it) is nearer than
+  /// the best point found so far, found
   /// through a tree of boxes over consecutive segments (O(log n) typical;
   /// every segment when all are equally near, as at the centre of a circle).
   ///
@@ -293,8 +295,7 @@ class Measured : public Curve {
     if (arc_.empty()) {
       return {vec_type(quiet_nan()), vec_type(quiet_nan())};
     }
-    // The box tree's root already holds the union of the segments' boxes.
-    return {tree_.lo(), tree_.hi()};
+    return bounds_;
   }
 
  private:
@@ -333,6 +334,7 @@ class Measured : public Curve {
     std::vector<detail::SpeedMinima<T>> minima(count);
     std::vector<vec_type> lo(count);
     std::vector<vec_type> hi(count);
+    Box<L, T, Q> bounds{this->segment(0).p0, this->segment(0).p0};
     // The chords give the scale of each segment's length cheaply: arc[j + 1]
     // holds segment j's chord until its length replaces it.
     T chords(0);
@@ -340,6 +342,10 @@ class Measured : public Curve {
       auto const s = this->segment(j);
       arc[j + 1] = detail::robust_length(s.p1 - s.p0);
       chords += arc[j + 1];
+      for (glm::length_t c = 0; c < L; ++c) {
+        bounds.min[c] = detail::smaller(bounds.min[c], s.p1[c]);
+        bounds.max[c] = detail::larger(bounds.max[c], s.p1[c]);
+      }
     }
     // Lengths to the default tolerance, relative to each segment's chord (or
     // to the mean chord, for segments much shorter than it).
@@ -349,14 +355,30 @@ class Measured : public Curve {
       auto const power = this->segment(j).to_power();
       detail::Velocity<L, T, Q> const v(power);
       minima[j] = detail::speed_minima(v);
-      detail::segment_box(power, lo[j], hi[j]);
+      detail::hull_box(power, lo[j], hi[j]);
       T const scale = std::fmax(arc[j + 1], chords / T(count));
       arc[j + 1] = arc[j] + detail::segment_length(v, minima[j], T(0), T(1), tolerance * scale);
       if (!std::isfinite(arc[j + 1])) {
         return CurveError{ErrorCode::length_not_representable, j, 0, 0};
       }
     }
+    // The curve's extremes on each axis are at ends of segments (the points,
+    // taken above) or where a segment turns back; only a segment whose hull
+    // reaches beyond the extremes so far can move them.
+    for (std::size_t j = 0; j < count; ++j) {
+      for (glm::length_t c = 0; c < L; ++c) {
+        if (lo[j][c] < bounds.min[c] || hi[j][c] > bounds.max[c]) {
+          auto const a = this->segment(j).to_power();
+          T low;
+          T high;
+          detail::axis_range<T>({a[0][c], a[1][c], a[2][c], a[3][c]}, low, high);
+          bounds.min[c] = detail::smaller(bounds.min[c], low);
+          bounds.max[c] = detail::larger(bounds.max[c], high);
+        }
+      }
+    }
     tree_ = detail::BoxTree<L, T, Q>(lo, hi);
+    bounds_ = bounds;
     arc_ = std::move(arc);
     minima_ = std::move(minima);
     box_lo_ = std::move(lo);
@@ -405,9 +427,10 @@ class Measured : public Curve {
 
   std::vector<T> arc_;                          // arc length up to each knot
   std::vector<detail::SpeedMinima<T>> minima_;  // where each segment's speed dips
-  std::vector<vec_type> box_lo_;                // exact box of each segment
+  std::vector<vec_type> box_lo_;                // hull box of each segment
   std::vector<vec_type> box_hi_;
   detail::BoxTree<L, T, Q> tree_;  // over box_lo_, box_hi_
+  Box<L, T, Q> bounds_{};          // the exact box of the whole curve
 };
 
 /// @brief `crspline::Measured m(curve)` measures a copy of the curve,

@@ -40,25 +40,49 @@ struct RuleResult {
   T gauss;    // the embedded 10-point estimate; |kronrod - gauss| bounds the error
 };
 
-// Both rules over [a, b] for f, with 21 evaluations: all 21 abscissae first,
+// The rules laid out for gauss_kronrod's loops: 24 nodes on [-1, 1] (the
+// centre, then each node's mirror image and itself, then three more copies
+// of the centre, so that vectors of 4 or 8 cover them with no remainder),
+// and each rule's weight for each of them (zero for the copies, and for the
+// nodes the Gauss rule does not use).
+template <scalar T>
+struct KronrodLayout {
+  std::array<T, 24> node{};
+  std::array<T, 24> kronrod{};
+  std::array<T, 24> gauss{};
+};
+
+template <scalar T>
+inline constexpr KronrodLayout<T> kronrod_layout = [] {
+  KronrodLayout<T> r;
+  r.kronrod[0] = T(kronrod_weights[10]);
+  for (std::size_t i = 0; i < 10; ++i) {
+    r.node[2 * i + 1] = -T(kronrod_nodes[i]);
+    r.node[2 * i + 2] = T(kronrod_nodes[i]);
+    r.kronrod[2 * i + 1] = T(kronrod_weights[i]);
+    r.kronrod[2 * i + 2] = T(kronrod_weights[i]);
+    if (i % 2 == 1) {
+      r.gauss[2 * i + 1] = T(gauss_weights[i / 2]);
+      r.gauss[2 * i + 2] = T(gauss_weights[i / 2]);
+    }
+  }
+  return r;
+}();
+
+// Both rules over [a, b] for f, with 21 evaluations: all abscissae first,
 // then f at all of them (in one call to f.many where f has it, a loop the
-// compiler can vectorize), then the sums. f.many gets three copies of the
-// centre more, 24 in all, so that vectors of 4 or 8 cover them with no
-// scalar remainder.
+// compiler can vectorize), then both weighted sums in eight running sums
+// each, lane by lane, added up at the end: one long chain of additions
+// would wait on every one before it.
 template <scalar T, typename F>
 [[nodiscard]] RuleResult<T> gauss_kronrod(F const& f, T a, T b) noexcept {
+  KronrodLayout<T> const& rule = kronrod_layout<T>;
   T const half = (b - a) / T(2);
   T const mid = a + half;
   std::array<T, 24> x{};
-  x[0] = mid;
-  for (std::size_t i = 0; i < 10; ++i) {
-    T const offset = half * T(kronrod_nodes[i]);
-    x[2 * i + 1] = mid - offset;
-    x[2 * i + 2] = mid + offset;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k] = mid + half * rule.node[k];
   }
-  x[21] = mid;
-  x[22] = mid;
-  x[23] = mid;
   std::array<T, 24> y{};
   if constexpr (requires { f.many(x.data(), y.data(), x.size()); }) {
     f.many(x.data(), y.data(), x.size());
@@ -66,17 +90,21 @@ template <scalar T, typename F>
     for (std::size_t k = 0; k < 21; ++k) {
       y[k] = f(x[k]);
     }
+    y[21] = y[22] = y[23] = y[0];  // weight zero; finite where the rest is
   }
-  T kronrod = T(kronrod_weights[10]) * y[0];
-  T gauss(0);  // the 10-point rule has no centre node
-  for (std::size_t i = 0; i < 10; ++i) {
-    T const sum = y[2 * i + 1] + y[2 * i + 2];
-    kronrod += T(kronrod_weights[i]) * sum;
-    if (i % 2 == 1) {
-      gauss += T(gauss_weights[i / 2]) * sum;
+  constexpr std::size_t lanes = 8;
+  std::array<T, lanes> kronrod{};
+  std::array<T, lanes> gauss{};
+  for (std::size_t k = 0; k < y.size(); k += lanes) {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      kronrod[l] += rule.kronrod[k + l] * y[k + l];
+      gauss[l] += rule.gauss[k + l] * y[k + l];
     }
   }
-  return {kronrod * half, gauss * half};
+  auto const total = [](std::array<T, lanes> const& v) {
+    return ((v[0] + v[4]) + (v[1] + v[5])) + ((v[2] + v[6]) + (v[3] + v[7]));
+  };
+  return {total(kronrod) * half, total(gauss) * half};
 }
 
 // The integral of f over [a, b] to an absolute error of about tolerance, by

@@ -1,11 +1,13 @@
 /// @file
-/// @brief Exact boxes of segments, distances to boxes, and a box tree over consecutive segments.
+/// @brief Exact coordinate ranges and hull boxes of segments, distances to boxes, and a box tree
+/// over consecutive segments.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -18,29 +20,47 @@
 
 namespace crspline::detail {
 
-// The segment's exact axis-aligned box: the ends, and on each axis the
-// extrema where that coordinate's derivative a1 + 2 a2 t + 3 a3 t^2 vanishes.
+// The exact range of one coordinate p(t) = p[0] + p[1] t + p[2] t^2 +
+// p[3] t^3 over [0, 1]: the ends, and the extrema where p'(t) vanishes.
+template <scalar T>
+void axis_range(std::array<T, 4> const& p, T& low, T& high) noexcept {
+  low = smaller(p[0], horner(p, T(1)));
+  high = larger(p[0], horner(p, T(1)));
+  // The roots do not change when all three coefficients are scaled, and
+  // scaled they can be squared without overflow or underflow.
+  T const largest = larger(larger(std::fabs(p[1]), std::fabs(T(2) * p[2])), std::fabs(T(3) * p[3]));
+  T const s = PowerOfTwo<T>::for_magnitude(largest).factor;
+  quadratic_roots(T(3) * p[3] * s, T(2) * p[2] * s, p[1] * s, [&](T t) {
+    if (t > T(0) && t < T(1)) {
+      T const v = horner(p, t);
+      low = smaller(low, v);
+      high = larger(high, v);
+    }
+  });
+}
+
+// The box of the segment's Bezier control points, which holds the segment
+// (the convex hull property): exact on every axis along which the segment
+// is monotone, wider where it turns back, and found with no roots (a fifth
+// of the exact box's time on a random walk). It is widened by the rounding
+// of the control points and of evaluated positions, and kept finite. Written
+// component by component: GLM 0.9.9's glm::min, glm::max and glm::abs made
+// it three times slower where only SSE2 is enabled.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-void segment_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
-                 glm::vec<L, T, Q>& hi) noexcept {
+void hull_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
+              glm::vec<L, T, Q>& hi) noexcept {
+  T const third = T(1) / T(3);
+  T const rounding = T(8) * std::numeric_limits<T>::epsilon();
+  T const most = std::numeric_limits<T>::max();
   for (glm::length_t c = 0; c < L; ++c) {
-    std::array<T, 4> const p{a[0][c], a[1][c], a[2][c], a[3][c]};
-    T low = smaller(p[0], horner(p, T(1)));
-    T high = larger(p[0], horner(p, T(1)));
-    // The roots do not change when all three coefficients are scaled, and
-    // scaled they can be squared without overflow or underflow.
-    T const largest =
-        larger(larger(std::fabs(p[1]), std::fabs(T(2) * p[2])), std::fabs(T(3) * p[3]));
-    T const s = PowerOfTwo<T>::for_magnitude(largest).factor;
-    quadratic_roots(T(3) * p[3] * s, T(2) * p[2] * s, p[1] * s, [&](T t) {
-      if (t > T(0) && t < T(1)) {
-        T const v = horner(p, t);
-        low = smaller(low, v);
-        high = larger(high, v);
-      }
-    });
-    lo[c] = low;
-    hi[c] = high;
+    T const b0 = a[0][c];
+    T const b1 = b0 + a[1][c] * third;
+    T const b2 = b0 + (T(2) * a[1][c] + a[2][c]) * third;
+    T const b3 = b0 + (a[1][c] + (a[2][c] + a[3][c]));
+    T const room = rounding * (std::fabs(a[0][c]) + std::fabs(a[1][c]) + std::fabs(a[2][c]) +
+                               std::fabs(a[3][c]));
+    lo[c] = larger(smaller(smaller(b0, b3), smaller(b1, b2)) - room, -most);
+    hi[c] = smaller(larger(larger(b0, b3), larger(b1, b2)) + room, most);
   }
 }
 
