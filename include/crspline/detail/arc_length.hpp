@@ -52,13 +52,20 @@ struct Velocity {
   // without calls, which the compiler vectorizes, then their roots, also
   // several at a time.
   void scaled_speeds(T const* t, T* out, std::size_t n) const noexcept {
+    // Axis by axis over all parameters: each pass is one plain loop with
+    // its three coefficients broadcast (parameter by parameter, GCC built
+    // the vectors lane by lane).
     for (std::size_t i = 0; i < n; ++i) {
-      T squares(0);
-      for (glm::length_t c = 0; c < L; ++c) {
-        T const v = d[0][c] + t[i] * (d[1][c] + t[i] * d[2][c]);
-        squares += v * v;
+      out[i] = T(0);
+    }
+    for (glm::length_t c = 0; c < L; ++c) {
+      T const d0 = d[0][c];
+      T const d1 = d[1][c];
+      T const d2 = d[2][c];
+      for (std::size_t i = 0; i < n; ++i) {
+        T const v = d0 + t[i] * (d1 + t[i] * d2);
+        out[i] += v * v;
       }
-      out[i] = squares;
     }
     sqrt_each(out, n);
   }

@@ -81,6 +81,49 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                     static_cast<double>(robust_length(points[next] - points[j]))};
 }
 
+// make_knots for alpha 0.5 and 1, the same values in three passes without
+// branches: the squared distances, their roots several at a time
+// (sqrt_each), and the running sum. False, with knots to be overwritten,
+// where a squared distance is not a normal number or a sum does not grow:
+// the step by step loop then finds which and says why.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] bool fast_knots(std::span<glm::vec<L, T, Q> const> points, T alpha,
+                              std::span<T> knots) noexcept {
+  std::size_t const n = points.size();
+  std::size_t const intervals = knots.size() - 1;
+  std::span<T> const steps = knots.subspan(1);
+  T low = std::numeric_limits<T>::infinity();
+  T high(0);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    glm::vec<L, T, Q> const d = points[j + 1] - points[j];
+    steps[j] = glm::dot(d, d);
+  }
+  if (intervals == n) {
+    glm::vec<L, T, Q> const d = points[0] - points[n - 1];
+    steps[n - 1] = glm::dot(d, d);
+  }
+  for (T const d2 : steps) {
+    low = smaller(low, d2);
+    high = larger(high, d2);
+  }
+  // NaN fails both tests.
+  if (!(low >= std::numeric_limits<T>::min() && high <= std::numeric_limits<T>::max())) {
+    return false;
+  }
+  sqrt_each(steps.data(), steps.size());
+  if (alpha == T(0.5)) {
+    sqrt_each(steps.data(), steps.size());
+  }
+  knots[0] = T(0);
+  bool grows = true;
+  for (std::size_t j = 0; j < intervals; ++j) {
+    T const next = knots[j] + knots[j + 1];
+    grows &= next > knots[j];
+    knots[j + 1] = next;
+  }
+  return grows && std::isfinite(knots[intervals]);
+}
+
 // Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha into knots (one per
 // point, and the closing knot of a loop).
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -96,6 +139,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     for (std::size_t j = 1; j <= intervals; ++j) {
       knots[j] = T(j);
     }
+    return std::nullopt;
+  }
+  if ((options.alpha == T(0.5) || options.alpha == T(1)) &&
+      fast_knots(points, options.alpha, knots)) {
     return std::nullopt;
   }
   for (std::size_t j = 0; j < intervals; ++j) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "../concepts.hpp"
 #include "../config.hpp"
@@ -41,12 +42,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   constexpr basis_matrix<T> const& m = hermite_matrix<T>;
   static_assert(m[1][0] == -m[1][2] && m[2][0] == -m[2][2] && m[3][0] == -m[3][2]);
   glm::vec<L, T, Q> const chord = p1 - p0;
-  PowerSegment<L, T, Q> a{p0, glm::vec<L, T, Q>(T(0)), glm::vec<L, T, Q>(T(0)),
-                          glm::vec<L, T, Q>(T(0))};
-  for (std::size_t p = 1; p < 4; ++p) {
-    a[p] = m[p][2] * chord + m[p][1] * m0 + m[p][3] * m1;
-  }
-  return a;
+  // Row p is m[p][2] chord + m[p][1] m0 + m[p][3] m1, in that order, with
+  // the matrix's zero entries left out at compile time (a product with 0
+  // is not 0 to the compiler, which must allow for infinities), starting
+  // from -0, which adding leaves any value as it is.
+  auto const row = [&]<std::size_t p>(std::integral_constant<std::size_t, p>) {
+    glm::vec<L, T, Q> sum(T(-0.0));
+    if constexpr (m[p][2] != T(0)) {
+      sum = sum + m[p][2] * chord;
+    }
+    if constexpr (m[p][1] != T(0)) {
+      sum = sum + m[p][1] * m0;
+    }
+    if constexpr (m[p][3] != T(0)) {
+      sum = sum + m[p][3] * m1;
+    }
+    return sum;
+  };
+  return {p0, row(std::integral_constant<std::size_t, 1>{}),
+          row(std::integral_constant<std::size_t, 2>{}),
+          row(std::integral_constant<std::size_t, 3>{})};
 }
 
 // p! / (p - Order)!: what differentiating t^p Order times leaves in front.

@@ -95,9 +95,15 @@ template <scalar T, typename F>
   constexpr std::size_t lanes = 8;
   std::array<T, lanes> kronrod{};
   std::array<T, lanes> gauss{};
+  // Two loops: in one, GCC paired each Kronrod term with its Gauss term
+  // and spent more shuffling them than adding.
   for (std::size_t k = 0; k < y.size(); k += lanes) {
     for (std::size_t l = 0; l < lanes; ++l) {
       kronrod[l] += rule.kronrod[k + l] * y[k + l];
+    }
+  }
+  for (std::size_t k = 0; k < y.size(); k += lanes) {
+    for (std::size_t l = 0; l < lanes; ++l) {
       gauss[l] += rule.gauss[k + l] * y[k + l];
     }
   }
