@@ -3,6 +3,7 @@
 /// tangents from the neighbours.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -81,47 +82,50 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                     static_cast<double>(robust_length(points[next] - points[j]))};
 }
 
-// make_knots for alpha 0.5 and 1, the same values in three passes without
-// branches: the squared distances, their roots several at a time
-// (sqrt_each), and the running sum. False, with knots to be overwritten,
-// where a squared distance is not a normal number or a sum does not grow:
-// the step by step loop then finds which and says why.
+// make_knots for alpha 0.5 and 1, the same values without a branch on the
+// data: blocks of 256 steps, each the squared distances, their roots
+// several at a time (sqrt_each), and the running sum, while the block is
+// in the L1 cache. False, with knots to be overwritten, where a squared
+// distance is not a normal number or a sum does not grow: the step by step
+// loop then finds which and says why.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] bool fast_knots(std::span<glm::vec<L, T, Q> const> points, T alpha,
                               std::span<T> knots) noexcept {
   std::size_t const n = points.size();
   std::size_t const intervals = knots.size() - 1;
-  std::span<T> const steps = knots.subspan(1);
+  constexpr std::size_t block = 256;
   T low = std::numeric_limits<T>::infinity();
   T high(0);
-  for (std::size_t j = 0; j + 1 < n; ++j) {
-    glm::vec<L, T, Q> const d = points[j + 1] - points[j];
-    steps[j] = glm::dot(d, d);
-  }
-  if (intervals == n) {
-    glm::vec<L, T, Q> const d = points[0] - points[n - 1];
-    steps[n - 1] = glm::dot(d, d);
-  }
-  for (T const d2 : steps) {
-    low = smaller(low, d2);
-    high = larger(high, d2);
+  bool grows = true;
+  knots[0] = T(0);
+  for (std::size_t first = 0; first < intervals; first += block) {
+    std::size_t const last = std::min(first + block, intervals);
+    std::span<T> const steps = knots.subspan(first + 1, last - first);
+    for (std::size_t j = first; j < std::min(last, n - 1); ++j) {
+      glm::vec<L, T, Q> const d = points[j + 1] - points[j];
+      steps[j - first] = glm::dot(d, d);
+    }
+    if (last == n) {
+      glm::vec<L, T, Q> const d = points[0] - points[n - 1];  // a loop's closing step
+      steps[n - 1 - first] = glm::dot(d, d);
+    }
+    for (T const d2 : steps) {
+      low = smaller(low, d2);
+      high = larger(high, d2);
+    }
+    sqrt_each(steps.data(), steps.size());
+    if (alpha == T(0.5)) {
+      sqrt_each(steps.data(), steps.size());
+    }
+    for (std::size_t j = first; j < last; ++j) {
+      T const next = knots[j] + knots[j + 1];
+      grows &= next > knots[j];
+      knots[j + 1] = next;
+    }
   }
   // NaN fails both tests.
-  if (!(low >= std::numeric_limits<T>::min() && high <= std::numeric_limits<T>::max())) {
-    return false;
-  }
-  sqrt_each(steps.data(), steps.size());
-  if (alpha == T(0.5)) {
-    sqrt_each(steps.data(), steps.size());
-  }
-  knots[0] = T(0);
-  bool grows = true;
-  for (std::size_t j = 0; j < intervals; ++j) {
-    T const next = knots[j] + knots[j + 1];
-    grows &= next > knots[j];
-    knots[j + 1] = next;
-  }
-  return grows && std::isfinite(knots[intervals]);
+  bool const normal = low >= std::numeric_limits<T>::min() && high <= std::numeric_limits<T>::max();
+  return normal && grows && std::isfinite(knots[intervals]);
 }
 
 // Knots t0 = 0, t(j+1) = t(j) + |p(j+1) - p(j)|^alpha into knots (one per

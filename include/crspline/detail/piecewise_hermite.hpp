@@ -220,13 +220,21 @@ struct PiecewiseHermite {
 
   // Segment j's power form from its points, tangents and knots (next: the
   // point it ends at).
+  // Axis by axis, each value stored as it is made: from whole vectors GCC
+  // packed the nine results into one register, stored it on the stack and
+  // reloaded it in pieces (a store-forwarding stall per segment, half the
+  // construction time).
   void write_segment(std::size_t j, std::size_t next) noexcept {
+    using axis = glm::vec<1, T, Q>;
     T const h = knots[j + 1] - knots[j];
-    PowerSegment<L, T, Q> const a =
-        hermite_to_power(points[j], h * tangents[j], points[next], h * in_tangents[next]);
     std::array<vec_type, 3>& u = upper[j];
-    for (std::size_t k = 0; k < 3; ++k) {
-      u[k] = a[k + 1];
+    for (glm::length_t c = 0; c < L; ++c) {
+      PowerSegment<1, T, Q> const a =
+          hermite_to_power(axis(points[j][c]), axis(h * tangents[j][c]), axis(points[next][c]),
+                           axis(h * in_tangents[next][c]));
+      for (std::size_t k = 0; k < 3; ++k) {
+        u[k][c] = a[k + 1].x;
+      }
     }
   }
 
