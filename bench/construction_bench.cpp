@@ -2,6 +2,8 @@
 // constructor on the same points in the same run. vec3 float, centripetal
 // knots (alpha = 0.5, the costliest), a random walk of N points; every
 // curve copies the points, as Boost.Math's does when the caller keeps theirs.
+// The same in double, up to 16,777,216 points. Two floors: fresh_memory
+// (obtaining and first touching the memory) and store_floor (writing it).
 // Animation channels (double scalars on uneven key times): pchip, akima and
 // cubic_spline beside Boost.Math's pchip and makima constructors, which
 // take their own copies of the times and values.
@@ -76,10 +78,12 @@ std::atomic<std::int64_t> heap_bytes{0};
 
 namespace {
 
-using V = glm::vec3;
-using Curve = crspline::CatmullRomCurve<3, float>;
-
-std::vector<V> make_points(std::size_t n) { return bench::random_walk(n); }
+// The random walk, in T.
+template <typename T>
+std::vector<glm::vec<3, T>> make_points(std::size_t n) {
+  std::vector<glm::vec3> const walk = bench::random_walk(n);
+  return {walk.begin(), walk.end()};
+}
 
 void finish(benchmark::State& state, std::size_t points, std::int64_t held) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -98,20 +102,24 @@ std::int64_t held_by(Make const& make) {
   return held;
 }
 
+template <typename T>
 void crspline_build(benchmark::State& state) {
-  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
-  auto const make = [&] { return Curve(points, {.alpha = 0.5f}); };
+  auto const points = make_points<T>(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] { return crspline::CatmullRomCurve<3, T>(points, {.alpha = T(0.5)}); };
   for (auto _ : state) {
-    Curve const curve = make();
+    auto const curve = make();
     benchmark::DoNotOptimize(curve.segment_count());
   }
   finish(state, points.size(), held_by(make));
 }
 
 // The curve and its geometry tables together: what length() and closest() cost up front.
+template <typename T>
 void measured_build(benchmark::State& state) {
-  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
-  auto const make = [&] { return crspline::Measured(Curve(points, {.alpha = 0.5f})); };
+  auto const points = make_points<T>(static_cast<std::size_t>(state.range(0)));
+  auto const make = [&] {
+    return crspline::Measured(crspline::CatmullRomCurve<3, T>(points, {.alpha = T(0.5)}));
+  };
   for (auto _ : state) {
     auto const measured = make();
     benchmark::DoNotOptimize(measured.length());
@@ -120,14 +128,15 @@ void measured_build(benchmark::State& state) {
 }
 
 #if CRSPLINE_BENCH_BOOST
+template <typename T>
 void boost_build(benchmark::State& state) {
-  auto const points = make_points(static_cast<std::size_t>(state.range(0)));
+  auto const points = make_points<T>(static_cast<std::size_t>(state.range(0)));
   auto const make = [&] {
-    std::vector<std::array<float, 3>> copy(points.size());
+    std::vector<std::array<T, 3>> copy(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
       copy[i] = {points[i].x, points[i].y, points[i].z};
     }
-    return boost::math::catmull_rom<std::array<float, 3>>(std::move(copy), false, 0.5f);
+    return boost::math::catmull_rom<std::array<T, 3>>(std::move(copy), false, T(0.5));
   };
   for (auto _ : state) {
     auto const curve = make();
@@ -150,6 +159,25 @@ void fresh_memory(benchmark::State& state) {
       block[i] = 1;
     }
     benchmark::DoNotOptimize(block.get());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(points));
+  state.counters["heap_bytes_per_segment"] = 80;
+}
+
+// The floor under any build at this size once memory is reused: writing 80
+// bytes a point (what a crspline curve holds) into a block allocated once,
+// and nothing else. Where the block outgrows the caches this is the write
+// bandwidth, which no build of a curve that holds it can beat.
+void store_floor(benchmark::State& state) {
+  auto const points = static_cast<std::size_t>(state.range(0));
+  std::vector<float> block(20 * points);
+  float value = 0;
+  for (auto _ : state) {
+    value += 1;
+    std::fill(block.begin(), block.end(), value);
+    benchmark::DoNotOptimize(block.data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -226,11 +254,27 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->Arg(1024)->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
 }
 
+// Double also at 16,777,216 points. Float stops at a million: a float curve
+// of this walk's centripetal knots (they grow to about 0.9 a point) refuses
+// a few million points in, where a knot step falls below half a unit in the
+// last place of the knot (zero_knot_interval), and Boost.Math's would
+// silently merge the knots.
+void sizes_double(benchmark::internal::Benchmark* b) {
+  sizes(b);
+  b->Arg(16777216);
+}
+
 BENCHMARK(fresh_memory)->Apply(sizes);
-BENCHMARK(crspline_build)->Apply(sizes);
-BENCHMARK(measured_build)->Apply(sizes);
+BENCHMARK(store_floor)->Apply(sizes);
+BENCHMARK(crspline_build<float>)->Name("crspline_build")->Apply(sizes);
+BENCHMARK(measured_build<float>)->Name("measured_build")->Apply(sizes);
 #if CRSPLINE_BENCH_BOOST
-BENCHMARK(boost_build)->Apply(sizes);
+BENCHMARK(boost_build<float>)->Name("boost_build")->Apply(sizes);
+#endif
+BENCHMARK(crspline_build<double>)->Name("crspline_build_double")->Apply(sizes_double);
+BENCHMARK(measured_build<double>)->Name("measured_build_double")->Apply(sizes_double);
+#if CRSPLINE_BENCH_BOOST
+BENCHMARK(boost_build<double>)->Name("boost_build_double")->Apply(sizes_double);
 #endif
 BENCHMARK(pchip_build)->Apply(sizes);
 BENCHMARK(akima_build)->Apply(sizes);

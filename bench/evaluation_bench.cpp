@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -33,7 +34,10 @@ std::vector<V> make_points(std::size_t n) {
   V p(0);
   for (auto& q : points) {
     for (glm::length_t c = 0; c < V::length(); ++c) {
-      p[c] += step(rng) + typename V::value_type(0.5);  // drift, so points rarely coincide
+      // No drift: near the origin float resolves the steps of a million
+      // points (with a drift of 0.5 a step, the float centripetal curve's
+      // knots lost them before the millionth point).
+      p[c] += step(rng);
     }
     q = p;
   }
@@ -143,6 +147,26 @@ void glm_catmull_rom(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// The same at random parameters (those of the random single-point and
+// evaluate benchmarks, on the uniform curve's domain [0, n - 1]): the loop a
+// GLM user writes for random access, the index given by the parameter.
+template <typename V>
+void glm_catmull_rom_random(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  auto const xs = random_parameters<T>(T(0), T(points.size() - 1), false);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      auto const [a, b, c, d, u] = neighbours(points, xs[i]);
+      out[i] = glm::catmullRom(a, b, c, d, u);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 #if CRSPLINE_BENCH_BOOST
 // Boost.Math's centripetal catmull_rom: sequential or random parameters.
 template <typename V>
@@ -189,8 +213,10 @@ auto make_curve(std::size_t n, typename V::value_type alpha) {
 template <typename V>
 auto make_pchip(std::size_t n) {
   auto const points = make_points<V>(n);
-  auto const knots = make_curve<V>(n, typename V::value_type(0.5)).knots();
-  std::vector<typename V::value_type> const k(knots.begin(), knots.end());
+  // The curve outlives the span of its knots (a temporary's was unmapped
+  // before the copy at a million points).
+  auto const curve = make_curve<V>(n, typename V::value_type(0.5));
+  std::vector<typename V::value_type> const k(curve.knots().begin(), curve.knots().end());
   return crspline::pchip(k, points);
 }
 
@@ -276,7 +302,7 @@ template <typename V>
 void register_all(char const* name) {
   using T = typename V::value_type;
   auto const sizes = [](benchmark::internal::Benchmark* b) {
-    b->Arg(16)->Arg(1024)->Arg(65536)->Unit(benchmark::kMillisecond);
+    b->Arg(16)->Arg(1024)->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
   };
   std::string const suffix = std::string("/") + name;
   benchmark::RegisterBenchmark(("store_only" + suffix).c_str(), store_only<V>)
@@ -284,11 +310,24 @@ void register_all(char const* name) {
       ->Unit(benchmark::kMillisecond);
   sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));
+  sizes(benchmark::RegisterBenchmark(("glm_catmull_rom_random" + suffix).c_str(),
+                                     glm_catmull_rom_random<V>));
 #if CRSPLINE_BENCH_BOOST
-  sizes(benchmark::RegisterBenchmark(("boost_sequential" + suffix).c_str(),
-                                     [](benchmark::State& s) { boost_catmull_rom<V>(s, false); }));
-  sizes(benchmark::RegisterBenchmark(("boost_random" + suffix).c_str(),
-                                     [](benchmark::State& s) { boost_catmull_rom<V>(s, true); }));
+  // Boost.Math's float curve refuses a million of these points (its float
+  // knots stop growing: std::domain_error), so in float it runs to 65,536.
+  auto const boost_sizes = [&](benchmark::internal::Benchmark* b) {
+    if constexpr (std::is_same_v<T, float>) {
+      b->Arg(16)->Arg(1024)->Arg(65536)->Unit(benchmark::kMillisecond);
+    } else {
+      sizes(b);
+    }
+  };
+  boost_sizes(
+      benchmark::RegisterBenchmark(("boost_sequential" + suffix).c_str(),
+                                   [](benchmark::State& s) { boost_catmull_rom<V>(s, false); }));
+  boost_sizes(
+      benchmark::RegisterBenchmark(("boost_random" + suffix).c_str(),
+                                   [](benchmark::State& s) { boost_catmull_rom<V>(s, true); }));
 #endif
   sizes(benchmark::RegisterBenchmark(("sample_uniform" + suffix).c_str(),
                                      [](benchmark::State& s) { crspline_sample<V, 0>(s, T(0)); }));
@@ -306,6 +345,9 @@ void register_all(char const* name) {
   sizes(benchmark::RegisterBenchmark(
       ("single_point_uniform" + suffix).c_str(),
       [](benchmark::State& s) { crspline_single_point<V>(s, T(0), false); }));
+  sizes(benchmark::RegisterBenchmark(
+      ("single_point_random_uniform" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_single_point<V>(s, T(0), true); }));
   sizes(benchmark::RegisterBenchmark(
       ("single_point_random_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_single_point<V>(s, T(0.5), true); }));

@@ -223,3 +223,31 @@ TEST_CASE("evaluate handles sorted runs broken by NaN and out-of-order values", 
     CHECK(agrees<0>(curve, xs[i], out[i], curve.position(xs[i])));
   }
 }
+
+TEST_CASE("evaluate on scattered parameters, then sorted ones, in one call", "[batch]") {
+  // Enough segments and parameters that the scattered path fills whole
+  // blocks, meets values outside the domain and NaN inside them, and hands
+  // back to the cursor when the sorted half begins.
+  std::mt19937 rng(36);
+  auto const p = crspline::test::random_points<3, double>(rng, 3000);
+  CatmullRomCurve<3, double> const curve(p, {.alpha = 0.5});
+  std::uniform_real_distribution<double> inside(curve.t_min(), curve.t_max());
+  std::vector<double> xs(4000);
+  for (double& x : xs) {
+    x = inside(rng);
+  }
+  std::sort(xs.begin() + 2000, xs.end());
+  xs[700] = std::numeric_limits<double>::quiet_NaN();
+  xs[701] = curve.t_max() + 1.0;
+  xs[900] = curve.t_min() - 1.0;
+  xs[1999] = curve.t_max();
+  std::vector<glm::dvec3> out(xs.size());
+  std::vector<glm::dvec3> slope(xs.size());
+  curve.evaluate(xs, out);
+  curve.evaluate<1>(xs, slope);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    INFO("i " << i << " x " << xs[i]);
+    CHECK(agrees<0>(curve, xs[i], out[i], curve.position(xs[i])));
+    CHECK(agrees<1>(curve, xs[i], slope[i], curve.derivative<1>(xs[i])));
+  }
+}

@@ -13,6 +13,14 @@
 
 namespace crspline::detail {
 
+// Asks for the cache line holding p ahead of its use (a hint: nothing where
+// the compiler has no such builtin).
+inline void prefetch([[maybe_unused]] void const* p) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#endif
+}
+
 // One segment prepared for many samples: the derivative factors and the
 // chain rule folded into per-component coefficients, so each sample is one
 // Horner pass per component. Stores write components one by one: GCC does
