@@ -198,23 +198,28 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return (T(2) * kappa) * slope;
 }
 
-// Every tangent of the curve by the rule above. The interior loop repeats
-// the rule's arithmetic operation for operation (the values are the same)
-// without its branches for the ends and the seam of a loop.
+// The tangents of points first..last-1 by the rule above (all of them by
+// default). The interior loop repeats the rule's arithmetic operation for
+// operation (the values are the same) without its branches for the ends and
+// the seam of a loop, which the rule itself computes.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T const> knots,
-                          CurveOptions<T> const& options,
-                          std::span<glm::vec<L, T, Q>> out) noexcept {
+                          CurveOptions<T> const& options, std::span<glm::vec<L, T, Q>> out,
+                          std::size_t first = 0,
+                          std::size_t last = std::numeric_limits<std::size_t>::max()) noexcept {
   std::size_t const n = points.size();
+  last = std::min(last, n);
   T const kappa = options.kappa;
+  std::size_t const begin = std::max(first, std::size_t(1));
+  std::size_t const end = std::min(last, n - 1);
   if (options.alpha == T(0)) {
-    for (std::size_t j = 1; j + 1 < n; ++j) {
+    for (std::size_t j = begin; j < end; ++j) {
       T const h0 = knots[j] - knots[j - 1];
       T const h1 = knots[j + 1] - knots[j];
       out[j] = (T(2) * kappa / (h0 + h1)) * (points[j + 1] - points[j - 1]);
     }
   } else {
-    for (std::size_t j = 1; j + 1 < n; ++j) {
+    for (std::size_t j = begin; j < end; ++j) {
       T const h0 = knots[j] - knots[j - 1];
       T const h1 = knots[j + 1] - knots[j];
       glm::vec<L, T, Q> const& a = points[j - 1];
@@ -225,8 +230,12 @@ void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T
       out[j] = (T(2) * kappa) * slope;
     }
   }
-  out[0] = catmull_rom_tangent(points, knots, 0, options);
-  out[n - 1] = catmull_rom_tangent(points, knots, n - 1, options);
+  if (first == 0) {
+    out[0] = catmull_rom_tangent(points, knots, 0, options);
+  }
+  if (first < n && last == n) {
+    out[n - 1] = catmull_rom_tangent(points, knots, n - 1, options);
+  }
 }
 
 }  // namespace crspline::detail

@@ -264,68 +264,122 @@ struct PiecewiseHermite {
   // representable on every segment) and builds the segment lookup. Points,
   // knots and tangents are set; the caller has validated points and knots.
   [[nodiscard]] std::optional<CurveError> finish() {
-    std::size_t const count = knots.size() - 1;
     if (!KnotIndex<T>::spans(knots)) {
-      return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
+      return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
     }
-    if (!fits_everywhere()) {
+    Fit fit;
+    fit.add(*this, 0, points.size());
+    if (!fit.holds()) {
       if (auto e = check_each_segment()) {
         return e;
       }
     }
-    // controls(j) without its clamp and its returned copy: through them GCC
-    // spilled the controls to the stack and reloaded them piecewise (a store-
-    // forwarding stall on every segment); spelled out, construction ran 2x faster.
-    // The closing segment of a loop apart, so that the loop has no wrap.
-    std::size_t const n = points.size();
-    for (std::size_t j = 0; j + 1 < n; ++j) {
-      write_segment(j, j + 1);
+    write_segments(0, points.size());
+    index = KnotIndex<T>(knots, buckets);
+    return std::nullopt;
+  }
+
+  // finish() for a local tangent rule, which tangents(first, last) runs for
+  // points first..last-1: the tangents, the bound and the segments block by
+  // block, each block's work done while its points, knots and tangents are in
+  // the L1 cache. On a million points this is a third less than the three
+  // passes one after the other. The same values, and the same errors.
+  template <typename Tangents>
+  [[nodiscard]] std::optional<CurveError> finish_in_blocks(Tangents&& tangents_of) {
+    if (!KnotIndex<T>::spans(knots)) {
+      return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
     }
-    if (count == n) {
-      write_segment(n - 1, 0);
+    constexpr std::size_t block = 512;
+    std::size_t const n = points.size();
+    Fit fit;
+    for (std::size_t first = 0; first < n; first += block) {
+      std::size_t const last = std::min(first + block, n);
+      tangents_of(first, last);
+      fit.add(*this, first, last);
+      // The segments whose both tangents are now known.
+      write_segments(first == 0 ? 0 : first - 1, last);
+    }
+    if (!fit.holds()) {
+      if (auto e = check_each_segment()) {
+        return e;
+      }
     }
     index = KnotIndex<T>(knots, buckets);
     return std::nullopt;
+  }
+
+  // Segments first..last-2 (those between points first and last - 1), and
+  // a loop's closing segment when last is the end.
+  // controls(j) without its clamp and its returned copy: through them GCC
+  // spilled the controls to the stack and reloaded them piecewise (a store-
+  // forwarding stall on every segment); spelled out, construction ran 2x faster.
+  // The closing segment of a loop apart, so that the loop has no wrap.
+  void write_segments(std::size_t first, std::size_t last) noexcept {
+    for (std::size_t j = first; j + 1 < last; ++j) {
+      write_segment(j, j + 1);
+    }
+    std::size_t const n = points.size();
+    if (last == n && knots.size() - 1 == n) {
+      write_segment(n - 1, 0);
+    }
   }
 
   // A bound from four branch-free reductions that, when finite, shows every
   // segment passes check_each_segment: the power coefficients are at most
   // 6 (P + M) in magnitude (points up to P, Hermite tangents h t up to M)
   // and their derivative bounds at most 36 (P + M) / h^3; 64 leaves room
-  // for rounding.
-  [[nodiscard]] bool fits_everywhere() const noexcept {
-    static_assert(sizeof(vec_type) == L * sizeof(T));
-    T const p = largest_magnitude(&points[0][0], points.size() * L);
-    T const t_out = largest_magnitude(&tangents[0][0], tangents.size() * L);
-    T const t_in = broken() ? largest_magnitude(&in_tangents[0][0], in_tangents.size() * L) : t_out;
-    // A NaN in either is passed on.
-    T const t = std::isnan(t_in) || t_in > t_out ? t_in : t_out;
-    // Four independent minima and maxima: one chain of each is bound by
-    // the latency of a max, four by its throughput.
-    std::array<T, 4> lo{};
-    std::array<T, 4> hi{};
-    lo.fill(std::numeric_limits<T>::infinity());
-    std::size_t const count = knots.size() - 1;
-    std::size_t j = 0;
-    for (; j + 4 <= count; j += 4) {
-      for (std::size_t k = 0; k < 4; ++k) {
-        T const h = knots[j + k + 1] - knots[j + k];
-        lo[k] = smaller(h, lo[k]);
-        hi[k] = larger(h, hi[k]);
+  // for rounding. Gathered over ranges of points, in any order.
+  struct Fit {
+    T point = T(0);    // the largest point coordinate, NaN or infinity if any is
+    T tangent = T(0);  // the same for the tangents
+    T h_min = std::numeric_limits<T>::infinity();
+    T h_max = T(0);
+
+    // Points and tangents first..last-1, and the knot steps that start there.
+    void add(PiecewiseHermite const& core, std::size_t first, std::size_t last) noexcept {
+      static_assert(sizeof(vec_type) == L * sizeof(T));
+      std::size_t const size = (last - first) * L;
+      merge(point, largest_magnitude(&core.points[first][0], size));
+      merge(tangent, largest_magnitude(&core.tangents[first][0], size));
+      if (core.broken()) {
+        merge(tangent, largest_magnitude(&core.in_tangents[first][0], size));
       }
+      // Four independent minima and maxima: one chain of each is bound by
+      // the latency of a max, four by its throughput.
+      std::array<T, 4> lo{};
+      std::array<T, 4> hi{};
+      lo.fill(std::numeric_limits<T>::infinity());
+      std::size_t const end = std::min(last, core.knots.size() - 1);
+      std::size_t j = first;
+      for (; j + 4 <= end; j += 4) {
+        for (std::size_t k = 0; k < 4; ++k) {
+          T const h = core.knots[j + k + 1] - core.knots[j + k];
+          lo[k] = smaller(h, lo[k]);
+          hi[k] = larger(h, hi[k]);
+        }
+      }
+      for (; j < end; ++j) {
+        T const h = core.knots[j + 1] - core.knots[j];
+        lo[0] = smaller(h, lo[0]);
+        hi[0] = larger(h, hi[0]);
+      }
+      h_min = smaller(h_min, smaller(smaller(lo[0], lo[1]), smaller(lo[2], lo[3])));
+      h_max = larger(h_max, larger(larger(hi[0], hi[1]), larger(hi[2], hi[3])));
     }
-    for (; j < count; ++j) {
-      T const h = knots[j + 1] - knots[j];
-      lo[0] = smaller(h, lo[0]);
-      hi[0] = larger(h, hi[0]);
+
+    [[nodiscard]] bool holds() const noexcept {
+      T const m = h_max * tangent;
+      T const f = std::max(T(1), T(1) / h_min);
+      T const bound = T(64) * (point + m) * f * f * f;
+      return std::isfinite(bound) && bound < std::numeric_limits<T>::max() / T(2);
     }
-    T const h_min = smaller(smaller(lo[0], lo[1]), smaller(lo[2], lo[3]));
-    T const h_max = larger(larger(hi[0], hi[1]), larger(hi[2], hi[3]));
-    T const m = h_max * t;
-    T const f = std::max(T(1), T(1) / h_min);
-    T const bound = T(64) * (p + m) * f * f * f;
-    return std::isfinite(bound) && bound < std::numeric_limits<T>::max() / T(2);
-  }
+
+   private:
+    // The larger, and NaN once either is NaN.
+    static void merge(T& into, T value) noexcept {
+      into = std::isnan(value) || value > into ? value : into;
+    }
+  };
 
   // The exact test, segment by segment, naming the first that fails: all of
   // them, or those from `first` on (wrapping round a loop), `count` of them.
@@ -724,8 +778,10 @@ struct PiecewiseHermite {
 // The construction every curve kind shares: the points checked, laid out
 // with the knots (which make_knots writes, or refuses) and the tangents
 // (which the tangent rule writes from the core's points and knots, or
-// refuses), then the power form and the lookup. Built into a local, so a
-// refusal leaves `out` as it was.
+// refuses), then the power form and the lookup. A rule taking (core, first,
+// last) is local: it writes the tangents of points first..last-1, and
+// cannot fail, and the core runs it block by block. Built into a local, so
+// a refusal leaves `out` as it was.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typename Rule>
 [[nodiscard]] std::optional<CurveError> build_piecewise(std::span<glm::vec<L, T, Q> const> points,
                                                         bool closed, bool broken,
@@ -741,11 +797,18 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typen
     return e;
   }
   std::copy(points.begin(), points.end(), core.points.begin());
-  if (auto e = rule(core)) {
-    return e;
-  }
-  if (auto e = core.finish()) {
-    return e;
+  if constexpr (std::is_invocable_v<Rule&, PiecewiseHermite<L, T, Q>&, std::size_t, std::size_t>) {
+    // A local rule: tangents and segments block by block.
+    if (auto e = core.finish_in_blocks([&](std::size_t a, std::size_t b) { rule(core, a, b); })) {
+      return e;
+    }
+  } else {
+    if (auto e = rule(core)) {
+      return e;
+    }
+    if (auto e = core.finish()) {
+      return e;
+    }
   }
   out = std::move(core);
   return std::nullopt;

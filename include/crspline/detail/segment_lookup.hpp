@@ -101,11 +101,16 @@ class KnotIndex {
 
   // Fills `buckets` (bucket_count(knots.size() - 1) of them), which the
   // index then reads: it does not own them; not at all when the knots are
-  // 0, 1, 2, ... (the caller may say so: `known_integers`, and then they must be). Three passes
-  // without a branch on the data: every bucket empty; each interior knot counted in its bucket,
-  // from the last to the first so that the smallest one stays as the bucket's knot; the counts
-  // summed into each bucket's first segment. (One pass that walks buckets and knots together
-  // mispredicts wherever the knots are uneven: twice the time on centripetal knots.)
+  // 0, 1, 2, ... (the caller may say so: `known_integers`, and then they must
+  // be). Block by block of 1,024 buckets (8 KiB for float), three passes
+  // without a branch on the data, while the block is in the L1 cache: every
+  // bucket empty; each interior knot that falls in the block counted in its
+  // bucket, from the last to the first so that the smallest one stays as the
+  // bucket's knot; the counts summed into each bucket's first segment. (One
+  // pass that walks buckets and knots together mispredicts wherever the
+  // knots are uneven: twice the time on centripetal knots. The three passes
+  // over the whole grid, one after the other, cost three times as much on a
+  // million knots, whose grid outgrows the caches.)
   KnotIndex(std::span<T const> knots, std::span<Bucket> buckets,
             bool known_integers = false) noexcept
       : buckets_(buckets) {
@@ -119,20 +124,33 @@ class KnotIndex {
     lo_ = knots.front();
     scale_ = T(count) / (knots.back() - knots.front());
     T const none = std::numeric_limits<T>::infinity();
-    for (std::size_t b = 0; b < count; ++b) {
-      buckets_[b] = Bucket{none, 0};
-    }
-    // Interior knot i (1 <= i < segments) separates segments i - 1 and i.
-    for (std::size_t i = segments - 1; i >= 1; --i) {
-      Bucket& bucket = buckets_[bucket_of(knots[i])];
-      bucket.knot = knots[i];
-      ++bucket.first;
-    }
+    constexpr std::size_t block = 1024;
     std::uint32_t before = 0;  // interior knots in the buckets so far
-    for (std::size_t b = 0; b < count; ++b) {
-      std::uint32_t const held = buckets_[b].first;
-      buckets_[b].first = before;
-      before += held;
+    std::size_t next = 1;      // the first interior knot not yet in a bucket
+    for (std::size_t b0 = 0; b0 < count; b0 += block) {
+      std::size_t const b1 = std::min(b0 + block, count);
+      for (std::size_t b = b0; b < b1; ++b) {
+        buckets_[b] = Bucket{none, 0};
+      }
+      // Interior knot i (1 <= i < segments) separates segments i - 1 and i;
+      // bucket_of never decreases with i, so this block's knots follow on,
+      // and a binary search finds where they end.
+      std::size_t const from = next;
+      auto const interior_end = knots.begin() + static_cast<std::ptrdiff_t>(segments);
+      next = static_cast<std::size_t>(
+          std::partition_point(knots.begin() + static_cast<std::ptrdiff_t>(from), interior_end,
+                               [&](T k) { return bucket_of(k) < b1; }) -
+          knots.begin());
+      for (std::size_t i = next; i-- > from;) {
+        Bucket& bucket = buckets_[bucket_of(knots[i])];
+        bucket.knot = knots[i];
+        ++bucket.first;
+      }
+      for (std::size_t b = b0; b < b1; ++b) {
+        std::uint32_t const held = buckets_[b].first;
+        buckets_[b].first = before;
+        before += held;
+      }
     }
     buckets_[count] = Bucket{none, static_cast<std::uint32_t>(segments - 1)};
   }
