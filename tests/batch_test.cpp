@@ -174,6 +174,15 @@ TEST_CASE("find_segment agrees with a linear scan, even on clustered knots", "[b
   }
   clustered.push_back(clustered.back() + 1000.0);
   knot_sets.push_back(clustered);
+  // Grids of many 1,024-bucket blocks (the index is built block by block):
+  // uneven knots, and bursts of close knots among wide steps, so that some
+  // blocks hold no knot and some buckets hundreds.
+  knot_sets.push_back(crspline::test::random_knots<double>(rng, 5000));
+  std::vector<double> bursts{0.0};
+  for (int i = 1; i < 4000; ++i) {
+    bursts.push_back(bursts.back() + (i % 700 < 300 ? 1e-7 : 1.0 + 0.001 * (i % 7)));
+  }
+  knot_sets.push_back(bursts);
   for (auto const& k : knot_sets) {
     std::vector<glm::dvec2> const p = crspline::test::random_points<2, double>(rng, k.size());
     CatmullRomCurve<2, double> const curve(k, p);
