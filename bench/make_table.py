@@ -6,18 +6,20 @@
 
 Uses the median of the repetitions of every benchmark and divides it by the
 store-only kernel, by GLM's per-segment loop and by Boost.Math's catmull_rom
-of the same run (same vector type; same N for GLM and Boost; Boost's random
-parameters for crspline's random ones). Then checks the targets of the
-throughput issue.
+of the same run (same vector type; same N for GLM and Boost; GLM's and
+Boost's random parameters for crspline's random ones). Then checks the
+targets of the throughput and scale issues, and for construction those of
+the lean-core issue.
 """
 import json
 import sys
 from collections import defaultdict
 
-ORDER = ["store_only", "plain_loop", "glm_catmull_rom", "boost_sequential", "boost_random",
+ORDER = ["store_only", "plain_loop", "glm_catmull_rom", "glm_catmull_rom_random",
+         "boost_sequential", "boost_random",
          "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
          "evaluate_sorted_centripetal", "evaluate_random_centripetal",
-         "single_point_uniform", "single_point_random_centripetal"]
+         "single_point_uniform", "single_point_random_uniform", "single_point_random_centripetal"]
 VECTORS = ["vec3", "dvec3", "vec2", "dvec2", "vec4", "dvec4"]
 
 
@@ -52,7 +54,8 @@ def print_tables(table):
             for n in sorted(rows.get(kind, {})):
                 rate = rows[kind][n]
                 construct = kind.startswith("construct")
-                glm = rows["glm_catmull_rom"].get(n)
+                glm = rows["glm_catmull_rom_random" if "random" in kind
+                           else "glm_catmull_rom"].get(n)
                 boost = boost_for(rows, kind, n)
                 cells = [
                     "" if construct or not store else f"{rate / store:.2f}",
@@ -93,6 +96,37 @@ def print_targets(table):
     print()
 
 
+def print_scale_targets(table):
+    """The scale issue's targets, vec3 float (and double to its own store-only loop)."""
+    rows = table["vec3"]
+    store = rows["store_only"][0]
+    glm_random = rows["glm_catmull_rom_random"]
+    checks = []
+    for n, goal in [(65536, 0.5), (1048576, 0.2)]:
+        for kind in ["sample_uniform", "sample_centripetal"]:
+            checks.append((f"`{kind}` ÷ store-only, N = {n:,}", rows[kind][n] / store, goal))
+    for n in [65536, 1048576]:
+        checks.append((f"random `position`, uniform, ÷ GLM random loop, N = {n:,}",
+                       rows["single_point_random_uniform"][n] / glm_random[n], 1.0))
+        checks.append((f"random `position`, centripetal, ÷ GLM random loop, N = {n:,}",
+                       rows["single_point_random_centripetal"][n] / glm_random[n], 0.7))
+        checks.append((f"random `evaluate`, centripetal, ÷ GLM random loop, N = {n:,}",
+                       rows["evaluate_random_centripetal"][n] / glm_random[n], 2.0))
+    for n in sorted(rows["evaluate_sorted_centripetal"]):
+        checks.append((f"sorted `evaluate` ÷ store-only, N = {n:,}",
+                       rows["evaluate_sorted_centripetal"][n] / store, 0.25))
+    for n in sorted(rows["sample_derivative_uniform"]):
+        checks.append((f"first derivative ÷ position (`sample`), N = {n:,}",
+                       rows["sample_derivative_uniform"][n] / rows["sample_uniform"][n], 0.8))
+    print("### Scale targets (vec3 float)\n")
+    print("| target | measured | goal | |")
+    print("| --- | ---: | ---: | --- |")
+    for label, value, goal in checks:
+        mark = "met" if value >= goal else "**not met**"
+        print(f"| {label} | {value:.2f} | {goal:g} | {mark} |")
+    print()
+
+
 def print_construction(path):
     """crspline_construction_bench: build rates beside Boost.Math's, heap per segment, and
     how the cost per point grows from the smallest N to the largest."""
@@ -106,22 +140,38 @@ def print_construction(path):
         kind, n = b.get("run_name", b["name"]).split("/")
         rate[kind][int(n)] = b["items_per_second"]
         heap[kind][int(n)] = b.get("heap_bytes_per_segment", 0)
-    sizes = sorted(rate["boost_build"])
-    print("| build | N | M points/s | ÷ Boost.Math | heap bytes per segment |")
-    print("| --- | ---: | ---: | ---: | ---: |")
-    for kind in ["fresh_memory", "boost_build", "crspline_build", "measured_build"]:
-        if kind not in rate:
+    for suffix, kinds in [("", ["fresh_memory", "store_floor", "boost_build", "crspline_build",
+                                "measured_build"]),
+                          ("_double", ["boost_build", "crspline_build", "measured_build"])]:
+        base = "boost_build" + suffix
+        if base not in rate:
             continue
-        for n in sizes:
-            ratio = rate[kind][n] / rate["boost_build"][n]
-            print(f"| {kind} | {n:,} | {rate[kind][n] / 1e6:,.2f} | {ratio:.3f} | "
-                  f"{heap[kind][n]:.1f} |")
-    print()
-    print("| cost per point, N = {:,} ÷ N = {:,} | growth |".format(sizes[-1], sizes[0]))
-    print("| --- | ---: |")
-    for kind in ["boost_build", "crspline_build", "measured_build"]:
-        print(f"| {kind} | {rate[kind][sizes[0]] / rate[kind][sizes[-1]]:.2f}x |")
-    print()
+        sizes = sorted(rate[base])
+        print("| build | N | M points/s | ÷ Boost.Math | heap bytes per segment |")
+        print("| --- | ---: | ---: | ---: | ---: |")
+        for kind in kinds:
+            name = kind if kind in ("fresh_memory", "store_floor") else kind + suffix
+            if name not in rate:
+                continue
+            for n in sizes:
+                ratio = rate[name][n] / rate[base][n]
+                print(f"| {name} | {n:,} | {rate[name][n] / 1e6:,.2f} | {ratio:.3f} | "
+                      f"{heap[name][n]:.1f} |")
+        print()
+        print("| cost per point, N = {:,} ÷ N = {:,} | growth |".format(sizes[-1], sizes[0]))
+        print("| --- | ---: |")
+        for kind in ["boost_build", "crspline_build", "measured_build"]:
+            name = kind + suffix
+            print(f"| {name} | {rate[name][sizes[0]] / rate[name][sizes[-1]]:.2f}x |")
+        print()
+        if suffix == "_double" and 1048576 in sizes and sizes[-1] != 1048576:
+            print("| cost per point, N = 1,048,576 ÷ N = 1,024 | growth |")
+            print("| --- | ---: |")
+            for kind in ["boost_build", "crspline_build", "measured_build"]:
+                name = kind + suffix
+                print(f"| {name} | {rate[name][1024] / rate[name][1048576]:.2f}x |")
+            print()
+    sizes = sorted(rate["boost_pchip_build"]) if "boost_pchip_build" in rate else []
     # Animation channels (double scalars): each rule beside the Boost.Math
     # constructor closest to it (Boost has no C2 spline on uneven knots).
     pairs = [("pchip_build", "boost_pchip_build"), ("akima_build", "boost_makima_build"),
@@ -145,6 +195,7 @@ def main():
     print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
           f"run {context.get('date', '')}\n")
     print_targets(table)
+    print_scale_targets(table)
     print_tables(table)
 
 

@@ -282,7 +282,7 @@ struct PiecewiseHermite {
   // finish() for a local tangent rule, which tangents(first, last) runs for
   // points first..last-1: the tangents, the bound and the segments block by
   // block, each block's work done while its points, knots and tangents are in
-  // the L1 cache. On a million points this is a third less than the three
+  // the L1 cache. On a million points this is a fifth less than the three
   // passes one after the other. The same values, and the same errors.
   template <typename Tangents>
   [[nodiscard]] std::optional<CurveError> finish_in_blocks(Tangents&& tangents_of) {
