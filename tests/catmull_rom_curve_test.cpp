@@ -508,3 +508,24 @@ TEST_CASE("to_beziers exports the whole path exactly", "[curve]") {
     }
   }
 }
+
+TEST_CASE("Knots of long curves are the running sums of |p(j+1) - p(j)|^alpha", "[curve]") {
+  // Thousands of points, so that the knots are made in many blocks; the
+  // sums taken here with std::pow and std::hypot, one step at a time.
+  std::mt19937 rng(41);
+  auto const p = crspline::test::random_points<3, double>(rng, 2000);
+  for (double alpha : {0.5, 1.0, 0.25}) {
+    for (bool closed : {false, true}) {
+      CatmullRomCurve<3, double> const curve(p, {.alpha = alpha, .closed = closed});
+      auto const k = curve.knots();
+      REQUIRE(k.size() == (closed ? p.size() + 1 : p.size()));
+      double sum = 0;
+      for (std::size_t j = 0; j + 1 < k.size(); ++j) {
+        glm::dvec3 const d = p[(j + 1) % p.size()] - p[j];
+        sum += std::pow(std::hypot(d.x, d.y, d.z), alpha);
+        INFO("alpha " << alpha << " closed " << closed << " knot " << j + 1);
+        CHECK(std::fabs(k[j + 1] - sum) <= 1e-12 * sum);
+      }
+    }
+  }
+}
