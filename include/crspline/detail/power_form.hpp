@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <type_traits>
 
 #include "../concepts.hpp"
 #include "../config.hpp"
@@ -31,6 +30,27 @@ template <int Order, typename V, scalar T>
 template <glm::length_t L, scalar T, glm::qualifier Q>
 using PowerSegment = std::array<glm::vec<L, T, Q>, 4>;
 
+// Row p of hermite_to_power: m[p][2] chord + m[p][1] m0 + m[p][3] m1, in
+// that order, with the matrix's zero entries left out at compile time (a
+// product with 0 is not 0 to the compiler, which must allow for
+// infinities), starting from -0, which adding leaves any value as it is.
+template <std::size_t P, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] CRSPLINE_FUNC constexpr glm::vec<L, T, Q> power_row(
+    glm::vec<L, T, Q> const& chord, glm::vec<L, T, Q> const& m0,
+    glm::vec<L, T, Q> const& m1) noexcept {
+  glm::vec<L, T, Q> sum(T(-0.0));
+  if constexpr (hermite_matrix<T>[P][2] != T(0)) {
+    sum = sum + hermite_matrix<T>[P][2] * chord;
+  }
+  if constexpr (hermite_matrix<T>[P][1] != T(0)) {
+    sum = sum + hermite_matrix<T>[P][1] * m0;
+  }
+  if constexpr (hermite_matrix<T>[P][3] != T(0)) {
+    sum = sum + hermite_matrix<T>[P][3] * m1;
+  }
+  return sum;
+}
+
 // The inverse Hermite matrix M^-1 applied to the Hermite controls (p0, m0, p1, m1) on the
 // unit parameter. Rows 1 to 3 weigh p0 and p1 oppositely, so they are
 // applied to p1 - p0: far from the origin that difference is exact where the
@@ -42,26 +62,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   constexpr basis_matrix<T> const& m = hermite_matrix<T>;
   static_assert(m[1][0] == -m[1][2] && m[2][0] == -m[2][2] && m[3][0] == -m[3][2]);
   glm::vec<L, T, Q> const chord = p1 - p0;
-  // Row p is m[p][2] chord + m[p][1] m0 + m[p][3] m1, in that order, with
-  // the matrix's zero entries left out at compile time (a product with 0
-  // is not 0 to the compiler, which must allow for infinities), starting
-  // from -0, which adding leaves any value as it is.
-  auto const row = [&]<std::size_t p>(std::integral_constant<std::size_t, p>) {
-    glm::vec<L, T, Q> sum(T(-0.0));
-    if constexpr (m[p][2] != T(0)) {
-      sum = sum + m[p][2] * chord;
-    }
-    if constexpr (m[p][1] != T(0)) {
-      sum = sum + m[p][1] * m0;
-    }
-    if constexpr (m[p][3] != T(0)) {
-      sum = sum + m[p][3] * m1;
-    }
-    return sum;
-  };
-  return {p0, row(std::integral_constant<std::size_t, 1>{}),
-          row(std::integral_constant<std::size_t, 2>{}),
-          row(std::integral_constant<std::size_t, 3>{})};
+  return {p0, power_row<1>(chord, m0, m1), power_row<2>(chord, m0, m1),
+          power_row<3>(chord, m0, m1)};
 }
 
 // p! / (p - Order)!: what differentiating t^p Order times leaves in front.
