@@ -53,8 +53,7 @@ struct Velocity {
   // several at a time.
   void scaled_speeds(T const* t, T* out, std::size_t n) const noexcept {
     // Axis by axis over all parameters: each pass is one plain loop with
-    // its three coefficients broadcast (parameter by parameter, GCC built
-    // the vectors lane by lane).
+    // its three coefficients broadcast.
     for (std::size_t i = 0; i < n; ++i) {
       out[i] = T(0);
     }

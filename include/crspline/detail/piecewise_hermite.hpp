@@ -223,8 +223,8 @@ struct PiecewiseHermite {
   // point it ends at).
   // Axis by axis, each value stored as it is made: from whole vectors GCC
   // packed the nine results into one register, stored it on the stack and
-  // reloaded it in pieces (a store-forwarding stall per segment, half the
-  // construction time).
+  // reloaded it in pieces (a store-forwarding stall per segment, which
+  // doubled the time of writing the segments in a timing loop).
   void write_segment(std::size_t j, std::size_t next) noexcept {
     using axis = glm::vec<1, T, Q>;
     T const h = knots[j + 1] - knots[j];
@@ -282,8 +282,9 @@ struct PiecewiseHermite {
   // finish() for a local tangent rule, which tangents(first, last) runs for
   // points first..last-1: the tangents, the bound and the segments block by
   // block, each block's work done while its points, knots and tangents are in
-  // the L1 cache. On a million points this is a fifth less than the three
-  // passes one after the other. The same values, and the same errors.
+  // the L1 cache (on a million points, a fifth less time in a timing loop
+  // than the three passes one after the other). The same values, and the
+  // same errors.
   template <typename Tangents>
   [[nodiscard]] std::optional<CurveError> finish_in_blocks(Tangents&& tangents_of) {
     if (!KnotIndex<T>::spans(knots)) {

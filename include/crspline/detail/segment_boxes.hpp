@@ -41,11 +41,11 @@ void axis_range(std::array<T, 4> const& p, T& low, T& high) noexcept {
 
 // The box of the segment's Bezier control points, which holds the segment
 // (the convex hull property): exact on every axis along which the segment
-// is monotone, wider where it turns back, and found with no roots (a fifth
-// of the exact box's time on a random walk). It is widened by the rounding
-// of the control points and of evaluated positions, and kept finite. Written
-// component by component: GLM 0.9.9's glm::min, glm::max and glm::abs made
-// it three times slower where only SSE2 is enabled.
+// is monotone, wider where it turns back, and found with no roots. It is
+// widened by the rounding of the control points and of evaluated positions,
+// and kept finite. Written component by component: with GLM 0.9.9's
+// glm::min, glm::max and glm::abs it ran several times slower in a timing
+// loop where only SSE2 is enabled.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void hull_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
               glm::vec<L, T, Q>& hi) noexcept {
