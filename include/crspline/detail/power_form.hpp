@@ -38,15 +38,19 @@ template <std::size_t P, glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] CRSPLINE_FUNC constexpr glm::vec<L, T, Q> power_row(
     glm::vec<L, T, Q> const& chord, glm::vec<L, T, Q> const& m0,
     glm::vec<L, T, Q> const& m1) noexcept {
+  constexpr basis_matrix<T> const& m = hermite_matrix<T>;
+  constexpr T of_chord = m[P][2];
+  constexpr T of_m0 = m[P][1];
+  constexpr T of_m1 = m[P][3];
   glm::vec<L, T, Q> sum(T(-0.0));
-  if constexpr (hermite_matrix<T>[P][2] != T(0)) {
-    sum = sum + hermite_matrix<T>[P][2] * chord;
+  if constexpr (of_chord != T(0)) {
+    sum = sum + of_chord * chord;
   }
-  if constexpr (hermite_matrix<T>[P][1] != T(0)) {
-    sum = sum + hermite_matrix<T>[P][1] * m0;
+  if constexpr (of_m0 != T(0)) {
+    sum = sum + of_m0 * m0;
   }
-  if constexpr (hermite_matrix<T>[P][3] != T(0)) {
-    sum = sum + hermite_matrix<T>[P][3] * m1;
+  if constexpr (of_m1 != T(0)) {
+    sum = sum + of_m1 * m1;
   }
   return sum;
 }
