@@ -529,3 +529,45 @@ TEST_CASE("Knots of long curves are the running sums of |p(j+1) - p(j)|^alpha", 
     }
   }
 }
+
+TEST_CASE("Curves larger than the caches, built with streaming stores, hold the same curve",
+          "[curve]") {
+  // 150,000 points in double: the segments' coefficients (10.8 MB) and the
+  // lookup's grid (4.8 MB) pass the size from which the build streams them
+  // to memory. Every segment's stored power form, at three parameters,
+  // against the Hermite basis applied to its points and tangents; every
+  // segment found from a parameter inside it; the points copied exactly.
+  std::mt19937 rng(43);
+  auto const p = crspline::test::random_points<3, double>(rng, 150000);
+  for (bool closed : {false, true}) {
+    CatmullRomCurve<3, double> const curve(p, {.alpha = 0.5, .closed = closed});
+    auto const points = curve.points();
+    REQUIRE(points.size() == p.size());
+    std::size_t copied = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      copied += static_cast<std::size_t>(points[i] == p[i]);
+    }
+    CHECK(copied == p.size());
+    auto const k = curve.knots();
+    double const scale = data_scale(p);
+    std::size_t wrong_value = 0;
+    std::size_t wrong_segment = 0;
+    for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+      auto const s = curve.segment(j);
+      for (double u : {0.125, 0.5, 0.875}) {
+        double const x = k[j] + u * (k[j + 1] - k[j]);
+        double const t = (x - k[j]) / (k[j + 1] - k[j]);
+        double const t2 = t * t;
+        double const t3 = t2 * t;
+        glm::dvec3 const expected = (2 * t3 - 3 * t2 + 1) * s.p0 + (t3 - 2 * t2 + t) * s.m0 +
+                                    (-2 * t3 + 3 * t2) * s.p1 + (t3 - t2) * s.m1;
+        wrong_value += static_cast<std::size_t>(
+            !(max_abs(curve.position(x) - expected) <= 1e-9 * std::max(scale, 1.0)));
+        wrong_segment += static_cast<std::size_t>(curve.find_segment(x) != j);
+      }
+    }
+    INFO("closed " << closed);
+    CHECK(wrong_value == 0);
+    CHECK(wrong_segment == 0);
+  }
+}

@@ -210,10 +210,10 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
   // A local rule (each tangent from its neighbours), so the core builds the
   // tangents block by block, each block's segments after it.
   [[nodiscard]] static auto tangent_rule(options_type const& options) {
-    return [options](core_type& core, std::size_t first, std::size_t last) {
-      detail::catmull_rom_tangents(std::span<vec_type const>(core.points),
-                                   std::span<T const>(core.knots), options, core.tangents, first,
-                                   last);
+    return [options](core_type& core, std::span<vec_type const> points, std::size_t first,
+                     std::size_t last) {
+      detail::catmull_rom_tangents(points, std::span<T const>(core.knots), options, core.tangents,
+                                   first, last);
     };
   }
 

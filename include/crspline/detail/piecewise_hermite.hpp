@@ -226,12 +226,17 @@ struct PiecewiseHermite {
   // reloaded it in pieces (a store-forwarding stall per segment, which
   // doubled the time of writing the segments in a timing loop).
   void write_segment(std::size_t j, std::size_t next) noexcept {
+    write_segment(points, j, next, upper[j]);
+  }
+
+  // The same from the points `from` (equal to the curve's), into u.
+  void write_segment(std::span<vec_type const> from, std::size_t j, std::size_t next,
+                     std::array<vec_type, 3>& u) const noexcept {
     using axis = glm::vec<1, T, Q>;
     T const h = knots[j + 1] - knots[j];
-    std::array<vec_type, 3>& u = upper[j];
     for (glm::length_t c = 0; c < L; ++c) {
       PowerSegment<1, T, Q> const a =
-          hermite_to_power(axis(points[j][c]), axis(h * tangents[j][c]), axis(points[next][c]),
+          hermite_to_power(axis(from[j][c]), axis(h * tangents[j][c]), axis(from[next][c]),
                            axis(h * in_tangents[next][c]));
       for (std::size_t k = 0; k < 3; ++k) {
         u[k][c] = a[k + 1].x;
@@ -268,13 +273,13 @@ struct PiecewiseHermite {
       return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
     }
     Fit fit;
-    fit.add(*this, 0, points.size());
+    fit.add(*this, points, 0, points.size());
     if (!fit.holds()) {
       if (auto e = check_each_segment()) {
         return e;
       }
     }
-    write_segments(0, points.size());
+    write_segments(points, 0, points.size());
     index = KnotIndex<T>(knots, buckets);
     return std::nullopt;
   }
@@ -285,20 +290,40 @@ struct PiecewiseHermite {
   // the L1 cache (on a million points, a fifth less time in a timing loop
   // than the three passes one after the other). The same values, and the
   // same errors.
+  // The tangent rule, the bound and the segments read the points from
+  // `source`, and each block of points is copied after them (streamed, as
+  // the segments are, on a curve larger than the caches). The points'
+  // finiteness is the bound's (Fit::point): where that fails, the caller's
+  // check of the points names the point.
   template <typename Tangents>
-  [[nodiscard]] std::optional<CurveError> finish_in_blocks(Tangents&& tangents_of) {
-    if (!KnotIndex<T>::spans(knots)) {
-      return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
-    }
+  [[nodiscard]] std::optional<CurveError> finish_in_blocks(std::span<vec_type const> source,
+                                                           Tangents&& tangents_of) {
     constexpr std::size_t block = 512;
     std::size_t const n = points.size();
+    bool const stream = upper.size_bytes() >= stream_bytes;
     Fit fit;
     for (std::size_t first = 0; first < n; first += block) {
       std::size_t const last = std::min(first + block, n);
-      tangents_of(first, last);
-      fit.add(*this, first, last);
+      tangents_of(source, first, last);
+      fit.add(*this, source, first, last);
       // The segments whose both tangents are now known.
-      write_segments(first == 0 ? 0 : first - 1, last);
+      std::size_t const from = first == 0 ? 0 : first - 1;
+      if (stream) {
+        stream_segments(source, from, last);
+        stream_copy(&points[first], &source[first], (last - first) * sizeof(vec_type));
+      } else {
+        write_segments(source, from, last);
+        std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
+                  source.begin() + static_cast<std::ptrdiff_t>(last),
+                  points.begin() + static_cast<std::ptrdiff_t>(first));
+      }
+    }
+    stream_fence();
+    if (!std::isfinite(fit.point)) {
+      return CurveError{ErrorCode::point_not_finite, 0, 0, 0};  // which one: the caller's check
+    }
+    if (!KnotIndex<T>::spans(knots)) {
+      return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
     }
     if (!fit.holds()) {
       if (auto e = check_each_segment()) {
@@ -315,13 +340,32 @@ struct PiecewiseHermite {
   // spilled the controls to the stack and reloaded them piecewise (a store-
   // forwarding stall on every segment); spelled out, construction ran 2x faster.
   // The closing segment of a loop apart, so that the loop has no wrap.
-  void write_segments(std::size_t first, std::size_t last) noexcept {
+  void write_segments(std::span<vec_type const> from, std::size_t first,
+                      std::size_t last) noexcept {
     for (std::size_t j = first; j + 1 < last; ++j) {
-      write_segment(j, j + 1);
+      write_segment(from, j, j + 1, upper[j]);
     }
     std::size_t const n = points.size();
     if (last == n && knots.size() - 1 == n) {
-      write_segment(n - 1, 0);
+      write_segment(from, n - 1, 0, upper[n - 1]);
+    }
+  }
+
+  // write_segments with streaming stores (stream_copy): the segments made
+  // 64 at a time in a buffer, which is then streamed to `upper`. The caller
+  // fences (stream_fence) after the last.
+  void stream_segments(std::span<vec_type const> from, std::size_t first,
+                       std::size_t last) noexcept {
+    constexpr std::size_t chunk = 64;
+    std::array<std::array<vec_type, 3>, chunk> buffer;
+    std::size_t const n = points.size();
+    std::size_t const end = last == n && knots.size() - 1 == n ? n : last - 1;
+    for (std::size_t j = first; j < end; j += chunk) {
+      std::size_t const m = std::min(chunk, end - j);
+      for (std::size_t k = 0; k < m; ++k) {
+        write_segment(from, j + k, j + k + 1 == n ? 0 : j + k + 1, buffer[k]);
+      }
+      stream_copy(&upper[j], buffer.data(), m * sizeof(buffer[0]));
     }
   }
 
@@ -337,10 +381,12 @@ struct PiecewiseHermite {
     T h_max = T(0);
 
     // Points and tangents first..last-1, and the knot steps that start there.
-    void add(PiecewiseHermite const& core, std::size_t first, std::size_t last) noexcept {
+    // The points from `from` (equal to the core's).
+    void add(PiecewiseHermite const& core, std::span<vec_type const> from, std::size_t first,
+             std::size_t last) noexcept {
       static_assert(sizeof(vec_type) == L * sizeof(T));
       std::size_t const size = (last - first) * L;
-      merge(point, largest_magnitude(&core.points[first][0], size));
+      merge(point, largest_magnitude(&from[first][0], size));
       merge(tangent, largest_magnitude(&core.tangents[first][0], size));
       if (core.broken()) {
         merge(tangent, largest_magnitude(&core.in_tangents[first][0], size));
@@ -779,31 +825,49 @@ struct PiecewiseHermite {
 // The construction every curve kind shares: the points checked, laid out
 // with the knots (which make_knots writes, or refuses) and the tangents
 // (which the tangent rule writes from the core's points and knots, or
-// refuses), then the power form and the lookup. A rule taking (core, first,
-// last) is local: it writes the tangents of points first..last-1, and
-// cannot fail, and the core runs it block by block. Built into a local, so
+// refuses), then the power form and the lookup. A rule taking (core, points,
+// first, last) is local: it writes the tangents of points first..last-1
+// from `points` (the caller's, equal to the core's) and the core's knots,
+// and cannot fail, and the core runs it block by block. Built into a local, so
 // a refusal leaves `out` as it was.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typename Rule>
 [[nodiscard]] std::optional<CurveError> build_piecewise(std::span<glm::vec<L, T, Q> const> points,
                                                         bool closed, bool broken,
                                                         MakeKnots&& make_knots, Rule&& rule,
                                                         PiecewiseHermite<L, T, Q>& out) {
-  if (auto e = check_points(points, closed)) {
-    return e;
-  }
+  using Core = PiecewiseHermite<L, T, Q>;
   PiecewiseHermite<L, T, Q> core;
-  core.allocate(points.size(), closed ? points.size() : points.size() - 1, broken);
-  core.closed = closed;
-  if (auto e = make_knots(core.knots)) {
-    return e;
-  }
-  std::copy(points.begin(), points.end(), core.points.begin());
-  if constexpr (std::is_invocable_v<Rule&, PiecewiseHermite<L, T, Q>&, std::size_t, std::size_t>) {
-    // A local rule: tangents and segments block by block.
-    if (auto e = core.finish_in_blocks([&](std::size_t a, std::size_t b) { rule(core, a, b); })) {
+  if constexpr (std::is_invocable_v<Rule&, Core&, std::span<glm::vec<L, T, Q> const>, std::size_t,
+                                    std::size_t>) {
+    // A local rule: the points copied, the tangents and the segments made
+    // block by block, with no pass of its own to check the points: they are
+    // checked, and the first bad one named, only when something fails.
+    if (auto e = check_point_count(points.size(), closed)) {
+      return e;
+    }
+    core.allocate(points.size(), closed ? points.size() : points.size() - 1, broken);
+    core.closed = closed;
+    std::optional<CurveError> e = make_knots(core.knots);
+    if (!e) {
+      e = core.finish_in_blocks(points, [&](std::span<glm::vec<L, T, Q> const> from, std::size_t a,
+                                            std::size_t b) { rule(core, from, a, b); });
+    }
+    if (e) {
+      if (auto bad = check_finite(points, ErrorCode::point_not_finite)) {
+        return bad;
+      }
       return e;
     }
   } else {
+    if (auto e = check_points(points, closed)) {
+      return e;
+    }
+    core.allocate(points.size(), closed ? points.size() : points.size() - 1, broken);
+    core.closed = closed;
+    if (auto e = make_knots(core.knots)) {
+      return e;
+    }
+    std::copy(points.begin(), points.end(), core.points.begin());
     if (auto e = rule(core)) {
       return e;
     }

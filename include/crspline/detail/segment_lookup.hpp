@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <span>
 
 #include "../concepts.hpp"
+#include "vec_math.hpp"
 
 namespace crspline::detail {
 
@@ -125,33 +127,53 @@ class KnotIndex {
     scale_ = T(count) / (knots.back() - knots.front());
     T const none = std::numeric_limits<T>::infinity();
     constexpr std::size_t block = 1024;
+    // A grid larger than the caches is made block by block in a buffer and
+    // streamed to memory (stream_copy): no read of each line before it is
+    // written.
+    bool const stream = count * sizeof(Bucket) >= stream_bytes;
+    std::array<Bucket, block> buffer;
     std::uint32_t before = 0;  // interior knots in the buckets so far
     std::size_t next = 1;      // the first interior knot not yet in a bucket
     for (std::size_t b0 = 0; b0 < count; b0 += block) {
       std::size_t const b1 = std::min(b0 + block, count);
+      Bucket* const grid = stream ? buffer.data() - b0 : buckets_.data();
       for (std::size_t b = b0; b < b1; ++b) {
-        buckets_[b] = Bucket{none, 0};
+        grid[b] = Bucket{none, 0};
       }
       // Interior knot i (1 <= i < segments) separates segments i - 1 and i;
       // bucket_of never decreases with i, so this block's knots follow on,
-      // and a binary search finds where they end.
+      // and a search finds where they end: galloping from the first, then
+      // a binary search, so that it reads only knots near this block's (a
+      // binary search over all the knots left missed the cache at each of
+      // its steps on a million knots, and took a third of the grid's time).
       std::size_t const from = next;
-      auto const interior_end = knots.begin() + static_cast<std::ptrdiff_t>(segments);
+      auto const in_block = [&](T k) { return bucket_of(k) < b1; };
+      std::size_t low = from;  // knots before `low` are in the block
+      std::size_t step = 1;
+      while (low + step < segments && in_block(knots[low + step - 1])) {
+        low += step;
+        step *= 2;
+      }
+      std::size_t const high = std::min(low + step, segments);
       next = static_cast<std::size_t>(
-          std::partition_point(knots.begin() + static_cast<std::ptrdiff_t>(from), interior_end,
-                               [&](T k) { return bucket_of(k) < b1; }) -
+          std::partition_point(knots.begin() + static_cast<std::ptrdiff_t>(low),
+                               knots.begin() + static_cast<std::ptrdiff_t>(high), in_block) -
           knots.begin());
       for (std::size_t i = next; i-- > from;) {
-        Bucket& bucket = buckets_[bucket_of(knots[i])];
+        Bucket& bucket = grid[bucket_of(knots[i])];
         bucket.knot = knots[i];
         ++bucket.first;
       }
       for (std::size_t b = b0; b < b1; ++b) {
-        std::uint32_t const held = buckets_[b].first;
-        buckets_[b].first = before;
+        std::uint32_t const held = grid[b].first;
+        grid[b].first = before;
         before += held;
       }
+      if (stream) {
+        stream_copy(&buckets_[b0], buffer.data(), (b1 - b0) * sizeof(Bucket));
+      }
     }
+    stream_fence();
     buckets_[count] = Bucket{none, static_cast<std::uint32_t>(segments - 1)};
   }
 

@@ -62,17 +62,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return std::nullopt;
 }
 
+// How many points a curve takes: at least 2 (3 for a loop), and few enough
+// for the segment index's 32-bit segment numbers.
+[[nodiscard]] inline std::optional<CurveError> check_point_count(std::size_t n,
+                                                                 bool closed) noexcept {
+  std::size_t const needed = closed ? 3 : 2;
+  if (n < needed) {
+    return CurveError{ErrorCode::too_few_points, needed, n, 0};
+  }
+  std::size_t const most = std::numeric_limits<std::uint32_t>::max() - 1;
+  if (n > most) {
+    return CurveError{ErrorCode::too_many_points, most, n, 0};
+  }
+  return std::nullopt;
+}
+
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::optional<CurveError> check_points(std::span<glm::vec<L, T, Q> const> points,
                                                      bool closed) noexcept {
-  std::size_t const needed = closed ? 3 : 2;
-  if (points.size() < needed) {
-    return CurveError{ErrorCode::too_few_points, needed, points.size(), 0};
-  }
-  // The segment index stores 32-bit segment numbers.
-  std::size_t const most = std::numeric_limits<std::uint32_t>::max() - 1;
-  if (points.size() > most) {
-    return CurveError{ErrorCode::too_many_points, most, points.size(), 0};
+  if (auto e = check_point_count(points.size(), closed)) {
+    return e;
   }
   return check_finite(points, ErrorCode::point_not_finite);
 }
