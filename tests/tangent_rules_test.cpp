@@ -267,6 +267,33 @@ TEMPLATE_TEST_CASE("PCHIP is monotone on monotone data and never overshoots a ke
   CHECK(overshoots);
 }
 
+TEST_CASE("PCHIP on thousands of keys has every tangent of a short curve over its neighbours",
+          "[rules][pchip]") {
+  // A PCHIP tangent reads only its neighbouring keys, and the given knots
+  // give the same intervals bit for bit in any window of them: so each
+  // segment of a long curve (built block by block) equals the segment of a
+  // 6-key curve around it, built in one piece. Every segment is compared,
+  // the end ones against the windows at the ends.
+  std::mt19937 rng(47);
+  std::size_t const n = 3000;
+  auto const k = uneven_knots<double>(rng, n);
+  auto const p = crspline::test::random_points<3, double>(rng, n);
+  auto const curve = crspline::pchip(k, p);
+  std::size_t const width = 6;
+  std::size_t differ = 0;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    std::size_t const a = std::min(j < 2 ? 0 : j - 2, n - width);
+    std::span<double const> const wk(&k[a], width);
+    std::span<glm::dvec3 const> const wp(&p[a], width);
+    auto const window = crspline::pchip(wk, wp);
+    auto const s = curve.segment(j);
+    auto const w = window.segment(j - a);
+    differ += static_cast<std::size_t>(!(s.p0 == w.p0 && s.m0 == w.m0 && s.p1 == w.p1 &&
+                                         s.m1 == w.m1));
+  }
+  CHECK(differ == 0);
+}
+
 TEST_CASE("Akima follows the local trend: an outlier moves only its neighbours", "[rules][akima]") {
   // Akima's property: the tangent at key i depends on keys i-2 .. i+2 only.
   std::vector<double> const k{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};

@@ -11,6 +11,7 @@
 #include <optional>
 #include <ranges>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -455,19 +456,31 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Build>
 }
 
 // A curve by an open tangent rule that reads only the points and knots:
-// rule(points, knots, tangents) writes one tangent per point.
+// rule(points, knots, tangents) writes one tangent per point, and a local
+// rule(points, knots, tangents, first, last) those of points first..last-1.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename Rule>
 [[nodiscard]] std::optional<HermiteCurve<L, T, Q>> curve_by_open_rule(
     char const* name, std::span<T const> knots, std::span<glm::vec<L, T, Q> const> points,
     Rule const& rule, CurveError* error) {
+  using Points = std::span<glm::vec<L, T, Q> const>;
   return curve_by_rule<L, T, Q>(name, error, [&](PiecewiseHermite<L, T, Q>& out) {
-    auto const fill = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
-      rule(std::span<glm::vec<L, T, Q> const>(core.points), std::span<T const>(core.knots),
-           core.tangents);
-      return std::nullopt;
-    };
-    return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
-                           out);
+    if constexpr (std::is_invocable_v<Rule const&, Points, std::span<T const>,
+                                      std::span<glm::vec<L, T, Q>>, std::size_t, std::size_t>) {
+      // A local rule, which writes the tangents of points a..b-1: block by block.
+      auto const fill = [&](PiecewiseHermite<L, T, Q>& core, Points from, std::size_t a,
+                            std::size_t b) {
+        rule(from, std::span<T const>(core.knots), core.tangents, a, b);
+      };
+      return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
+                             out);
+    } else {
+      auto const fill = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
+        rule(Points(core.points), std::span<T const>(core.knots), core.tangents);
+        return std::nullopt;
+      };
+      return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
+                             out);
+    }
   });
 }
 

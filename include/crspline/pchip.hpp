@@ -3,6 +3,7 @@
 /// (scipy's `PchipInterpolator`, MATLAB's `pchip`).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <ranges>
 #include <span>
@@ -34,7 +35,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     CurveError* error = nullptr) {
   return detail::curve_by_open_rule<L, T, Q>(
       "crspline::pchip", knots, points,
-      [](auto p, auto x, auto out) { detail::pchip_tangents(p, x, out); }, error);
+      [](auto p, auto x, auto out, std::size_t first, std::size_t last) {
+        detail::pchip_tangents(p, x, out, first, last);
+      },
+      error);
 }
 
 /// @brief `try_pchip` that throws: the PCHIP curve through points at knots.

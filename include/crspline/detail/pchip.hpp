@@ -3,8 +3,10 @@
 /// tangents, component by component, that never overshoot the data.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "../concepts.hpp"
@@ -48,34 +50,48 @@ template <scalar T>
   return same_sign ? mean : T(0);
 }
 
-// PCHIP tangents of an open curve, every component on its own: two points
-// give the straight line.
+// PCHIP tangents of an open curve, every component on its own, of points
+// first..last-1 (all of them by default): two points give the straight line.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
-                    std::span<glm::vec<L, T, Q>> out) noexcept {
+                    std::span<glm::vec<L, T, Q>> out, std::size_t first = 0,
+                    std::size_t last = std::numeric_limits<std::size_t>::max()) noexcept {
   std::size_t const n = p.size();
+  last = std::min(last, n);
   auto const h = [&](std::size_t i) { return x[i + 1] - x[i]; };
   auto const m = [&](std::size_t i) { return (p[i + 1] - p[i]) / h(i); };
   if (n == 2) {
-    out[0] = out[1] = m(0);
+    for (std::size_t i = first; i < last; ++i) {
+      out[i] = m(0);
+    }
     return;
   }
   // Each slope is computed once and carried to the next point.
-  glm::vec<L, T, Q> m0 = m(0);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    glm::vec<L, T, Q> const m1 = m(i);
-    for (glm::length_t c = 0; c < L; ++c) {
-      out[i][c] = pchip_interior(h(i - 1), h(i), m0[c], m1[c]);
+  std::size_t const begin = std::max(first, std::size_t(1));
+  std::size_t const end = std::min(last, n - 1);
+  if (begin < end) {
+    glm::vec<L, T, Q> m0 = m(begin - 1);
+    for (std::size_t i = begin; i < end; ++i) {
+      glm::vec<L, T, Q> const m1 = m(i);
+      for (glm::length_t c = 0; c < L; ++c) {
+        out[i][c] = pchip_interior(h(i - 1), h(i), m0[c], m1[c]);
+      }
+      m0 = m1;
     }
-    m0 = m1;
   }
-  glm::vec<L, T, Q> const first0 = m(0);
-  glm::vec<L, T, Q> const first1 = m(1);
-  glm::vec<L, T, Q> const last0 = m(n - 2);
-  glm::vec<L, T, Q> const last1 = m(n - 3);
-  for (glm::length_t c = 0; c < L; ++c) {
-    out[0][c] = pchip_end(h(0), h(1), first0[c], first1[c]);
-    out[n - 1][c] = pchip_end(h(n - 2), h(n - 3), last0[c], last1[c]);
+  if (first == 0) {
+    glm::vec<L, T, Q> const first0 = m(0);
+    glm::vec<L, T, Q> const first1 = m(1);
+    for (glm::length_t c = 0; c < L; ++c) {
+      out[0][c] = pchip_end(h(0), h(1), first0[c], first1[c]);
+    }
+  }
+  if (first < n && last == n) {
+    glm::vec<L, T, Q> const last0 = m(n - 2);
+    glm::vec<L, T, Q> const last1 = m(n - 3);
+    for (glm::length_t c = 0; c < L; ++c) {
+      out[n - 1][c] = pchip_end(h(n - 2), h(n - 3), last0[c], last1[c]);
+    }
   }
 }
 

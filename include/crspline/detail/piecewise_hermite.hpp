@@ -352,11 +352,13 @@ struct PiecewiseHermite {
   }
 
   // write_segments with streaming stores (stream_copy): the segments made
-  // 64 at a time in a buffer, which is then streamed to `upper`. The caller
-  // fences (stream_fence) after the last.
+  // 256 at a time in a buffer, which is then streamed to `upper` (in a
+  // timing loop on a million points, chunks of 8 to 32 segments were 1.3x to
+  // 2x slower: the partial lines at their ends are stored as usual). The
+  // caller fences (stream_fence) after the last.
   void stream_segments(std::span<vec_type const> from, std::size_t first,
                        std::size_t last) noexcept {
-    constexpr std::size_t chunk = 64;
+    constexpr std::size_t chunk = 256;
     std::array<std::array<vec_type, 3>, chunk> buffer;
     std::size_t const n = points.size();
     std::size_t const end = last == n && knots.size() - 1 == n ? n : last - 1;
