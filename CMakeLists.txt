@@ -51,6 +51,7 @@ target_sources(
             include/crspline/detail/hermite_basis.hpp
             include/crspline/detail/kochanek_bartels.hpp
             include/crspline/detail/local_edit.hpp
+            include/crspline/detail/memory.hpp
             include/crspline/detail/pchip.hpp
             include/crspline/detail/piecewise_hermite.hpp
             include/crspline/detail/polynomial_roots.hpp

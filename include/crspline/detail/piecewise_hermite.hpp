@@ -21,6 +21,7 @@
 #include "../options.hpp"
 #include "batch_kernels.hpp"
 #include "glm_vectors.hpp"
+#include "memory.hpp"
 #include "power_form.hpp"
 #include "segment_lookup.hpp"
 #include "validation.hpp"
@@ -152,6 +153,7 @@ struct PiecewiseHermite {
     std::size_t const bucket_room = KnotIndex<T>::bucket_count(segment_room);
     std::size_t const total = at_buckets + bucket_room * sizeof(Bucket);
     storage = std::make_unique_for_overwrite<std::byte[]>(total);
+    advise_huge_pages(storage.get(), total);
     capacity = room;
     points = place<vec_type>(0, room).first(n);
     tangents = place<vec_type>(at_tangents, room).first(n);

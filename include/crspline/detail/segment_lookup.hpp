@@ -12,7 +12,7 @@
 #include <span>
 
 #include "../concepts.hpp"
-#include "vec_math.hpp"
+#include "memory.hpp"
 
 namespace crspline::detail {
 

@@ -2,12 +2,10 @@
 /// @brief Small vector helpers shared by the construction code.
 #pragma once
 
-#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -76,51 +74,6 @@ void sqrt_each(T* x, std::size_t n) noexcept {
   for (std::size_t i = whole; i < n; ++i) {
     x[i] = std::sqrt(x[i]);
   }
-}
-
-// Blocks this many bytes and more that a build writes and does not read
-// back (the segments' coefficients, the lookup's grid) are streamed to
-// memory (stream_copy): past the caches, stores that read each line first
-// cost twice the traffic; below, the block is better left in the caches.
-#ifndef CRSPLINE_STREAM_BYTES_FOR_TUNING
-inline constexpr std::size_t stream_bytes = std::size_t(4) << 20;
-#else
-inline constexpr std::size_t stream_bytes = CRSPLINE_STREAM_BYTES_FOR_TUNING;
-#endif
-
-// Copies `bytes` bytes from src to dst, the whole 64-byte lines of dst with
-// non-temporal (streaming) stores where the target has them: they go to
-// memory without first reading each line into the cache, which halves the
-// memory traffic of writing a block larger than the caches, and they leave
-// the caches to what is read next. The partial lines at either end are
-// copied as usual. Streaming stores are weakly ordered: stream_fence()
-// once after the last of them, before anything else may read the block.
-inline void stream_copy(void* dst, void const* src, std::size_t bytes) noexcept {
-  auto* out = static_cast<unsigned char*>(dst);
-  auto const* in = static_cast<unsigned char const*>(src);
-#if defined(__SSE2__) || defined(_M_X64)
-  constexpr std::size_t line = 64;
-  std::size_t const head =
-      std::min(bytes, (line - reinterpret_cast<std::uintptr_t>(out) % line) % line);
-  std::memcpy(out, in, head);
-  std::size_t i = head;
-  for (; i + line <= bytes; i += line) {
-    for (std::size_t k = 0; k < line; k += 16) {
-      __m128i const v = _mm_loadu_si128(reinterpret_cast<__m128i const*>(in + i + k));
-      _mm_stream_si128(reinterpret_cast<__m128i*>(out + i + k), v);
-    }
-  }
-  std::memcpy(out + i, in + i, bytes - i);
-#else
-  std::memcpy(out, in, bytes);
-#endif
-}
-
-// Orders the streaming stores before every store that follows.
-inline void stream_fence() noexcept {
-#if defined(__SSE2__) || defined(_M_X64)
-  _mm_sfence();
-#endif
 }
 
 // The index of the first non-finite component, or L when all are finite.

@@ -1,0 +1,89 @@
+/// @file
+/// @brief Writing large blocks: streaming stores past the caches, and huge pages for the
+/// largest blocks on Linux.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__) || defined(_M_X64)
+#  include <immintrin.h>
+#endif
+#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES)
+#  include <sys/mman.h>
+#endif
+
+namespace crspline::detail {
+
+// Blocks this many bytes and more that a build writes and does not read
+// back (the segments' coefficients, the lookup's grid) are streamed to
+// memory (stream_copy): past the caches, stores that read each line first
+// cost twice the traffic; below, the block is better left in the caches.
+inline constexpr std::size_t stream_bytes = std::size_t(4) << 20;
+
+// Copies `bytes` bytes from src to dst, the whole 64-byte lines of dst with
+// non-temporal (streaming) stores where the target has them: they go to
+// memory without first reading each line into the cache, which halves the
+// memory traffic of writing a block larger than the caches, and they leave
+// the caches to what is read next. The partial lines at either end are
+// copied as usual. Streaming stores are weakly ordered: stream_fence()
+// once after the last of them, before anything else may read the block.
+inline void stream_copy(void* dst, void const* src, std::size_t bytes) noexcept {
+  auto* out = static_cast<unsigned char*>(dst);
+  auto const* in = static_cast<unsigned char const*>(src);
+#if defined(__SSE2__) || defined(_M_X64)
+  constexpr std::size_t line = 64;
+  std::size_t const head =
+      std::min(bytes, (line - reinterpret_cast<std::uintptr_t>(out) % line) % line);
+  std::memcpy(out, in, head);
+  std::size_t i = head;
+  for (; i + line <= bytes; i += line) {
+    for (std::size_t k = 0; k < line; k += 16) {
+      __m128i const v = _mm_loadu_si128(reinterpret_cast<__m128i const*>(in + i + k));
+      _mm_stream_si128(reinterpret_cast<__m128i*>(out + i + k), v);
+    }
+  }
+  std::memcpy(out + i, in + i, bytes - i);
+#else
+  std::memcpy(out, in, bytes);
+#endif
+}
+
+// Orders the streaming stores before every store that follows.
+inline void stream_fence() noexcept {
+#if defined(__SSE2__) || defined(_M_X64)
+  _mm_sfence();
+#endif
+}
+
+// Blocks this many bytes and more are asked to be backed by huge pages
+// (advise_huge_pages): at 32 MiB and more glibc's malloc maps every block
+// afresh (the largest threshold it adapts to), so a build's first touch of
+// each 4 KiB page was a page fault, and together they cost more than the build.
+inline constexpr std::size_t huge_page_bytes = std::size_t(32) << 20;
+
+// Asks Linux to back the whole 2 MiB pages inside [block, block + bytes)
+// with transparent huge pages, where the system leaves that to the program
+// (the "madvise" setting): one page fault for 2 MiB instead of 512. Only
+// blocks of huge_page_bytes and more, which glibc maps apart and unmaps
+// when they are freed, so that the advice goes with them. Does nothing
+// elsewhere, where it fails, or with CRSPLINE_NO_HUGE_PAGES defined.
+inline void advise_huge_pages([[maybe_unused]] void* block,
+                              [[maybe_unused]] std::size_t bytes) noexcept {
+#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
+  if (bytes < huge_page_bytes) {
+    return;
+  }
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  auto const at = reinterpret_cast<std::uintptr_t>(block);
+  std::uintptr_t const from = (at + huge - 1) / huge * huge;
+  std::uintptr_t const to = (at + bytes) / huge * huge;
+  if (to > from) {
+    static_cast<void>(madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE));
+  }
+#endif
+}
+
+}  // namespace crspline::detail
