@@ -4,8 +4,12 @@
 #include <crspline/catmull_rom_curve.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -571,3 +575,47 @@ TEST_CASE("Curves larger than the caches, built with streaming stores, hold the 
     CHECK(wrong_segment == 0);
   }
 }
+
+#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES)
+namespace {
+
+// The VmFlags of the mapping that holds address p, from /proc/self/smaps
+// (empty if none is found).
+std::string mapping_flags(void const* p) {
+  auto const at = reinterpret_cast<std::uintptr_t>(p);
+  std::ifstream smaps("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    std::uintptr_t from = 0;
+    std::uintptr_t to = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> from >> dash >> to && dash == '-') {
+      inside = from <= at && at < to;
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      return line;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("A curve of 32 MiB and more asks Linux for huge pages; a smaller one does not",
+          "[curve]") {
+  // The advice shows as the flag "hg" of the mapping that holds the middle
+  // of the curve's points (the first whole 2 MiB page on is advised).
+  std::mt19937 rng(53);
+  auto const small_points = crspline::test::random_points<3, float>(rng, 100000);  // 8 MB
+  auto const large_points = crspline::test::random_points<3, float>(rng, 500000);  // 40 MB
+  CatmullRomCurve<3, float> const small(small_points);
+  CatmullRomCurve<3, float> const large(large_points);
+  std::string const small_flags = mapping_flags(&small.points()[small_points.size() / 2]);
+  std::string const large_flags = mapping_flags(&large.points()[large_points.size() / 2]);
+  INFO("small: " << small_flags << "\nlarge: " << large_flags);
+  REQUIRE(!large_flags.empty());
+  CHECK(large_flags.find(" hg") != std::string::npos);
+  CHECK(small_flags.find(" hg") == std::string::npos);
+}
+#endif

@@ -288,8 +288,8 @@ TEST_CASE("PCHIP on thousands of keys has every tangent of a short curve over it
     auto const window = crspline::pchip(wk, wp);
     auto const s = curve.segment(j);
     auto const w = window.segment(j - a);
-    differ += static_cast<std::size_t>(!(s.p0 == w.p0 && s.m0 == w.m0 && s.p1 == w.p1 &&
-                                         s.m1 == w.m1));
+    differ +=
+        static_cast<std::size_t>(!(s.p0 == w.p0 && s.m0 == w.m0 && s.p1 == w.p1 && s.m1 == w.m1));
   }
   CHECK(differ == 0);
 }
