@@ -142,7 +142,9 @@ struct PiecewiseHermite {
   void allocate(std::size_t n, std::size_t count, bool broken = false, std::size_t room = 0) {
     room = std::max(room, n);
     std::size_t const segment_room = count + (room - n);  // no slack unless asked for
-    constexpr std::size_t align = alignof(std::max_align_t);
+    // Sections start on cache lines (64 bytes), so that streaming stores
+    // (stream_segments) write whole lines.
+    constexpr std::size_t align = 64;
     static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
     auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
     std::size_t const at_tangents = rounded(room * sizeof(vec_type));
@@ -152,15 +154,21 @@ struct PiecewiseHermite {
     std::size_t const at_buckets = at_knots + rounded((segment_room + 1) * sizeof(T));
     std::size_t const bucket_room = KnotIndex<T>::bucket_count(segment_room);
     std::size_t const total = at_buckets + bucket_room * sizeof(Bucket);
-    storage = std::make_unique_for_overwrite<std::byte[]>(total);
-    advise_huge_pages(storage.get(), total);
+    // new std::byte[] is aligned for max_align_t; the block starts on the
+    // first line boundary in it.
+    constexpr std::size_t slack = align - alignof(std::max_align_t);
+    storage = std::make_unique_for_overwrite<std::byte[]>(total + slack);
+    std::byte* const base =
+        storage.get() + (align - reinterpret_cast<std::uintptr_t>(storage.get()) % align) % align;
+    advise_huge_pages(base, total);
     capacity = room;
-    points = place<vec_type>(0, room).first(n);
-    tangents = place<vec_type>(at_tangents, room).first(n);
-    in_tangents = broken ? place<vec_type>(at_in, room).first(n) : tangents;
-    upper = place<std::array<vec_type, 3>>(at_upper, segment_room).first(count);
-    knots = place<T>(at_knots, segment_room + 1).first(count + 1);
-    buckets = place<Bucket>(at_buckets, bucket_room).first(KnotIndex<T>::bucket_count(count));
+    points = place<vec_type>(base, room).first(n);
+    tangents = place<vec_type>(base + at_tangents, room).first(n);
+    in_tangents = broken ? place<vec_type>(base + at_in, room).first(n) : tangents;
+    upper = place<std::array<vec_type, 3>>(base + at_upper, segment_room).first(count);
+    knots = place<T>(base + at_knots, segment_room + 1).first(count + 1);
+    buckets =
+        place<Bucket>(base + at_buckets, bucket_room).first(KnotIndex<T>::bucket_count(count));
   }
 
   // Inserts (open) or removes (!open) point i, knot i and segment s,
@@ -250,12 +258,11 @@ struct PiecewiseHermite {
     write_segment(j, j + 1 == points.size() ? 0 : j + 1);
   }
 
-  // Starts the lifetime of count objects of type U at byte offset `at`
-  // (default initialization: nothing is written for these trivial types).
+  // Starts the lifetime of count objects of type U at `bytes`, a cache line
+  // in the storage (default initialization: nothing is written for these
+  // trivial types).
   template <typename U>
-  [[nodiscard]] std::span<U> place(std::size_t at, std::size_t count) noexcept {
-    // new std::byte[] is aligned for max_align_t, and so is every offset.
-    std::byte* const bytes = storage.get() + at;
+  [[nodiscard]] static std::span<U> place(std::byte* bytes, std::size_t count) noexcept {
     std::uninitialized_default_construct_n(reinterpret_cast<U*>(bytes), count);
     return {std::launder(reinterpret_cast<U*>(bytes)), count};
   }
@@ -311,8 +318,7 @@ struct PiecewiseHermite {
       // The segments whose both tangents are now known.
       std::size_t const from = first == 0 ? 0 : first - 1;
       if (stream) {
-        stream_segments(source, from, last);
-        stream_copy(&points[first], &source[first], (last - first) * sizeof(vec_type));
+        stream_segments(source, from, last, first);
       } else {
         write_segments(source, from, last);
         std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
@@ -353,23 +359,35 @@ struct PiecewiseHermite {
     }
   }
 
-  // write_segments with streaming stores (stream_copy): the segments made
-  // 256 at a time in a buffer, which is then streamed to `upper` (in a
-  // timing loop on a million points, chunks of 8 to 32 segments were 1.3x to
-  // 2x slower: the partial lines at their ends are stored as usual). The
-  // caller fences (stream_fence) after the last.
-  void stream_segments(std::span<vec_type const> from, std::size_t first,
-                       std::size_t last) noexcept {
-    constexpr std::size_t chunk = 256;
+  // write_segments with streaming stores (stream_copy), and the points
+  // copy_first..last-1 copied from `from` the same way: 16 segments at a
+  // time (a whole number of cache lines for float and double) made in a
+  // buffer, then streamed out with the points beside them, so that the
+  // stores and the arithmetic overlap. The caller fences (stream_fence)
+  // after the last.
+  void stream_segments(std::span<vec_type const> from, std::size_t first, std::size_t last,
+                       std::size_t copy_first) noexcept {
+    constexpr std::size_t chunk = 16;
     std::array<std::array<vec_type, 3>, chunk> buffer;
     std::size_t const n = points.size();
     std::size_t const end = last == n && knots.size() - 1 == n ? n : last - 1;
-    for (std::size_t j = first; j < end; j += chunk) {
-      std::size_t const m = std::min(chunk, end - j);
+    std::size_t copied = copy_first;
+    for (std::size_t j = first; j < end;) {
+      // Chunks on multiples of 16, whose records start on a line.
+      std::size_t const m = std::min(chunk - j % chunk, end - j);
       for (std::size_t k = 0; k < m; ++k) {
         write_segment(from, j + k, j + k + 1 == n ? 0 : j + k + 1, buffer[k]);
       }
       stream_copy(&upper[j], buffer.data(), m * sizeof(buffer[0]));
+      j += m;
+      std::size_t const to = std::min(j, last);
+      if (to > copied) {
+        stream_copy(&points[copied], &from[copied], (to - copied) * sizeof(vec_type));
+        copied = to;
+      }
+    }
+    if (last > copied) {
+      stream_copy(&points[copied], &from[copied], (last - copied) * sizeof(vec_type));
     }
   }
 
