@@ -81,7 +81,8 @@ inline void advise_huge_pages([[maybe_unused]] void* block,
   std::uintptr_t const from = (at + huge - 1) / huge * huge;
   std::uintptr_t const to = (at + bytes) / huge * huge;
   if (to > from) {
-    static_cast<void>(madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE));
+    static_cast<void>(
+        madvise(static_cast<std::byte*>(block) + (from - at), to - from, MADV_HUGEPAGE));
   }
 #endif
 }

@@ -316,11 +316,11 @@ struct PiecewiseHermite {
       tangents_of(source, first, last);
       fit.add(*this, source, first, last);
       // The segments whose both tangents are now known.
-      std::size_t const from = first == 0 ? 0 : first - 1;
+      std::size_t const first_segment = first == 0 ? 0 : first - 1;
       if (stream) {
-        stream_segments(source, from, last, first);
+        stream_segments(source, first_segment, last, /*copy_first=*/first);
       } else {
-        write_segments(source, from, last);
+        write_segments(source, first_segment, last);
         std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
                   source.begin() + static_cast<std::ptrdiff_t>(last),
                   points.begin() + static_cast<std::ptrdiff_t>(first));
@@ -365,8 +365,9 @@ struct PiecewiseHermite {
   // buffer, then streamed out with the points beside them, so that the
   // stores and the arithmetic overlap. The caller fences (stream_fence)
   // after the last.
-  void stream_segments(std::span<vec_type const> from, std::size_t first, std::size_t last,
+  void stream_segments(std::span<vec_type const> from, std::size_t first_segment, std::size_t last,
                        std::size_t copy_first) noexcept {
+    std::size_t const first = first_segment;
     constexpr std::size_t chunk = 16;
     std::array<std::array<vec_type, 3>, chunk> buffer;
     std::size_t const n = points.size();
