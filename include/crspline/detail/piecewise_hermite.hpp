@@ -142,11 +142,15 @@ struct PiecewiseHermite {
   void allocate(std::size_t n, std::size_t count, bool broken = false, std::size_t room = 0) {
     room = std::max(room, n);
     std::size_t const segment_room = count + (room - n);  // no slack unless asked for
-    // Sections start on cache lines (64 bytes), so that streaming stores
-    // (stream_segments) write whole lines.
-    constexpr std::size_t align = 64;
-    static_assert(alignof(vec_type) <= align && alignof(Bucket) <= align);
-    auto const rounded = [](std::size_t bytes) { return (bytes + align - 1) / align * align; };
+    // Where the segments will be streamed (stream_segments), the sections
+    // start on cache lines (64 bytes), so that the streaming stores write
+    // whole lines; elsewhere on max_align_t, which new std::byte[] gives.
+    constexpr std::size_t line = 64;
+    constexpr std::size_t least = alignof(std::max_align_t);
+    static_assert(alignof(vec_type) <= least && alignof(Bucket) <= least && line % least == 0);
+    std::size_t const align =
+        segment_room * sizeof(std::array<vec_type, 3>) >= stream_bytes ? line : least;
+    auto const rounded = [align](std::size_t bytes) { return (bytes + align - 1) / align * align; };
     std::size_t const at_tangents = rounded(room * sizeof(vec_type));
     std::size_t const at_in = at_tangents + rounded(room * sizeof(vec_type));
     std::size_t const at_upper = at_in + (broken ? rounded(room * sizeof(vec_type)) : 0);
@@ -154,9 +158,8 @@ struct PiecewiseHermite {
     std::size_t const at_buckets = at_knots + rounded((segment_room + 1) * sizeof(T));
     std::size_t const bucket_room = KnotIndex<T>::bucket_count(segment_room);
     std::size_t const total = at_buckets + bucket_room * sizeof(Bucket);
-    // new std::byte[] is aligned for max_align_t; the block starts on the
-    // first line boundary in it.
-    constexpr std::size_t slack = align - alignof(std::max_align_t);
+    // The block starts on the first boundary of `align` in the allocation.
+    std::size_t const slack = align - least;
     storage = std::make_unique_for_overwrite<std::byte[]>(total + slack);
     std::byte* const base =
         storage.get() + (align - reinterpret_cast<std::uintptr_t>(storage.get()) % align) % align;
