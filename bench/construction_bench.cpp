@@ -148,13 +148,16 @@ void boost_build(benchmark::State& state) {
 
 // The floor under any build that needs fresh memory: obtaining and first
 // touching 80 bytes a point (what a crspline curve holds), one store per
-// 4 KiB page, and nothing else. Where the allocator returns memory to the
-// system between builds, every build pays this.
+// 4 KiB page, and nothing else, with the same request for huge pages as a
+// curve's storage makes (on Linux, from 32 MiB). Where the allocator
+// returns memory to the system between builds, every build pays this: the
+// system hands out zeroed pages.
 void fresh_memory(benchmark::State& state) {
   auto const points = static_cast<std::size_t>(state.range(0));
   std::size_t const bytes = 80 * points;
   for (auto _ : state) {
     std::unique_ptr<char[]> const block(new char[bytes]);
+    crspline::detail::advise_huge_pages(block.get(), bytes);
     for (std::size_t i = 0; i < bytes; i += 4096) {
       block[i] = 1;
     }
