@@ -18,7 +18,8 @@
 namespace crspline::detail {
 
 // Blocks this many bytes and more that a build writes and does not read
-// back (the segments' coefficients, the lookup's grid) are streamed to
+// back (the segments' coefficients and the points' copy where the segments
+// take this much, the lookup's grid where it does) are streamed to
 // memory (stream_copy): past the caches, stores that read each line first
 // cost twice the traffic; below, the block is better left in the caches.
 inline constexpr std::size_t stream_bytes = std::size_t(4) << 20;
