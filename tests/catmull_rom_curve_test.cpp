@@ -2,6 +2,8 @@
 // catmullRom, the cardinal matrix form, Barry-Goldman's pyramid, the issue's
 // rules restated naively, finite differences and affine re-timing.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/cubic_spline.hpp>
+#include <crspline/kochanek_bartels.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -534,46 +536,74 @@ TEST_CASE("Knots of long curves are the running sums of |p(j+1) - p(j)|^alpha", 
   }
 }
 
+namespace {
+
+// What is wrong with a curve through points p built with streaming stores:
+// points not copied exactly, values of the stored power form (at three
+// parameters a segment) away from the Hermite basis applied to the
+// segment's points and tangents, segments not found from a parameter
+// inside them.
+struct StreamedProblems {
+  std::size_t points = 0;
+  std::size_t values = 0;
+  std::size_t segments = 0;
+};
+
+template <typename Curve>
+StreamedProblems streamed_problems(Curve const& curve, std::vector<glm::dvec3> const& p) {
+  StreamedProblems wrong;
+  auto const points = curve.points();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    wrong.points += static_cast<std::size_t>(i >= points.size() || !(points[i] == p[i]));
+  }
+  auto const k = curve.knots();
+  double const scale = std::max(data_scale(p), 1.0);
+  for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+    auto const s = curve.segment(j);
+    for (double u : {0.125, 0.5, 0.875}) {
+      double const x = k[j] + u * (k[j + 1] - k[j]);
+      double const t = (x - k[j]) / (k[j + 1] - k[j]);
+      double const t2 = t * t;
+      double const t3 = t2 * t;
+      glm::dvec3 const expected = (2 * t3 - 3 * t2 + 1) * s.p0 + (t3 - 2 * t2 + t) * s.m0 +
+                                  (-2 * t3 + 3 * t2) * s.p1 + (t3 - t2) * s.m1;
+      wrong.values +=
+          static_cast<std::size_t>(!(max_abs(curve.position(x) - expected) <= 1e-9 * scale));
+      wrong.segments += static_cast<std::size_t>(curve.find_segment(x) != j);
+    }
+  }
+  return wrong;
+}
+
+}  // namespace
+
 TEST_CASE("Curves larger than the caches, built with streaming stores, hold the same curve",
           "[curve]") {
   // 150,000 points in double: the segments' coefficients (10.8 MB) and the
   // lookup's grid (4.8 MB) pass the size from which the build streams them
-  // to memory. Every segment's stored power form, at three parameters,
-  // against the Hermite basis applied to its points and tangents; every
-  // segment found from a parameter inside it; the points copied exactly.
+  // to memory. Catmull-Rom (a local rule, built block by block from the
+  // caller's points) open and closed; a cubic spline (a global rule, whose
+  // tangents are all made first) and Kochanek-Bartels (broken tangents).
   std::mt19937 rng(43);
-  auto const p = crspline::test::random_points<3, double>(rng, 150000);
-  for (bool closed : {false, true}) {
-    CatmullRomCurve<3, double> const curve(p, {.alpha = 0.5, .closed = closed});
-    auto const points = curve.points();
-    REQUIRE(points.size() == p.size());
-    std::size_t copied = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      copied += static_cast<std::size_t>(points[i] == p[i]);
-    }
-    CHECK(copied == p.size());
-    auto const k = curve.knots();
-    double const scale = data_scale(p);
-    std::size_t wrong_value = 0;
-    std::size_t wrong_segment = 0;
-    for (std::size_t j = 0; j < curve.segment_count(); ++j) {
-      auto const s = curve.segment(j);
-      for (double u : {0.125, 0.5, 0.875}) {
-        double const x = k[j] + u * (k[j + 1] - k[j]);
-        double const t = (x - k[j]) / (k[j + 1] - k[j]);
-        double const t2 = t * t;
-        double const t3 = t2 * t;
-        glm::dvec3 const expected = (2 * t3 - 3 * t2 + 1) * s.p0 + (t3 - 2 * t2 + t) * s.m0 +
-                                    (-2 * t3 + 3 * t2) * s.p1 + (t3 - t2) * s.m1;
-        wrong_value += static_cast<std::size_t>(
-            !(max_abs(curve.position(x) - expected) <= 1e-9 * std::max(scale, 1.0)));
-        wrong_segment += static_cast<std::size_t>(curve.find_segment(x) != j);
-      }
-    }
-    INFO("closed " << closed);
-    CHECK(wrong_value == 0);
-    CHECK(wrong_segment == 0);
+  std::size_t const n = 150000;
+  auto const p = crspline::test::random_points<3, double>(rng, n);
+  std::uniform_real_distribution<double> gap(0.5, 1.5);
+  std::vector<double> knots(n);
+  for (std::size_t i = 1; i < n; ++i) {
+    knots[i] = knots[i - 1] + gap(rng);
   }
+  std::vector<crspline::Tcb<double>> const tcb(n, {0.2, -0.3, 0.4});
+  auto const check = [&](auto const& curve, char const* name) {
+    StreamedProblems const wrong = streamed_problems(curve, p);
+    INFO(name);
+    CHECK(wrong.points == 0);
+    CHECK(wrong.values == 0);
+    CHECK(wrong.segments == 0);
+  };
+  check(CatmullRomCurve<3, double>(p, {.alpha = 0.5}), "Catmull-Rom");
+  check(CatmullRomCurve<3, double>(p, {.alpha = 0.5, .closed = true}), "Catmull-Rom loop");
+  check(crspline::cubic_spline(knots, p), "cubic spline");
+  check(crspline::kochanek_bartels(knots, p, tcb), "Kochanek-Bartels");
 }
 
 #if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES)

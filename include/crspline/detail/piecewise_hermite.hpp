@@ -280,38 +280,29 @@ struct PiecewiseHermite {
   // Checks what the tangents derive (finite, every derivative order
   // representable on every segment) and builds the segment lookup. Points,
   // knots and tangents are set; the caller has validated points and knots.
+  // finish_in_blocks with nothing left to make but the segments.
   [[nodiscard]] std::optional<CurveError> finish() {
-    if (!KnotIndex<T>::spans(knots)) {
-      return CurveError{ErrorCode::not_representable, knots.size() - 2, 0, 0};
-    }
-    Fit fit;
-    fit.add(*this, points, 0, points.size());
-    if (!fit.holds()) {
-      if (auto e = check_each_segment()) {
-        return e;
-      }
-    }
-    write_segments(points, 0, points.size());
-    index = KnotIndex<T>(knots, buckets);
-    return std::nullopt;
+    return finish_in_blocks(points, [](std::span<vec_type const>, std::size_t, std::size_t) {});
   }
 
-  // finish() for a local tangent rule, which tangents_of(points, first,
-  // last) runs for points first..last-1: the tangents, the bound and the
-  // segments block by block, each block's work done while its points, knots
+  // finish(), and for a local tangent rule its tangents too, which
+  // tangents_of(points, first, last) makes for points first..last-1: the
+  // tangents, the bound and the segments block by block, each block's work done while its points, knots
   // and tangents are in the L1 cache (on a million points, a fifth less time
   // in a timing loop than the three passes one after the other). The same
   // values, and the same errors. The rule, the bound and the segments read
   // the points from `source`, and each block of points is copied after them
-  // (streamed, as the segments are, on a curve larger than the caches). The
-  // points' finiteness is the bound's (Fit::point): where that fails, the
-  // caller's check of the points names the point.
+  // (streamed, as the segments are, on a curve larger than the caches), or
+  // not at all when `source` is the curve's own. The points' finiteness is
+  // the bound's (Fit::point): where that fails, the caller's check of the
+  // points names the point.
   template <typename Tangents>
   [[nodiscard]] std::optional<CurveError> finish_in_blocks(std::span<vec_type const> source,
                                                            Tangents&& tangents_of) {
     constexpr std::size_t block = 512;
     std::size_t const n = points.size();
     bool const stream = upper.size_bytes() >= stream_bytes;
+    bool const copy = source.data() != points.data();
     Fit fit;
     for (std::size_t first = 0; first < n; first += block) {
       std::size_t const last = std::min(first + block, n);
@@ -320,12 +311,14 @@ struct PiecewiseHermite {
       // The segments whose both tangents are now known.
       std::size_t const first_segment = first == 0 ? 0 : first - 1;
       if (stream) {
-        stream_segments(source, first_segment, last, /*copy_first=*/first);
+        stream_segments(source, first_segment, last, /*copy_first=*/copy ? first : last);
       } else {
         write_segments(source, first_segment, last);
-        std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
-                  source.begin() + static_cast<std::ptrdiff_t>(last),
-                  points.begin() + static_cast<std::ptrdiff_t>(first));
+        if (copy) {
+          std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
+                    source.begin() + static_cast<std::ptrdiff_t>(last),
+                    points.begin() + static_cast<std::ptrdiff_t>(first));
+        }
       }
     }
     stream_fence();
