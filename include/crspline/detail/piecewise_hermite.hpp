@@ -287,15 +287,13 @@ struct PiecewiseHermite {
 
   // finish(), and for a local tangent rule its tangents too, which
   // tangents_of(points, first, last) makes for points first..last-1: the
-  // tangents, the bound and the segments block by block, each block's work done while its points, knots
-  // and tangents are in the L1 cache (on a million points, a fifth less time
-  // in a timing loop than the three passes one after the other). The same
-  // values, and the same errors. The rule, the bound and the segments read
-  // the points from `source`, and each block of points is copied after them
-  // (streamed, as the segments are, on a curve larger than the caches), or
-  // not at all when `source` is the curve's own. The points' finiteness is
-  // the bound's (Fit::point): where that fails, the caller's check of the
-  // points names the point.
+  // tangents, the bound and the segments block by block, each block's work done while its points,
+  // knots and tangents are in the L1 cache (on a million points, a fifth less time in a timing loop
+  // than the three passes one after the other). The same values, and the same errors. The rule, the
+  // bound and the segments read the points from `source`, and each block of points is copied after
+  // them (streamed, as the segments are, on a curve larger than the caches), or not at all when
+  // `source` is the curve's own. The points' finiteness is the bound's (Fit::point): where that
+  // fails, the caller's check of the points names the point.
   template <typename Tangents>
   [[nodiscard]] std::optional<CurveError> finish_in_blocks(std::span<vec_type const> source,
                                                            Tangents&& tangents_of) {
