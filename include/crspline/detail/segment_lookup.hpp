@@ -136,9 +136,10 @@ class KnotIndex {
     std::size_t next = 1;      // the first interior knot not yet in a bucket
     for (std::size_t b0 = 0; b0 < count; b0 += block) {
       std::size_t const b1 = std::min(b0 + block, count);
-      Bucket* const grid = stream ? buffer.data() - b0 : buckets_.data();
+      // Bucket b of this block is grid[b - b0].
+      Bucket* const grid = stream ? buffer.data() : buckets_.data() + b0;
       for (std::size_t b = b0; b < b1; ++b) {
-        grid[b] = Bucket{none, 0};
+        grid[b - b0] = Bucket{none, 0};
       }
       // Interior knot i (1 <= i < segments) separates segments i - 1 and i;
       // bucket_of never decreases with i, so this block's knots follow on,
@@ -160,13 +161,13 @@ class KnotIndex {
                                knots.begin() + static_cast<std::ptrdiff_t>(high), in_block) -
           knots.begin());
       for (std::size_t i = next; i-- > from;) {
-        Bucket& bucket = grid[bucket_of(knots[i])];
+        Bucket& bucket = grid[bucket_of(knots[i]) - b0];
         bucket.knot = knots[i];
         ++bucket.first;
       }
       for (std::size_t b = b0; b < b1; ++b) {
-        std::uint32_t const held = grid[b].first;
-        grid[b].first = before;
+        std::uint32_t const held = grid[b - b0].first;
+        grid[b - b0].first = before;
         before += held;
       }
       if (stream) {
