@@ -563,10 +563,7 @@ StreamedProblems streamed_problems(Curve const& curve, std::vector<glm::dvec3> c
     for (double u : {0.125, 0.5, 0.875}) {
       double const x = k[j] + u * (k[j + 1] - k[j]);
       double const t = (x - k[j]) / (k[j + 1] - k[j]);
-      double const t2 = t * t;
-      double const t3 = t2 * t;
-      glm::dvec3 const expected = (2 * t3 - 3 * t2 + 1) * s.p0 + (t3 - 2 * t2 + t) * s.m0 +
-                                  (-2 * t3 + 3 * t2) * s.p1 + (t3 - t2) * s.m1;
+      glm::dvec3 const expected = crspline::test::seed_hermite<0>(s.p0, s.m0, s.p1, s.m1, t);
       wrong.values +=
           static_cast<std::size_t>(!(max_abs(curve.position(x) - expected) <= 1e-9 * scale));
       wrong.segments += static_cast<std::size_t>(curve.find_segment(x) != j);
