@@ -98,6 +98,32 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of c
   }
 }
 
+// On 300 points the sample counts run from a few a segment (each sample on
+// its own, with segments between them skipped through the lookup) to many
+// (the vectorized runs, whose rounding up to whole vectors the next
+// segment's samples must overwrite).
+TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to dense", "[batch]",
+                   (Config<3, float>), (Config<2, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(34);
+  for (auto const& curve : every_kind<L, T>(rng, 300)) {
+    for (std::size_t n : {5U, 40U, 299U, 300U, 1000U, 1201U, 1203U, 5001U}) {
+      check_sample<0>(curve, n);
+      check_sample<1>(curve, n);
+      check_sample<2>(curve, n);
+      check_sample<3>(curve, n);
+      // Nothing is written past the span, whole vectors or not.
+      std::vector<glm::vec<L, T>> guarded(n + 16, glm::vec<L, T>(T(-7)));
+      curve.sample(std::span<glm::vec<L, T>>(guarded.data(), n));
+      curve.sample(std::span<glm::vec<L, T>>(guarded.data(), n), curve.t_min() - T(1),
+                   curve.t_max() - T(0.25));
+      CHECK(std::all_of(guarded.begin() + static_cast<std::ptrdiff_t>(n), guarded.end(),
+                        [](glm::vec<L, T> const& v) { return v == glm::vec<L, T>(T(-7)); }));
+    }
+  }
+}
+
 TEST_CASE("sample includes both ends exactly", "[batch]") {
   std::mt19937 rng(32);
   for (auto const& curve : every_kind<3, float>(rng, 6)) {

@@ -57,12 +57,32 @@ class SegmentKernel {
   T inv_h_;
 };
 
+// Samples a chunk holds: a 256-bit vector's worth of one component.
+template <scalar T>
+inline constexpr std::size_t chunk_samples = 32 / sizeof(T);
+
+// The end of a run begin..end-1 rounded up to whole chunks, where that stays
+// within `limit`: the samples past end belong to later runs, which
+// overwrite them, and a run of a few samples then takes one or two vector
+// iterations instead of a scalar remainder (a quarter less time for
+// segments of 15 samples in a timing loop).
+template <scalar T>
+[[nodiscard]] constexpr std::size_t whole_chunks(std::size_t begin, std::size_t end,
+                                                 std::size_t limit) noexcept {
+  constexpr std::size_t w = chunk_samples<T>;
+  std::size_t const whole = begin + (end - begin + w - 1) / w * w;
+  return whole <= limit ? whole : end;
+}
+
 // Samples begin..end-1 at parameters lo + i * step, all inside the segment
-// on [k0, k1). No branches and no lookups: the compiler vectorizes it.
+// on [k0, k1), and those up to whole_chunks' end (below `limit`), which
+// later segments overwrite. No branches and no lookups: the compiler
+// vectorizes it.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step, std::size_t begin,
-                      std::size_t end, glm::vec<L, T, Q>* out) noexcept {
+                      std::size_t end, std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
   SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
+  end = whole_chunks<T>(begin, end, limit);
   // The index converts to T exactly either way; a 32-bit one converts in
   // vector registers without AVX-512, a 64-bit one does not.
   if (end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
@@ -117,7 +137,9 @@ template <scalar T>
 }
 
 // The same for caller-given parameters xs[0 .. count-1], all inside
-// [k0, k1): the run of a sorted batch that falls in one segment.
+// [k0, k1): the run of a sorted batch that falls in one segment. (Rounded
+// up to whole chunks like evaluate_segment's, it measured no faster, and it
+// would compute on the caller's parameters past the run, whatever they are.)
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_run(PowerSegment<L, T, Q> const& a, T k0, T k1, T const* xs, std::size_t count,
                   glm::vec<L, T, Q>* out) noexcept {

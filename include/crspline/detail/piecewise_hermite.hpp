@@ -509,8 +509,9 @@ struct PiecewiseHermite {
   [[nodiscard]] vec_type evaluate_in(std::size_t j, T x) const noexcept {
     // Knots 0, 1, 2, ... are known without reading them: one cache miss
     // fewer for a random parameter on a long uniform curve.
-    T const k0 = knots[j];
-    T const k1 = knots[j + 1];
+    bool const unit = index.unit();
+    T const k0 = unit ? T(j) : knots[j];
+    T const k1 = unit ? T(j + 1) : knots[j + 1];
     T const h = k1 - k0;
     if constexpr (Order == 0) {
       if (x == k1) [[unlikely]] {
@@ -700,13 +701,19 @@ struct PiecewiseHermite {
   }
 
   // Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
-  // the first in segment j: each segment's run through the vectorized kernel.
+  // the first in segment j: each segment's run through the vectorized kernel,
+  // or, where the segments hold fewer than four samples on average, each
+  // sample on its own (sample_each).
   template <int Order>
   void sample_inside(T x0, T step, std::size_t begin, std::size_t end, std::size_t j,
                      vec_type* out) const noexcept {
     std::span<T const> const k(knots);
     auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
     std::size_t const last = segment_count() - 1;
+    if (end - begin < 4 * (index.find(k, at(end - 1)) - j + 1)) {
+      sample_each<Order>(x0, step, begin, end, j, out);
+      return;
+    }
     for (; j <= last && begin < end; ++j) {
       std::size_t stop = end;
       if (j < last) {
@@ -724,9 +731,38 @@ struct PiecewiseHermite {
         }
       }
       if (stop > begin) {
-        evaluate_segment<Order>(power(j), k[j], k[j + 1], x0, step, begin, stop, out);
+        evaluate_segment<Order>(power(j), k[j], k[j + 1], x0, step, begin, stop, end, out);
       }
       begin = stop;
+    }
+  }
+
+  // sample_inside one sample at a time: where a segment holds a sample or
+  // two, its run's set-up (the kernel's coefficients, where the run ends)
+  // costs more than its samples. On the knots 0, 1, 2, ... the segment is
+  // the parameter's integer part and the interval 1, so neither the knots
+  // nor a division is needed (the same values as evaluate_in); elsewhere a
+  // cursor steps along the knots, and jumps through the lookup past a
+  // segment without samples.
+  template <int Order>
+  void sample_each(T x0, T step, std::size_t begin, std::size_t end, std::size_t j,
+                   vec_type* out) const noexcept {
+    std::size_t const last = segment_count() - 1;
+    if (index.unit()) {
+      for (std::size_t i = begin; i < end; ++i) {
+        T const x = x0 + T(i) * step;
+        std::size_t const s = std::min(static_cast<std::size_t>(x), last);
+        out[i] = evaluate_power<Order>(points[s], upper[s], x - T(s));
+      }
+      return;
+    }
+    std::span<T const> const k(knots);
+    for (std::size_t i = begin; i < end; ++i) {
+      T const x = x0 + T(i) * step;
+      if (!(x < k[j + 1])) {
+        j = j + 1 < last && x < k[j + 2] ? j + 1 : index.find(k, x);
+      }
+      out[i] = evaluate_in<Order>(j, x);
     }
   }
 
@@ -780,7 +816,9 @@ struct PiecewiseHermite {
       // end excludes t_max so that the end point stays exact.
       T const run_end = k[j + 1];
       std::size_t e = i;
-      if (x < run_end) {
+      // A run, unless the next parameter is already past it (a parameter a
+      // segment or fewer: then the run's set-up costs more than it saves).
+      if (x < run_end && i + 1 < n && x_in[i + 1] < run_end && x_in[i + 1] >= x) {
         e = run_length(x_in, i, n, k[j], run_end);
       }
       if (e > i) {

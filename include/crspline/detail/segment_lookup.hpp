@@ -232,6 +232,10 @@ class KnotIndex {
     return true;
   }
 
+  // True on the knots 0, 1, 2, ...: segment j is [j, j + 1), and find reads
+  // no memory.
+  [[nodiscard]] bool unit() const noexcept { return unit_segments_ != 0; }
+
   // The same index reading buckets copied elsewhere (by a curve's copy).
   void rebind(std::span<Bucket> buckets) noexcept { buckets_ = buckets; }
 
