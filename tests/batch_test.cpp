@@ -114,12 +114,13 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to den
       check_sample<2>(curve, n);
       check_sample<3>(curve, n);
       // Nothing is written past the span, whole vectors or not.
-      std::vector<glm::vec<L, T>> guarded(n + 16, glm::vec<L, T>(T(-7)));
-      curve.sample(std::span<glm::vec<L, T>>(guarded.data(), n));
-      curve.sample(std::span<glm::vec<L, T>>(guarded.data(), n), curve.t_min() - T(1),
-                   curve.t_max() - T(0.25));
+      using V = glm::vec<L, T>;
+      V const untouched(T(-7));
+      std::vector<V> guarded(n + 16, untouched);
+      curve.sample(std::span<V>(guarded.data(), n));
+      curve.sample(std::span<V>(guarded.data(), n), curve.t_min() - T(1), curve.t_max() - T(0.25));
       CHECK(std::all_of(guarded.begin() + static_cast<std::ptrdiff_t>(n), guarded.end(),
-                        [](glm::vec<L, T> const& v) { return v == glm::vec<L, T>(T(-7)); }));
+                        [&untouched](V const& v) { return v == untouched; }));
     }
   }
 }

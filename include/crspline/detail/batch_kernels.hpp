@@ -61,33 +61,33 @@ class SegmentKernel {
 template <scalar T>
 inline constexpr std::size_t chunk_samples = 32 / sizeof(T);
 
-// The end of a run begin..end-1 rounded up to whole chunks, where that stays
-// within `limit`: the samples past end belong to later runs, which
+// The end of a run begin..stop-1 rounded up to whole chunks, where that stays
+// within `limit`: the samples past stop belong to later runs, which
 // overwrite them, and a run of a few samples then takes one or two vector
 // iterations instead of a scalar remainder (a quarter less time for
 // segments of 15 samples in a timing loop).
 template <scalar T>
-[[nodiscard]] constexpr std::size_t whole_chunks(std::size_t begin, std::size_t end,
+[[nodiscard]] constexpr std::size_t whole_chunks(std::size_t begin, std::size_t stop,
                                                  std::size_t limit) noexcept {
   constexpr std::size_t w = chunk_samples<T>;
-  std::size_t const whole = begin + (end - begin + w - 1) / w * w;
-  return whole <= limit ? whole : end;
+  std::size_t const whole = begin + (stop - begin + w - 1) / w * w;
+  return whole <= limit ? whole : stop;
 }
 
-// Samples begin..end-1 at parameters lo + i * step, all inside the segment
+// Samples begin..stop-1 at parameters lo + i * step, all inside the segment
 // on [k0, k1), and those up to whole_chunks' end (below `limit`), which
 // later segments overwrite. No branches and no lookups: the compiler
 // vectorizes it.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_segment(PowerSegment<L, T, Q> const& a, T k0, T k1, T lo, T step, std::size_t begin,
-                      std::size_t end, std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
+                      std::size_t stop, std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
   SegmentKernel<Order, L, T, Q> const kernel(a, k0, k1);
-  end = whole_chunks<T>(begin, end, limit);
+  std::size_t const end = whole_chunks<T>(begin, stop, limit);
   // The index converts to T exactly either way; a 32-bit one converts in
   // vector registers without AVX-512, a 64-bit one does not.
   if (end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    auto const stop = static_cast<std::int32_t>(end);
-    for (auto i = static_cast<std::int32_t>(begin); i < stop; ++i) {
+    auto const until = static_cast<std::int32_t>(end);
+    for (auto i = static_cast<std::int32_t>(begin); i < until; ++i) {
       kernel.store(lo + T(i) * step, out[i]);
     }
     return;
