@@ -48,6 +48,38 @@ target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLI
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 
+# The batch kernels' AVX2 path (vec3 float) needs -mavx2 -mfma, which the
+# default flags leave out: the batch tests again with them, on a machine
+# that runs them.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs(
+    "#include <immintrin.h>
+int main() {
+  __m256 a = _mm256_set1_ps(1.0f);
+  a = _mm256_fmadd_ps(a, a, a);
+  return _mm256_cvtss_f32(a) == 2.0f ? 0 : 1;
+}"
+    CRSPLINE_HOST_RUNS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(CRSPLINE_HOST_RUNS_AVX2)
+    add_executable(crspline_avx2_tests batch_test.cpp)
+    if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
+      target_link_libraries(crspline_avx2_tests PRIVATE Catch2::Catch2WithMain)
+    else()
+      target_sources(crspline_avx2_tests PRIVATE main.cpp)
+      target_link_libraries(crspline_avx2_tests PRIVATE Catch2::Catch2)
+    endif()
+    target_link_libraries(crspline_avx2_tests PRIVATE crspline::crspline)
+    target_compile_definitions(crspline_avx2_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR}
+                                                           CRSPLINE_TEST_AVX2_KERNEL=1)
+    target_compile_options(crspline_avx2_tests PRIVATE -mavx2 -mfma)
+    crspline_target_warnings(crspline_avx2_tests)
+    add_test(NAME crspline_avx2_tests COMMAND crspline_avx2_tests --order rand --warn NoAssertions)
+  endif()
+endif()
+
 # The README's code must compile and run as pasted: every ```cpp block, each
 # in its own scope, in order.
 file(READ ${PROJECT_SOURCE_DIR}/README.md crspline_readme)

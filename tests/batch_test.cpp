@@ -18,6 +18,12 @@ using crspline::test::Config;
 using crspline::test::near;
 using crspline::test::str;
 
+// Built with AVX2 and FMA, vec3 float goes through the batch kernels' own
+// AVX2 path: these tests then test it.
+#if defined(CRSPLINE_TEST_AVX2_KERNEL)
+static_assert(crspline::detail::vec3_float_kernel<3, float, glm::defaultp>);
+#endif
+
 namespace {
 
 template <glm::length_t L, typename T>
@@ -37,10 +43,14 @@ std::vector<CatmullRomCurve<L, T>> every_kind(std::mt19937& rng, std::size_t n) 
 // Batch (power form) and single-point (Hermite form) results agree to a few
 // ulps of the size of the segment's controls, scaled by the chain rule: the
 // rounding error of evaluating a cubic is relative to its coefficients, not
-// to its value, which may cancel to near zero.
+// to its value, which may cancel to near zero. Where the batch made the
+// parameter itself (sample: x0 + i step, with or without a fused
+// multiply-add), it may differ from x by dx, which moves the value by up to
+// the next derivative's bound times dx: 6 a3 / h^3 at most, with a3 up to 6
+// times the controls' size.
 template <int Order, glm::length_t L, typename T>
 bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch,
-            glm::vec<L, T> const& single) {
+            glm::vec<L, T> const& single, T dx = T(0)) {
   if (crspline::test::is_nan(single)) {
     return crspline::test::is_nan(batch);
   }
@@ -52,7 +62,8 @@ bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch
   for (int k = 0; k < Order; ++k) {
     size /= h;
   }
-  return near(batch, single, T(64) * std::numeric_limits<T>::epsilon() * size);
+  return near(batch, single,
+              T(64) * std::numeric_limits<T>::epsilon() * size + T(36) * size / h * dx);
 }
 
 template <int Order, glm::length_t L, typename T>
@@ -66,7 +77,9 @@ void check_sample(CatmullRomCurve<L, T> const& curve, std::size_t n) {
     auto const single = curve.template derivative<Order>(x);
     INFO("order " << Order << " n " << n << " i " << i << " batch " << str(out[i]) << " single "
                   << str(single));
-    CHECK(agrees<Order>(curve, x, out[i], single));
+    // x0 + i step rounded once (fused) or twice: an ulp of its terms apart.
+    T const dx = T(2) * std::numeric_limits<T>::epsilon() * (std::abs(x) + std::abs(lo));
+    CHECK(agrees<Order>(curve, x, out[i], single, dx));
   }
 }
 
@@ -119,6 +132,11 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to den
       std::vector<V> guarded(n + 16, untouched);
       curve.sample(std::span<V>(guarded.data(), n));
       curve.sample(std::span<V>(guarded.data(), n), curve.t_min() - T(1), curve.t_max() - T(0.25));
+      std::vector<T> xs(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        xs[i] = curve.t_min() + (curve.t_max() - curve.t_min()) * T(i) / T(n);
+      }
+      curve.evaluate(xs, std::span<V>(guarded.data(), n));
       CHECK(std::all_of(guarded.begin() + static_cast<std::ptrdiff_t>(n), guarded.end(),
                         [&untouched](V const& v) { return v == untouched; }));
     }

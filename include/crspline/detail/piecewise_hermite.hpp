@@ -731,7 +731,8 @@ struct PiecewiseHermite {
         }
       }
       if (stop > begin) {
-        evaluate_segment<Order>(power(j), k[j], k[j + 1], x0, step, begin, stop, end, out);
+        evaluate_segment<Order>(points[j], upper[j], k[j], k[j + 1], x0, step, begin, stop, end,
+                                out);
       }
       begin = stop;
     }
@@ -822,7 +823,7 @@ struct PiecewiseHermite {
         e = run_length(x_in, i, n, k[j], run_end);
       }
       if (e > i) {
-        evaluate_run<Order>(power(j), k[j], run_end, x_in + i, e - i, out.data() + i);
+        evaluate_run<Order>(points[j], upper[j], k[j], run_end, x_in + i, e - i, out.data() + i);
         i = e;
       } else {
         out[i] = evaluate_in<Order>(j, x);
