@@ -115,6 +115,37 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of c
 // its own, with segments between them skipped through the lookup) to many
 // (the vectorized runs, whose rounding up to whole vectors the next
 // segment's samples must overwrite).
+// The same for evaluate on sorted parameters: blocks of them over a few
+// segments (each run through the vectorized kernel) or over many (each
+// parameter on its own), with knots, repeats and a step back among them.
+TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from sparse to dense",
+                   "[batch]", (Config<3, float>), (Config<2, double>)) {
+  using T = typename TestType::T;
+  constexpr auto L = TestType::L;
+  std::mt19937 rng(35);
+  for (auto const& curve : every_kind<L, T>(rng, 300)) {
+    std::uniform_real_distribution<T> inside(curve.t_min(), curve.t_max());
+    for (std::size_t n : {70U, 300U, 1000U, 5000U, 20000U}) {
+      std::vector<T> xs(n);
+      for (T& x : xs) {
+        x = inside(rng);
+      }
+      for (std::size_t i = 0; i < curve.knots().size(); i += 7) {
+        xs.push_back(curve.knots()[i]);
+        xs.push_back(curve.knots()[i]);
+      }
+      std::sort(xs.begin(), xs.end());
+      check_evaluate<0>(curve, xs);
+      check_evaluate<1>(curve, xs);
+      check_evaluate<2>(curve, xs);
+      check_evaluate<3>(curve, xs);
+      // One step back inside a block: that block goes the other way.
+      std::swap(xs[n / 2], xs[n / 2 + 1]);
+      check_evaluate<0>(curve, xs);
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to dense", "[batch]",
                    (Config<3, float>), (Config<2, double>)) {
   using T = typename TestType::T;

@@ -740,26 +740,36 @@ struct PiecewiseHermite {
 
   // sample_inside one sample at a time: where a segment holds a sample or
   // two, its run's set-up (the kernel's coefficients, where the run ends)
-  // costs more than its samples. On the knots 0, 1, 2, ... the segment is
-  // the parameter's integer part and the interval 1, so neither the knots
-  // nor a division is needed (the same values as evaluate_in); elsewhere a
-  // cursor steps along the knots, and jumps through the lookup past a
-  // segment without samples.
+  // costs more than its samples.
   template <int Order>
   void sample_each(T x0, T step, std::size_t begin, std::size_t end, std::size_t j,
                    vec_type* out) const noexcept {
+    each_in_order<Order>([x0, step, begin](std::size_t i) { return x0 + T(begin + i) * step; },
+                         end - begin, out + begin, j);
+  }
+
+  // The values at x_at(0 .. count-1), which do not decrease, lie in
+  // [t_min, t_max) and start in segment j (left on the last one's segment),
+  // each on its own. On the knots 0, 1, 2, ... the segment is the
+  // parameter's integer part and the interval 1, so neither the knots nor a
+  // division is needed (the same values as evaluate_in); elsewhere a cursor
+  // steps along the knots, and jumps through the lookup past segments
+  // without a parameter.
+  template <int Order, typename At>
+  void each_in_order(At&& x_at, std::size_t count, vec_type* out, std::size_t& j) const noexcept {
     std::size_t const last = segment_count() - 1;
     if (index.unit()) {
-      for (std::size_t i = begin; i < end; ++i) {
-        T const x = x0 + T(i) * step;
+      for (std::size_t i = 0; i < count; ++i) {
+        T const x = x_at(i);
         std::size_t const s = std::min(static_cast<std::size_t>(x), last);
         out[i] = evaluate_power<Order>(points[s], upper[s], x - T(s));
       }
+      j = count > 0 ? std::min(static_cast<std::size_t>(x_at(count - 1)), last) : j;
       return;
     }
     std::span<T const> const k(knots);
-    for (std::size_t i = begin; i < end; ++i) {
-      T const x = x0 + T(i) * step;
+    for (std::size_t i = 0; i < count; ++i) {
+      T const x = x_at(i);
       if (!(x < k[j + 1])) {
         j = j + 1 < last && x < k[j + 2] ? j + 1 : index.find(k, x);
       }
@@ -785,9 +795,18 @@ struct PiecewiseHermite {
     int misses = 0;
     std::size_t j = 0;
     std::size_t i = 0;
+    std::size_t next_block = 0;  // where a sorted block is tried next
     T const lo = k.front();
     T const hi = k.back();
     while (i < n) {
+      if (misses == 0 && i >= next_block && i + sorted_block <= n) {
+        std::size_t const done = evaluate_sorted_block<Order>(x_in + i, out.data() + i, j);
+        i += done;
+        next_block = done == 0 ? i + sorted_block : i;
+        if (done != 0) {
+          continue;
+        }
+      }
       T const x = x_in[i];
       if (!(x >= lo && x <= hi)) [[unlikely]] {
         out[i] = outside<Order>(x);
@@ -830,6 +849,70 @@ struct PiecewiseHermite {
         ++i;
       }
     }
+  }
+
+  static constexpr std::size_t sorted_block = 64;
+
+  // sorted_block parameters from xs that run in order inside [t_min, t_max),
+  // from segment j on. Over a few segments, the runs' ends are found all at
+  // once, each from a count of the block's parameters below a knot
+  // (branch-free and vectorized; finding each run's end from the one before,
+  // by galloping and binary search, made a chain of dependent loads and
+  // branches a run), and each run goes through the vectorized kernel: the
+  // block in order, from knot j to the end of its last segment, puts each run
+  // inside its segment. Over more than a segment in four parameters, each
+  // parameter on its own (each_in_order). Returns how many it evaluated: the
+  // whole block, with j on its last segment, or none (the block is not in
+  // order or leaves the domain), and then out is left for the caller.
+  template <int Order>
+  std::size_t evaluate_sorted_block(T const* xs, vec_type* out, std::size_t& j) const noexcept {
+    std::span<T const> const k(knots);
+    T const first = xs[0];
+    T const last_x = xs[sorted_block - 1];
+    if (!(first >= k[j] && first <= last_x && last_x < k.back())) {
+      return 0;
+    }
+    if (!in_order(xs)) {
+      return 0;
+    }
+    std::size_t const j_end = index.find(k, last_x);
+    if (j_end - j > sorted_block / 4) {
+      each_in_order<Order>([xs](std::size_t b) { return xs[b]; }, sorted_block, out, j);
+      return sorted_block;
+    }
+    std::size_t s = 0;
+    std::size_t segment = j;
+    for (; segment <= j_end; ++segment) {
+      std::size_t e = sorted_block;
+      if (segment < j_end) {
+        T const knot = k[segment + 1];
+        e = 0;
+        for (std::size_t b = 0; b < sorted_block; ++b) {
+          e += static_cast<std::size_t>(xs[b] < knot);
+        }
+      }
+      if (e > s) {
+        // Rounded up to whole vectors inside the block: the block's later
+        // runs overwrite the values past e, computed at their parameters.
+        evaluate_run<Order>(points[segment], upper[segment], k[segment], k[segment + 1], xs + s,
+                            whole_chunks<T>(s, e, sorted_block) - s, out + s);
+        s = e;
+      }
+    }
+    j = j_end;
+    return sorted_block;
+  }
+
+  // True when xs[0 .. sorted_block-1] do not decrease (and none is NaN): a
+  // count of the steps down, of fixed length, so that it vectorizes and its
+  // loop is predicted (a check of each run, of varying length, mispredicted
+  // its exit about twice a run).
+  [[nodiscard]] static bool in_order(T const* xs) noexcept {
+    std::size_t up = 0;
+    for (std::size_t b = 0; b + 1 < sorted_block; ++b) {
+      up += static_cast<std::size_t>(xs[b] <= xs[b + 1]);
+    }
+    return up == sorted_block - 1;
   }
 
   // Where a scattered block stopped, and whether its segments ran in order
