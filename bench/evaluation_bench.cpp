@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <type_traits>
 #include <vector>
@@ -167,6 +169,87 @@ void glm_catmull_rom_random(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// ---- Floors: the bytes evaluation reads, and nothing done with them --------
+
+// Arrays laid out as a curve of n points holds what evaluation reads: the
+// points and each segment's three power coefficients a1..a3 (48 bytes a
+// segment for vec3 float), with huge pages as the curve asks for them.
+template <typename V>
+struct EvaluationBytes {
+  std::vector<V> points;
+  std::vector<std::array<V, 3>> upper;
+
+  explicit EvaluationBytes(std::size_t n) : points(make_points<V>(n)), upper(n) {
+    crspline::detail::advise_huge_pages(points.data(), points.size() * sizeof(V));
+    crspline::detail::advise_huge_pages(upper.data(), upper.size() * sizeof(upper[0]));
+    for (std::size_t j = 0; j < n; ++j) {
+      upper[j] = {points[j], -points[j], points[j]};
+    }
+  }
+
+  // Segment j's bytes, summed.
+  [[nodiscard]] V read(std::size_t j) const noexcept {
+    return points[j] + upper[j][0] + upper[j][1] + upper[j][2];
+  }
+};
+
+// What a random position on a uniform curve reads, whatever it does with it:
+// its segment's point and coefficients, at the parameters of
+// glm_catmull_rom_random (which reads four neighbouring points instead).
+template <typename V>
+void random_read_floor(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const n = static_cast<std::size_t>(state.range(0));
+  EvaluationBytes<V> const bytes(n);
+  auto const xs = random_parameters<T>(T(0), T(n - 1), false);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = bytes.read(std::min(static_cast<std::size_t>(xs[i]), n - 2));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// The least memory traffic of sample on a curve of n points: every
+// segment's point and coefficients read once, as fast as a vectorized pass
+// reads them (their words xor-ed together: integer work, which the compiler
+// vectorizes, where a float sum keeps its order), and the samples written
+// as the store-only kernel writes them.
+template <typename V>
+void sample_read_floor(benchmark::State& state) {
+  using T = typename V::value_type;
+  using Word = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr auto L = static_cast<std::size_t>(V::length());
+  auto const n = static_cast<std::size_t>(state.range(0));
+  EvaluationBytes<V> const bytes(n);
+  auto const xor_words = [](T const* data, std::size_t count) {
+    Word x = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      x ^= std::bit_cast<Word>(data[i]);
+    }
+    return x;
+  };
+  std::vector<V> out(kSamples);
+  V const a(1);
+  V const b(2);
+  T const step = T(1) / T(kSamples);
+  for (auto _ : state) {
+    Word x = xor_words(&bytes.points[0][0], bytes.points.size() * L);
+    x ^= xor_words(&bytes.upper[0][0][0], bytes.upper.size() * 3 * L);
+    benchmark::DoNotOptimize(x);
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      T const t = T(i) * step;
+      out[i] = a + t * (b - a);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 #if CRSPLINE_BENCH_BOOST
 // Boost.Math's centripetal catmull_rom: sequential or random parameters.
 template <typename V>
@@ -308,6 +391,8 @@ void register_all(char const* name) {
   benchmark::RegisterBenchmark(("store_only" + suffix).c_str(), store_only<V>)
       ->Arg(0)
       ->Unit(benchmark::kMillisecond);
+  sizes(benchmark::RegisterBenchmark(("random_read_floor" + suffix).c_str(), random_read_floor<V>));
+  sizes(benchmark::RegisterBenchmark(("sample_read_floor" + suffix).c_str(), sample_read_floor<V>));
   sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom_random" + suffix).c_str(),

@@ -4,11 +4,13 @@
 // busy machine, unlike timings. bench/README.md has the command.
 //
 // Valgrind does not decode AVX-512: build this for x86-64-v3 (AVX2 + FMA),
-// as the bench preset does for this program.
+// as the bench preset does for this program. The number of points is the
+// first argument (1,024 without one).
 #include <crspline/crspline.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -19,15 +21,18 @@
 namespace {
 
 constexpr std::size_t kSamples = 1'000'000;
-constexpr std::size_t kPoints = 1024;
 
-std::vector<glm::vec3> points() {
+// The evaluation benchmark's walk: no drift, so that float resolves the
+// centripetal knots of a million points.
+std::vector<glm::vec3> points(std::size_t n) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<float> step(-1, 1);
-  std::vector<glm::vec3> out(kPoints);
+  std::vector<glm::vec3> out(n);
   glm::vec3 p(0);
   for (auto& q : out) {
-    p += glm::vec3(step(rng), step(rng), step(rng)) + 0.5f;
+    for (glm::length_t c = 0; c < 3; ++c) {
+      p[c] += step(rng);
+    }
     q = p;
   }
   return out;
@@ -80,8 +85,9 @@ std::vector<glm::vec3> points() {
 
 }  // namespace
 
-int main() {
-  auto const p = points();
+int main(int argc, char** argv) {
+  std::size_t const n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1024;
+  auto const p = points(n);
   crspline::CatmullRomCurve<3, float> const uniform(p);
   crspline::CatmullRomCurve<3, float> const centripetal(p, {.alpha = 0.5f});
   std::vector<float> sorted(kSamples);

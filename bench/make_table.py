@@ -15,7 +15,7 @@ import json
 import sys
 from collections import defaultdict
 
-ORDER = ["store_only", "plain_loop", "glm_catmull_rom", "glm_catmull_rom_random",
+ORDER = ["store_only", "sample_read_floor", "random_read_floor", "plain_loop", "glm_catmull_rom", "glm_catmull_rom_random",
          "boost_sequential", "boost_random",
          "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
          "evaluate_sorted_centripetal", "evaluate_random_centripetal",
@@ -118,13 +118,34 @@ def print_scale_targets(table):
     for n in sorted(rows["sample_derivative_uniform"]):
         checks.append((f"first derivative ÷ position (`sample`), N = {n:,}",
                        rows["sample_derivative_uniform"][n] / rows["sample_uniform"][n], 0.8))
-    print("### Scale targets (vec3 float)\n")
+    double = table.get("dvec3", {})
+    if double:
+        store_double = double["store_only"][0]
+        for n, goal in [(65536, 0.5), (1048576, 0.2)]:
+            for kind in ["sample_uniform", "sample_centripetal"]:
+                checks.append((f"dvec3 `{kind}` ÷ its store-only, N = {n:,}",
+                               double[kind][n] / store_double, goal))
+        for n in sorted(double["evaluate_sorted_centripetal"]):
+            checks.append((f"dvec3 sorted `evaluate` ÷ its store-only, N = {n:,}",
+                           double["evaluate_sorted_centripetal"][n] / store_double, 0.25))
+    print("### Scale targets (vec3 float, and dvec3 to its own store-only kernel)\n")
     print("| target | measured | goal | |")
     print("| --- | ---: | ---: | --- |")
     for label, value, goal in checks:
         mark = "met" if value >= goal else "**not met**"
         print(f"| {label} | {value:.2f} | {goal:g} | {mark} |")
     print()
+    if "random_read_floor" in rows:
+        print("### What the curve's bytes allow (vec3 float)\n")
+        print("| floor | N = 65,536 | N = 1,048,576 |")
+        print("| --- | ---: | ---: |")
+        cells = [f"{rows['random_read_floor'][n] / glm_random[n]:.2f}" for n in [65536, 1048576]]
+        print("| reading a random segment's point and coefficients ÷ GLM random loop | "
+              + " | ".join(cells) + " |")
+        cells = [f"{rows['sample_read_floor'][n] / store:.2f}" for n in [65536, 1048576]]
+        print("| reading every segment once and writing the samples ÷ store-only | "
+              + " | ".join(cells) + " |")
+        print()
 
 
 def print_construction(path):
