@@ -34,11 +34,13 @@ SINGLE = [
 ]
 BATCH_BASE = [
     ("store_only", "store-only loop", "2,0"),
+    ("sample_read_floor", "floor: curve read once", "1,2"),
     ("glm_catmull_rom", "GLM loop, in order", "7,4"),
     ("glm_catmull_rom_random", "GLM loop, random", "2,4"),
     ("boost_sequential", "Boost.Math, in order", "10,3,2,3"),
 ]
 SINGLE_BASE = [
+    ("random_read_floor", "floor: a segment read", "1,2"),
     ("glm_catmull_rom", "GLM loop, in order", "7,4"),
     ("glm_catmull_rom_random", "GLM loop, random", "2,4"),
     ("boost_random", "Boost.Math, random", "10,3,2,3"),
