@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 
 #include "../concepts.hpp"
 #include "power_form.hpp"
@@ -110,8 +109,7 @@ class Vec3FloatKernel {
       std::size_t const q = p + Order;  // the power whose coefficient this is
       float const* const from = q == 0 ? &a0[0] : &upper[q - 1][0];
       auto const f = static_cast<float>(falling_factorial<Order>(static_cast<int>(q)));
-      __m128 const xy = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<double const*>(from)));
-      __m128 v = _mm_insert_ps(xy, _mm_load_ss(from + 2), 0x20);
+      __m128 v = _mm_setr_ps(from[0], from[1], from[2], 0.0F);
       v = _mm_mul_ps(_mm_set1_ps(f), v);
       for (int k = 0; k < Order; ++k) {
         v = _mm_mul_ps(inverse, v);
@@ -207,10 +205,11 @@ class Vec3FloatKernel {
 };
 #endif
 
-// True where Vec3FloatKernel serves: vec3 float laid out as three floats.
+// True where Vec3FloatKernel serves: vec3 float (the floating-point type of
+// four bytes) laid out as three floats, and a build with AVX2 and FMA.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-inline constexpr bool vec3_float_kernel = CRSPLINE_DETAIL_AVX2_KERNEL&& L == 3 &&
-                                          std::is_same_v<T, float> &&
+inline constexpr bool vec3_float_kernel = CRSPLINE_DETAIL_AVX2_KERNEL != 0 && L == 3 &&
+                                          sizeof(T) == sizeof(float) &&
                                           sizeof(glm::vec<L, T, Q>) == 3 * sizeof(float);
 
 // Samples begin..stop-1 at parameters lo + i * step, all inside the segment
