@@ -517,12 +517,16 @@ struct PiecewiseHermite {
       if (x == k1) [[unlikely]] {
         return points[j + 1 == points.size() ? 0 : j + 1];
       }
-      return evaluate_power<0>(points[j], upper[j], (x - k0) / h);
+      // An interval of 1 divides nothing: the same value without the division.
+      return evaluate_power<0>(points[j], upper[j], unit ? x - k0 : (x - k0) / h);
     } else {
       if constexpr (Order == 3) {
         if (std::isnan(x)) [[unlikely]] {
           return vec_type(quiet_nan());
         }
+      }
+      if (unit) {
+        return evaluate_power<Order>(points[j], upper[j], x - k0);  // the chain rule by 1
       }
       return chain_rule<Order>(evaluate_power<Order>(points[j], upper[j], (x - k0) / h), h);
     }
