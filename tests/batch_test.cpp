@@ -18,10 +18,11 @@ using crspline::test::Config;
 using crspline::test::near;
 using crspline::test::str;
 
-// Built with AVX2 and FMA, vec3 float goes through the batch kernels' own
+// Built with AVX2 and FMA, vec3 float and double go through the batch kernels' own
 // AVX2 path: these tests then test it.
 #if defined(CRSPLINE_TEST_AVX2_KERNEL)
-static_assert(crspline::detail::vec3_float_kernel<3, float, glm::defaultp>);
+static_assert(crspline::detail::vec3_kernel<3, float, glm::defaultp> &&
+              crspline::detail::vec3_kernel<3, double, glm::defaultp>);
 #endif
 
 namespace {
@@ -119,7 +120,7 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of c
 // segments (each run through the vectorized kernel) or over many (each
 // parameter on its own), with knots, repeats and a step back among them.
 TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from sparse to dense",
-                   "[batch]", (Config<3, float>), (Config<2, double>)) {
+                   "[batch]", (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(35);
@@ -147,7 +148,7 @@ TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from spar
 }
 
 TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to dense", "[batch]",
-                   (Config<3, float>), (Config<2, double>)) {
+                   (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(34);
@@ -192,7 +193,8 @@ TEST_CASE("sample includes both ends exactly", "[batch]") {
 }
 
 TEMPLATE_TEST_CASE("evaluate matches the single-point functions, sorted and shuffled", "[batch]",
-                   (Config<2, double>), (Config<3, float>), (Config<4, double>)) {
+                   (Config<2, double>), (Config<3, float>), (Config<3, double>),
+                   (Config<4, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(33);

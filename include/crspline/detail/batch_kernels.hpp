@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "../concepts.hpp"
 #include "power_form.hpp"
@@ -82,56 +83,70 @@ template <scalar T>
 }
 
 #if CRSPLINE_DETAIL_AVX2_KERNEL
-// SegmentKernel for vec3 float with AVX2 and FMA, eight samples a step: three
-// vectors hold their 24 components in memory order (x y z x y z x y, then
-// z x y ..., then y z x ...), so that each step is three whole stores and
-// no sample is shuffled, and the coefficient vectors repeat the segment's
-// coefficients in the same three phases, made once a segment with one
-// permute each. (The compiler's own vectorization of SegmentKernel's loop
-// builds those vectors from single floats, some fifty instructions a
-// segment, and leaves a scalar remainder.) The same arithmetic as
-// SegmentKernel, with the fused multiply-add GCC and Clang contract
-// SegmentKernel's lo + i * step into.
-template <int Order>
-class Vec3FloatKernel {
+// SegmentKernel for vec3 with AVX2 and FMA, a vector's worth of samples a
+// step (eight floats or four doubles): three vectors hold their components
+// in memory order (for float x y z x y z x y, then z x y ..., then y z x ...),
+// so that each step is three whole stores and no sample is shuffled, and
+// the coefficient vectors repeat the segment's coefficients in the same
+// three phases, made once a segment with one permute each. (The compiler's
+// own vectorization of SegmentKernel's loop builds those vectors from single
+// values, some fifty instructions a segment, and leaves a scalar remainder.)
+// The same arithmetic as SegmentKernel, with the fused multiply-add GCC and
+// Clang contract SegmentKernel's lo + i * step into.
+// The AVX register of T (std::conditional_t would drop the registers'
+// alignment attributes, and GCC warns that it does).
+template <scalar T>
+struct AvxVector;
+template <>
+struct AvxVector<float> {
+  using type = __m256;
+};
+template <>
+struct AvxVector<double> {
+  using type = __m256d;
+};
+
+template <int Order, scalar T>
+class Vec3Kernel {
+  static constexpr bool single = sizeof(T) == sizeof(float);
+  using V = typename AvxVector<T>::type;
+
  public:
+  static constexpr std::int32_t step_samples = 32 / sizeof(T);
+
   // The segment's coefficients read from the curve itself (a0 its point,
-  // a1..a3 `upper`), each into a register with two loads that stay inside
-  // it, and scaled as SegmentKernel scales them. (Read from a copy just
-  // made, as SegmentKernel's PowerSegment, the wide loads waited for the
-  // copy's narrow stores: a failed store forwarding a coefficient.)
+  // a1..a3 `upper`), scaled as SegmentKernel scales them. (Read from a copy
+  // just made, as SegmentKernel's PowerSegment, the wide loads waited for
+  // the copy's narrow stores: a failed store forwarding a coefficient.)
   template <glm::qualifier Q>
-  Vec3FloatKernel(glm::vec<3, float, Q> const& a0,
-                  std::array<glm::vec<3, float, Q>, 3> const& upper, float k0, float k1) noexcept
-      : k0_(_mm256_set1_ps(k0)), inv_h_(_mm256_set1_ps(1.0F / (k1 - k0))) {
-    __m128 const inverse = _mm_set1_ps(1.0F / (k1 - k0));
+  Vec3Kernel(glm::vec<3, T, Q> const& a0, std::array<glm::vec<3, T, Q>, 3> const& upper, T k0,
+             T k1) noexcept
+      : k0_(splat(k0)), inv_h_(splat(T(1) / (k1 - k0))) {
+    V const inverse = splat(T(1) / (k1 - k0));
     for (std::size_t p = 0; p <= top; ++p) {
       std::size_t const q = p + Order;  // the power whose coefficient this is
-      float const* const from = q == 0 ? &a0[0] : &upper[q - 1][0];
-      auto const f = static_cast<float>(falling_factorial<Order>(static_cast<int>(q)));
-      __m128 v = _mm_setr_ps(from[0], from[1], from[2], 0.0F);
-      v = _mm_mul_ps(_mm_set1_ps(f), v);
+      T const* const from = q == 0 ? &a0[0] : &upper[q - 1][0];
+      V v = mul(splat(T(falling_factorial<Order>(static_cast<int>(q)))), xyz(from));
       for (int k = 0; k < Order; ++k) {
-        v = _mm_mul_ps(inverse, v);
+        v = mul(inverse, v);
       }
       for (std::size_t r = 0; r < 3; ++r) {
-        c_[p][r] = _mm256_permutevar8x32_ps(_mm256_castps128_ps256(v), phase(r));
+        c_[p][r] = phase(v, r);
       }
     }
   }
 
   // Samples begin..end-1 at lo + i step into out, the components of vec3s.
-  void run(float lo, float step, std::int32_t begin, std::int32_t end, float* out) const noexcept {
-    __m256 const lo_v = _mm256_set1_ps(lo);
-    __m256 const step_v = _mm256_set1_ps(step);
+  void run(T lo, T step, std::int32_t begin, std::int32_t end, T* out) const noexcept {
+    V const lo_v = splat(lo);
+    V const step_v = splat(step);
     auto const x_at = [&](std::int32_t i, std::size_t r) {
-      __m256i const index = _mm256_add_epi32(_mm256_set1_epi32(i), offset(r));
-      return _mm256_fmadd_ps(_mm256_cvtepi32_ps(index), step_v, lo_v);
+      return fmadd(index_values(i, r), step_v, lo_v);
     };
     std::int32_t i = begin;
-    for (; i + 8 <= end; i += 8) {
+    for (; i + step_samples <= end; i += step_samples) {
       for (std::size_t r = 0; r < 3; ++r) {
-        _mm256_storeu_ps(out + 3 * static_cast<std::ptrdiff_t>(i) + 8 * r, value(x_at(i, r), r));
+        store(out + 3 * static_cast<std::ptrdiff_t>(i) + step_samples * r, value(x_at(i, r), r));
       }
     }
     if (i < end) {
@@ -141,76 +156,175 @@ class Vec3FloatKernel {
   }
 
   // The values at xs[0 .. count-1] into out.
-  void run(float const* xs, std::size_t count, float* out) const noexcept {
+  void run(T const* xs, std::size_t count, T* out) const noexcept {
     std::size_t i = 0;
-    for (; i + 8 <= count; i += 8) {
-      __m256 const x = _mm256_loadu_ps(xs + i);
+    for (; i + step_samples <= count; i += step_samples) {
+      V const x = load(xs + i);
       for (std::size_t r = 0; r < 3; ++r) {
-        _mm256_storeu_ps(out + 3 * i + 8 * r, value(_mm256_permutevar8x32_ps(x, offset(r)), r));
+        store(out + 3 * i + step_samples * r, value(spread(x, r), r));
       }
     }
     if (i < count) {
       auto const m = static_cast<std::int32_t>(count - i);
       // Only the parameters there are: the others read as 0.
-      __m256 const x = _mm256_maskload_ps(xs + i, below(m, 0, 1));
-      tail(m, out + 3 * i, [&](std::size_t r) { return _mm256_permutevar8x32_ps(x, offset(r)); });
+      V const x = masked_load(xs + i, m);
+      tail(m, out + 3 * i, [&](std::size_t r) { return spread(x, r); });
     }
   }
 
  private:
   static constexpr auto top = static_cast<std::size_t>(3 - Order);
 
-  // Components 8r .. 8r+7 of eight vec3s: which component each is, and
-  // which of the eight samples.
-  static __m256i phase(std::size_t r) noexcept {
-    return r == 0 ? _mm256_setr_epi32(0, 1, 2, 0, 1, 2, 0, 1)
-                  : (r == 1 ? _mm256_setr_epi32(2, 0, 1, 2, 0, 1, 2, 0)
-                            : _mm256_setr_epi32(1, 2, 0, 1, 2, 0, 1, 2));
+  static V splat(T x) noexcept {
+    if constexpr (single) {
+      return _mm256_set1_ps(x);
+    } else {
+      return _mm256_set1_pd(x);
+    }
   }
-  static __m256i offset(std::size_t r) noexcept {
-    return r == 0 ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
-                  : (r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
-                            : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7));
+  static V mul(V a, V b) noexcept {
+    if constexpr (single) {
+      return _mm256_mul_ps(a, b);
+    } else {
+      return _mm256_mul_pd(a, b);
+    }
+  }
+  static V sub(V a, V b) noexcept {
+    if constexpr (single) {
+      return _mm256_sub_ps(a, b);
+    } else {
+      return _mm256_sub_pd(a, b);
+    }
+  }
+  static V fmadd(V a, V b, V c) noexcept {
+    if constexpr (single) {
+      return _mm256_fmadd_ps(a, b, c);
+    } else {
+      return _mm256_fmadd_pd(a, b, c);
+    }
+  }
+  static V load(T const* p) noexcept {
+    if constexpr (single) {
+      return _mm256_loadu_ps(p);
+    } else {
+      return _mm256_loadu_pd(p);
+    }
+  }
+  static void store(T* p, V v) noexcept {
+    if constexpr (single) {
+      _mm256_storeu_ps(p, v);
+    } else {
+      _mm256_storeu_pd(p, v);
+    }
   }
 
-  // Lanes l with first + l * stride < limit.
-  static __m256i below(std::int32_t limit, std::int32_t first, std::int32_t stride) noexcept {
-    __m256i const lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    __m256i const at = _mm256_add_epi32(_mm256_set1_epi32(first),
-                                        _mm256_mullo_epi32(lanes, _mm256_set1_epi32(stride)));
-    return _mm256_cmpgt_epi32(_mm256_set1_epi32(limit), at);
+  // Lanes l with first + l < limit (32 or 64 bits each, as T).
+  static __m256i below(std::int32_t limit, std::int32_t first) noexcept {
+    if constexpr (single) {
+      __m256i const at =
+          _mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+      return _mm256_cmpgt_epi32(_mm256_set1_epi32(limit), at);
+    } else {
+      __m256i const at =
+          _mm256_add_epi64(_mm256_set1_epi64x(first), _mm256_setr_epi64x(0, 1, 2, 3));
+      return _mm256_cmpgt_epi64(_mm256_set1_epi64x(limit), at);
+    }
+  }
+  static V masked_load(T const* p, std::int32_t m) noexcept {
+    if constexpr (single) {
+      return _mm256_maskload_ps(p, below(m, 0));
+    } else {
+      return _mm256_maskload_pd(p, below(m, 0));
+    }
   }
 
-  [[nodiscard]] __m256 value(__m256 x, std::size_t r) const noexcept {
-    __m256 const t = _mm256_mul_ps(_mm256_sub_ps(x, k0_), inv_h_);
-    __m256 v = c_[top][r];
+  // x, y, z of a vec3 and a zero.
+  static V xyz(T const* p) noexcept {
+    if constexpr (single) {
+      return _mm256_castps128_ps256(_mm_setr_ps(p[0], p[1], p[2], 0.0F));
+    } else {
+      return _mm256_setr_pd(p[0], p[1], p[2], 0.0);
+    }
+  }
+
+  // Components r * step_samples on of the step's vec3s: the components of
+  // xyz's result in their order there.
+  static V phase(V v, std::size_t r) noexcept {
+    if constexpr (single) {
+      __m256i const lanes = r == 0   ? _mm256_setr_epi32(0, 1, 2, 0, 1, 2, 0, 1)
+                            : r == 1 ? _mm256_setr_epi32(2, 0, 1, 2, 0, 1, 2, 0)
+                                     : _mm256_setr_epi32(1, 2, 0, 1, 2, 0, 1, 2);
+      return _mm256_permutevar8x32_ps(v, lanes);
+    } else {
+      return r == 0 ? _mm256_permute4x64_pd(v, 0x24)              // 0 1 2 0
+                    : (r == 1 ? _mm256_permute4x64_pd(v, 0x49)    // 1 2 0 1
+                              : _mm256_permute4x64_pd(v, 0x92));  // 2 0 1 2
+    }
+  }
+
+  // The same components' samples: i plus which of the step's samples each
+  // is, as T; and each lane's parameter, from the step's parameters x.
+  static V index_values(std::int32_t i, std::size_t r) noexcept {
+    if constexpr (single) {
+      __m256i const of = r == 0   ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
+                         : r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
+                                  : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
+      return _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(i), of));
+    } else {
+      __m128i const of = r == 0   ? _mm_setr_epi32(0, 0, 0, 1)
+                         : r == 1 ? _mm_setr_epi32(1, 1, 2, 2)
+                                  : _mm_setr_epi32(2, 3, 3, 3);
+      return _mm256_cvtepi32_pd(_mm_add_epi32(_mm_set1_epi32(i), of));
+    }
+  }
+  static V spread(V x, std::size_t r) noexcept {
+    if constexpr (single) {
+      __m256i const of = r == 0   ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
+                         : r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
+                                  : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
+      return _mm256_permutevar8x32_ps(x, of);
+    } else {
+      return r == 0 ? _mm256_permute4x64_pd(x, 0x40)              // 0 0 0 1
+                    : (r == 1 ? _mm256_permute4x64_pd(x, 0xA5)    // 1 1 2 2
+                              : _mm256_permute4x64_pd(x, 0xFE));  // 2 3 3 3
+    }
+  }
+
+  [[nodiscard]] V value(V x, std::size_t r) const noexcept {
+    V const t = mul(sub(x, k0_), inv_h_);
+    V v = c_[top][r];
     for (std::size_t p = top; p-- > 0;) {
-      v = _mm256_fmadd_ps(v, t, c_[p][r]);
+      v = fmadd(v, t, c_[p][r]);
     }
     return v;
   }
 
-  // The last m < 8 samples, with masked stores: nothing past them is written.
+  // The last m < step_samples samples, with masked stores: nothing past them
+  // is written.
   template <typename X>
-  void tail(std::int32_t m, float* out, X&& x_of) const noexcept {
+  void tail(std::int32_t m, T* out, X&& x_of) const noexcept {
     for (std::size_t r = 0; r < 3; ++r) {
-      __m256i const mask = below(3 * m, 8 * static_cast<std::int32_t>(r), 1);
-      _mm256_maskstore_ps(out + 8 * r, mask, value(x_of(r), r));
+      __m256i const mask = below(3 * m, step_samples * static_cast<std::int32_t>(r));
+      if constexpr (single) {
+        _mm256_maskstore_ps(out + step_samples * r, mask, value(x_of(r), r));
+      } else {
+        _mm256_maskstore_pd(out + step_samples * r, mask, value(x_of(r), r));
+      }
     }
   }
 
-  __m256 c_[4][3]{};
-  __m256 k0_;
-  __m256 inv_h_;
+  V c_[4][3]{};
+  V k0_;
+  V inv_h_;
 };
 #endif
 
-// True where Vec3FloatKernel serves: vec3 float (the floating-point type of
-// four bytes) laid out as three floats, and a build with AVX2 and FMA.
+// True where Vec3Kernel serves: vec3 laid out as three values, and a build
+// with AVX2 and FMA.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-inline constexpr bool vec3_float_kernel = CRSPLINE_DETAIL_AVX2_KERNEL != 0 && L == 3 &&
-                                          sizeof(T) == sizeof(float) &&
-                                          sizeof(glm::vec<L, T, Q>) == 3 * sizeof(float);
+inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_KERNEL != 0 && L == 3 &&
+                                    sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
+                                    (std::is_same_v<T, float> || std::is_same_v<T, double>);
 
 // Samples begin..stop-1 at parameters lo + i * step, all inside the segment
 // on [k0, k1), and those up to whole_chunks' end (below `limit`), which
@@ -221,9 +335,9 @@ void evaluate_segment(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>,
                       T k0, T k1, T lo, T step, std::size_t begin, std::size_t stop,
                       std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
 #if CRSPLINE_DETAIL_AVX2_KERNEL
-  if constexpr (vec3_float_kernel<L, T, Q>) {
+  if constexpr (vec3_kernel<L, T, Q>) {
     if (stop <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-      Vec3FloatKernel<Order>(a0, upper, k0, k1)
+      Vec3Kernel<Order, T>(a0, upper, k0, k1)
           .run(lo, step, static_cast<std::int32_t>(begin),
                static_cast<std::int32_t>(whole_chunks<T>(begin, stop, limit)), &out[0][0]);
       return;
@@ -293,8 +407,8 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_run(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> const& upper, T k0,
                   T k1, T const* xs, std::size_t count, glm::vec<L, T, Q>* out) noexcept {
 #if CRSPLINE_DETAIL_AVX2_KERNEL
-  if constexpr (vec3_float_kernel<L, T, Q>) {
-    Vec3FloatKernel<Order>(a0, upper, k0, k1).run(xs, count, &out[0][0]);
+  if constexpr (vec3_kernel<L, T, Q>) {
+    Vec3Kernel<Order, T>(a0, upper, k0, k1).run(xs, count, &out[0][0]);
     return;
   }
 #endif
