@@ -83,16 +83,6 @@ template <scalar T>
 }
 
 #if CRSPLINE_DETAIL_AVX2_KERNEL
-// SegmentKernel for vec3 with AVX2 and FMA, a vector's worth of samples a
-// step (eight floats or four doubles): three vectors hold their components
-// in memory order (for float x y z x y z x y, then z x y ..., then y z x ...),
-// so that each step is three whole stores and no sample is shuffled, and
-// the coefficient vectors repeat the segment's coefficients in the same
-// three phases, made once a segment with one permute each. (The compiler's
-// own vectorization of SegmentKernel's loop builds those vectors from single
-// values, some fifty instructions a segment, and leaves a scalar remainder.)
-// The same arithmetic as SegmentKernel, with the fused multiply-add GCC and
-// Clang contract SegmentKernel's lo + i * step into.
 // The AVX register of T (std::conditional_t would drop the registers'
 // alignment attributes, and GCC warns that it does).
 template <scalar T>
@@ -106,6 +96,16 @@ struct AvxVector<double> {
   using type = __m256d;
 };
 
+// SegmentKernel for vec3 with AVX2 and FMA, a vector's worth of samples a
+// step (eight floats or four doubles): three vectors hold their components
+// in memory order (for float x y z x y z x y, then z x y ..., then y z x ...),
+// so that each step is three whole stores and no sample is shuffled, and
+// the coefficient vectors repeat the segment's coefficients in the same
+// three phases, made once a segment with one permute each. (The compiler's
+// own vectorization of SegmentKernel's loop builds those vectors from single
+// values, some fifty instructions a segment, and leaves a scalar remainder.)
+// The same arithmetic as SegmentKernel, with the fused multiply-add GCC and
+// Clang contract SegmentKernel's lo + i * step into.
 template <int Order, scalar T>
 class Vec3Kernel {
   static constexpr bool single = sizeof(T) == sizeof(float);
@@ -336,7 +336,8 @@ void evaluate_segment(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>,
                       std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
 #if CRSPLINE_DETAIL_AVX2_KERNEL
   if constexpr (vec3_kernel<L, T, Q>) {
-    if (stop <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    // whole_chunks' end is at most limit.
+    if (limit <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
       Vec3Kernel<Order, T>(a0, upper, k0, k1)
           .run(lo, step, static_cast<std::int32_t>(begin),
                static_cast<std::int32_t>(whole_chunks<T>(begin, stop, limit)), &out[0][0]);
