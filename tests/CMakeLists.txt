@@ -17,6 +17,17 @@ else()
 endif()
 message(STATUS "crspline: testing with Catch2 v${CRSPLINE_CATCH2_MAJOR}")
 
+# A test program's Catch2: v3's main, or ours (main.cpp) with v2.
+function(crspline_link_catch2 target)
+  if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
+    target_link_libraries(${target} PRIVATE Catch2::Catch2WithMain)
+  else()
+    target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+    target_link_libraries(${target} PRIVATE Catch2::Catch2)
+  endif()
+  target_compile_definitions(${target} PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
+endfunction()
+
 add_executable(
   crspline_tests
   accuracy_test.cpp
@@ -35,16 +46,11 @@ add_executable(
   scipy_reference_test.cpp
   tangent_rules_test.cpp
   thread_test.cpp)
-if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
-  target_link_libraries(crspline_tests PRIVATE Catch2::Catch2WithMain)
-else()
-  target_sources(crspline_tests PRIVATE main.cpp)
-  target_link_libraries(crspline_tests PRIVATE Catch2::Catch2)
-endif()
+crspline_link_catch2(crspline_tests)
 find_package(Threads REQUIRED)
 target_link_libraries(crspline_tests PRIVATE crspline::crspline Threads::Threads)
-target_compile_definitions(crspline_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR}
-                                                  CRSPLINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(crspline_tests
+                           PRIVATE CRSPLINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 
@@ -65,15 +71,9 @@ int main() {
   unset(CMAKE_REQUIRED_FLAGS)
   if(CRSPLINE_HOST_RUNS_AVX2)
     add_executable(crspline_avx2_tests batch_test.cpp)
-    if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
-      target_link_libraries(crspline_avx2_tests PRIVATE Catch2::Catch2WithMain)
-    else()
-      target_sources(crspline_avx2_tests PRIVATE main.cpp)
-      target_link_libraries(crspline_avx2_tests PRIVATE Catch2::Catch2)
-    endif()
+    crspline_link_catch2(crspline_avx2_tests)
     target_link_libraries(crspline_avx2_tests PRIVATE crspline::crspline)
-    target_compile_definitions(crspline_avx2_tests PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR}
-                                                           CRSPLINE_TEST_AVX2_KERNEL=1)
+    target_compile_definitions(crspline_avx2_tests PRIVATE CRSPLINE_TEST_AVX2_KERNEL=1)
     target_compile_options(crspline_avx2_tests PRIVATE -mavx2 -mfma)
     crspline_target_warnings(crspline_avx2_tests)
     add_test(NAME crspline_avx2_tests COMMAND crspline_avx2_tests --order rand --warn NoAssertions)

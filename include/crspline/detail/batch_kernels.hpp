@@ -262,14 +262,18 @@ class Vec3Kernel {
     }
   }
 
+  // Which of the eight float samples of a step components 8r .. 8r+7 are.
+  static __m256i float_samples(std::size_t r) noexcept {
+    return r == 0   ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
+           : r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
+                    : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
+  }
+
   // The same components' samples: i plus which of the step's samples each
   // is, as T; and each lane's parameter, from the step's parameters x.
   static V index_values(std::int32_t i, std::size_t r) noexcept {
     if constexpr (single) {
-      __m256i const of = r == 0   ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
-                         : r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
-                                  : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
-      return _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(i), of));
+      return _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(i), float_samples(r)));
     } else {
       __m128i const of = r == 0   ? _mm_setr_epi32(0, 0, 0, 1)
                          : r == 1 ? _mm_setr_epi32(1, 1, 2, 2)
@@ -279,10 +283,7 @@ class Vec3Kernel {
   }
   static V spread(V x, std::size_t r) noexcept {
     if constexpr (single) {
-      __m256i const of = r == 0   ? _mm256_setr_epi32(0, 0, 0, 1, 1, 1, 2, 2)
-                         : r == 1 ? _mm256_setr_epi32(2, 3, 3, 3, 4, 4, 4, 5)
-                                  : _mm256_setr_epi32(5, 5, 6, 6, 6, 7, 7, 7);
-      return _mm256_permutevar8x32_ps(x, of);
+      return _mm256_permutevar8x32_ps(x, float_samples(r));
     } else {
       return r == 0 ? _mm256_permute4x64_pd(x, 0x40)              // 0 0 0 1
                     : (r == 1 ? _mm256_permute4x64_pd(x, 0xA5)    // 1 1 2 2
