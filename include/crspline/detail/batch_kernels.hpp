@@ -337,8 +337,8 @@ void evaluate_segment(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>,
                       std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
 #if CRSPLINE_DETAIL_AVX2_KERNEL
   if constexpr (vec3_kernel<L, T, Q>) {
-    // whole_chunks' end is at most limit.
-    if (limit <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    // whole_chunks' end is at most limit, and a step past it still fits.
+    if (limit <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
       Vec3Kernel<Order, T>(a0, upper, k0, k1)
           .run(lo, step, static_cast<std::int32_t>(begin),
                static_cast<std::int32_t>(whole_chunks<T>(begin, stop, limit)), &out[0][0]);
