@@ -112,13 +112,9 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of c
   }
 }
 
-// On 300 points the sample counts run from a few a segment (each sample on
-// its own, with segments between them skipped through the lookup) to many
-// (the vectorized runs, whose rounding up to whole vectors the next
-// segment's samples must overwrite).
-// The same for evaluate on sorted parameters: blocks of them over a few
-// segments (each run through the vectorized kernel) or over many (each
-// parameter on its own), with knots, repeats and a step back among them.
+// On 300 points, evaluate on sorted parameters in blocks over a few segments
+// (each run through the vectorized kernel) or over many (each parameter on
+// its own), with knots, repeats and a step back among them.
 TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from sparse to dense",
                    "[batch]", (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
@@ -147,6 +143,10 @@ TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from spar
   }
 }
 
+// On 300 points the sample counts run from a few a segment (each sample on
+// its own, with segments between them skipped through the lookup) to many
+// (the vectorized runs, whose rounding up to whole vectors the next
+// segment's samples must overwrite).
 TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to dense", "[batch]",
                    (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
