@@ -67,19 +67,25 @@ void finish(benchmark::State& state, std::size_t per_iteration) {
 
 // ---- Baselines --------------------------------------------------------------
 
+// One lerp written per sample: the store-only kernel's work.
+template <typename V>
+void store_lerps(std::vector<V>& out) {
+  using T = typename V::value_type;
+  V const a(1);
+  V const b(2);
+  T const step = T(1) / T(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    T const t = T(i) * step;
+    out[i] = a + t * (b - a);
+  }
+}
+
 // The memory limit: one lerp written per sample.
 template <typename V>
 void store_only(benchmark::State& state) {
-  using T = typename V::value_type;
   std::vector<V> out(kSamples);
-  V const a(1);
-  V const b(2);
-  T const step = T(1) / T(kSamples);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      T const t = T(i) * step;
-      out[i] = a + t * (b - a);
-    }
+    store_lerps(out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -233,17 +239,11 @@ void sample_read_floor(benchmark::State& state) {
     return x;
   };
   std::vector<V> out(kSamples);
-  V const a(1);
-  V const b(2);
-  T const step = T(1) / T(kSamples);
   for (auto _ : state) {
     Word x = xor_words(&bytes.points[0][0], bytes.points.size() * L);
     x ^= xor_words(&bytes.upper[0][0][0], bytes.upper.size() * 3 * L);
     benchmark::DoNotOptimize(x);
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      T const t = T(i) * step;
-      out[i] = a + t * (b - a);
-    }
+    store_lerps(out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
