@@ -53,6 +53,7 @@ target_sources(
             include/crspline/detail/local_edit.hpp
             include/crspline/detail/memory.hpp
             include/crspline/detail/pchip.hpp
+            include/crspline/detail/platform.hpp
             include/crspline/detail/piecewise_hermite.hpp
             include/crspline/detail/polynomial_roots.hpp
             include/crspline/detail/power_form.hpp

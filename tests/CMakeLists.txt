@@ -80,6 +80,31 @@ int main() {
   endif()
 endif()
 
+# Files built for different instruction sets share no crspline function: a
+# file built with -mavx2 -mfma linked before a portable one, whose code then
+# runs on a CPU without AVX (qemu-user's Nehalem), and, where this machine has
+# AVX2, both files' results compared. Optimized, as such files are built: at
+# -O0 GLM's and the standard library's own functions are out of line and shared.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_executable(crspline_isa_mix isa/avx2_part.cpp isa/portable_main.cpp)
+  set_source_files_properties(isa/avx2_part.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_link_libraries(crspline_isa_mix PRIVATE crspline::crspline)
+  target_compile_options(crspline_isa_mix PRIVATE -O2)
+  crspline_target_warnings(crspline_isa_mix)
+  find_program(CRSPLINE_QEMU_X86_64 qemu-x86_64)
+  # Sanitizer runtimes do not start under qemu-user.
+  if(CRSPLINE_QEMU_X86_64 AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME isa_mix_on_cpu_without_avx COMMAND ${CRSPLINE_QEMU_X86_64} -cpu Nehalem
+                                                     $<TARGET_FILE:crspline_isa_mix>)
+  elseif(NOT CRSPLINE_QEMU_X86_64)
+    message(STATUS "crspline: qemu-x86_64 not found (Debian: qemu-user): the mixed-ISA test "
+                   "does not run on a CPU without AVX")
+  endif()
+  if(CRSPLINE_HOST_RUNS_AVX2)
+    add_test(NAME isa_mix_both_paths COMMAND crspline_isa_mix both)
+  endif()
+endif()
+
 # The README's code must compile and run as pasted: every ```cpp block, each
 # in its own scope, in order.
 file(READ ${PROJECT_SOURCE_DIR}/README.md crspline_readme)
@@ -112,8 +137,16 @@ add_test(NAME detail_layering COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_S
 
 # An older standard and -ffast-math stop with one clear line.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    find_program(CRSPLINE_OTHER_CXX NAMES clang++)
+  else()
+    find_program(CRSPLINE_OTHER_CXX NAMES g++)
+  endif()
+  if(NOT CRSPLINE_OTHER_CXX)
+    set(CRSPLINE_OTHER_CXX "")
+  endif()
   add_test(NAME build_guards
-           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DOTHER_CXX=${CRSPLINE_OTHER_CXX}
                    -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
                    "-DGLM_INCLUDE=$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>"
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_guards_test.cmake)

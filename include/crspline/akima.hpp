@@ -4,16 +4,17 @@
 #pragma once
 
 #include <optional>
-#include <ranges>
 #include <span>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/akima.hpp"
 #include "detail/glm_vectors.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief Akima's curve (Akima 1970, as scipy 1.10's `Akima1DInterpolator`),
 /// component by component.
@@ -46,15 +47,16 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 /// @brief `akima` from any contiguous ranges (`std::vector`, `std::array`, ...).
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto akima(K const& knots, R const& points) {
   return akima(detail::knots_span<R>(knots), detail::points_span(points));
 }
 
 /// @brief `try_akima` from any contiguous ranges.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto try_akima(K const& knots, R const& points, CurveError* error = nullptr) {
   return try_akima(detail::knots_span<R>(knots), detail::points_span(points), error);
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -7,13 +7,13 @@
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
-#include <ranges>
 #include <span>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/catmull_rom.hpp"
 #include "detail/local_edit.hpp"
 #include "detail/piecewise_hermite.hpp"
@@ -24,6 +24,7 @@
 #include "options.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief A Catmull-Rom (cardinal) curve through a sequence of points.
 ///
@@ -267,31 +268,32 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
 
 /// @brief Deduces the curve type from a contiguous range of GLM vectors:
 /// `CatmullRomCurve curve(std::vector<glm::vec3>{...})`.
-template <std::ranges::contiguous_range R>
+template <detail::contiguous_points R>
 CatmullRomCurve(R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                                         typename detail::range_vec_traits<R>::value_type,
                                         detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from points and options; the options' type
 /// follows from the points, so a braced `{.alpha = 0.5f}` works too.
-template <std::ranges::contiguous_range R>
+template <detail::contiguous_points R>
 CatmullRomCurve(R&&, CurveOptions<typename detail::range_vec_traits<R>::value_type>)
     -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                        typename detail::range_vec_traits<R>::value_type,
                        detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from key-frame knots and points.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 CatmullRomCurve(K&&, R&&) -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                                              typename detail::range_vec_traits<R>::value_type,
                                              detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from key-frame knots, points and options
 /// (braced options too: `CatmullRomCurve camera(times, points, {.kappa = 0.5f})`).
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 CatmullRomCurve(K&&, R&&, CurveOptions<typename detail::range_vec_traits<R>::value_type>)
     -> CatmullRomCurve<detail::range_vec_traits<R>::length,
                        typename detail::range_vec_traits<R>::value_type,
                        detail::range_vec_traits<R>::qualifier>;
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -12,6 +12,7 @@
 #include "config.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief A scalar type crspline can interpolate with: `float`, `double` or `long double`.
 ///
@@ -67,4 +68,5 @@ concept piecewise_curve = curve<C> &&
   { c.closed() } -> std::convertible_to<bool>;
 };
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -1,14 +1,16 @@
 /// @file
-/// @brief Build-wide switches: the language and floating-point checks, the function
-/// qualifier and exception detection.
+/// @brief Build-wide switches: the language and floating-point checks, the platform layer,
+/// the function qualifier and exception detection.
 #pragma once
 
-// C++20 first, so that an older standard gets this line and not pages of
-// errors about concepts and spans.
+// C++20 first, so that an older standard stops here with one line and not pages
+// of errors about concepts and spans (#error alone lets the compiler go on): the
+// name of a file that does not exist is the message.
 #if !((defined(_MSVC_LANG) && _MSVC_LANG >= 202002L) || __cplusplus >= 202002L)
-#  error \
-      "crspline requires C++20: compile with -std=c++20 (CMake: target_compile_features(... cxx_std_20), which linking crspline::crspline adds)"
+#  include "crspline requires C++20: compile with -std=c++20 (CMake: link crspline::crspline, which adds cxx_std_20)"
 #endif
+
+#include "detail/platform.hpp"
 
 // -ffast-math (or -ffinite-math-only) lets the compiler drop the NaN and
 // infinity checks that validate input, so that invalid points build curves

@@ -4,10 +4,10 @@
 #pragma once
 
 #include <optional>
-#include <ranges>
 #include <span>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/cubic_spline.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/piecewise_hermite.hpp"
@@ -17,6 +17,7 @@
 #include "options.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 namespace detail {
 
@@ -125,14 +126,14 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 /// @brief `cubic_spline` from any contiguous ranges (`std::vector`, `std::array`, ...).
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto cubic_spline(K const& knots, R const& points,
                                 SplineEnd end = SplineEnd::not_a_knot) {
   return cubic_spline(detail::knots_span<R>(knots), detail::points_span(points), end);
 }
 
 /// @brief `cubic_spline` with given end derivatives from any contiguous ranges.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto cubic_spline(K const& knots, R const& points,
                                 detail::range_vec_t<R> const& start_derivative,
                                 detail::range_vec_t<R> const& end_derivative) {
@@ -141,10 +142,11 @@ template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
 }
 
 /// @brief `try_cubic_spline` from any contiguous ranges.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto try_cubic_spline(K const& knots, R const& points, SplineEnd end,
                                     CurveError* error = nullptr) {
   return try_cubic_spline(detail::knots_span<R>(knots), detail::points_span(points), end, error);
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -11,6 +11,7 @@
 #include "config.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief Which construction rule the input broke.
 enum class ErrorCode {
@@ -267,4 +268,5 @@ namespace detail {
 
 }  // namespace detail
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -13,12 +13,14 @@
 #include <glm/geometric.hpp>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/differential.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/vec_math.hpp"
 #include "error.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief An orthonormal frame on a 3D curve: tangent, normal, binormal = tangent x normal.
 /// @tparam T floating-point scalar type
@@ -300,4 +302,5 @@ void rotation_minimizing_frames(C const& c, std::span<typename C::value_type con
   }
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -7,15 +7,14 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <iterator>
 #include <optional>
-#include <ranges>
 #include <span>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/piecewise_hermite.hpp"
@@ -25,6 +24,7 @@
 #include "options.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief A piecewise cubic Hermite curve on strictly increasing knots: the
 /// evaluation core every crspline curve kind shares.
@@ -324,14 +324,14 @@ class HermiteCurve {
   /// @throws std::invalid_argument if tolerance is not positive and finite
   [[nodiscard]] std::vector<vec_type> flatten(T tolerance) const {
     std::vector<vec_type> out;
-    flatten(tolerance, std::back_inserter(out));
+    flatten(tolerance, detail::Appender<std::vector<vec_type>>(out));
     return out;
   }
 
   /// @brief `flatten(tolerance)` written to `out`, allocating nothing itself.
   /// @return the iterator past the last point written
   /// @throws std::invalid_argument if tolerance is not positive and finite, before writing
-  template <std::output_iterator<vec_type const&> Out>
+  template <detail::point_output<vec_type> Out>
   Out flatten(T tolerance, Out out) const {
     if (!(tolerance > T(0)) || !std::isfinite(tolerance)) {
       detail::raise_argument("flatten: the tolerance must be positive and finite",
@@ -425,15 +425,15 @@ class HermiteCurve {
 };
 
 /// @brief Deduces the curve type from knots, points and tangents.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
-          std::ranges::contiguous_range D>
+template <detail::contiguous_points K, detail::contiguous_points R,
+          detail::contiguous_points D>
 HermiteCurve(K&&, R&&, D&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
                                             typename detail::range_vec_traits<R>::value_type,
                                             detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from knots, points and in- and out-tangents.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
-          std::ranges::contiguous_range D, std::ranges::contiguous_range E>
+template <detail::contiguous_points K, detail::contiguous_points R,
+          detail::contiguous_points D, detail::contiguous_points E>
 HermiteCurve(K&&, R&&, D&&, E&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
                                                  typename detail::range_vec_traits<R>::value_type,
                                                  detail::range_vec_traits<R>::qualifier>;
@@ -498,14 +498,15 @@ template <typename Curve, typename TryBuild>
 // Spans over the caller's contiguous ranges of knots and points.
 template <typename R>
 [[nodiscard]] std::span<range_vec_t<R> const> points_span(R const& points) noexcept {
-  return {std::ranges::data(points), std::ranges::size(points)};
+  return {std::data(points), std::size(points)};
 }
 template <typename R, typename K>
 [[nodiscard]] std::span<typename range_vec_traits<R>::value_type const> knots_span(
     K const& knots) noexcept {
-  return {std::ranges::data(knots), std::ranges::size(knots)};
+  return {std::data(knots), std::size(knots)};
 }
 
 }  // namespace detail
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

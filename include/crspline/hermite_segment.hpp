@@ -13,6 +13,7 @@
 #include "detail/power_form.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief A cubic Hermite segment: end points and end tangents on t in [0, 1].
 ///
@@ -113,4 +114,5 @@ struct HermiteSegment {
                                                  HermiteSegment const&) noexcept = default;
 };
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

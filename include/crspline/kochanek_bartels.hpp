@@ -4,10 +4,10 @@
 #pragma once
 
 #include <optional>
-#include <ranges>
 #include <span>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/kochanek_bartels.hpp"
 #include "detail/piecewise_hermite.hpp"
@@ -16,6 +16,7 @@
 #include "options.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief The Kochanek-Bartels curve through points at knots, shaped by one
 /// `Tcb` per key.
@@ -68,25 +69,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 /// @brief `kochanek_bartels` from any contiguous ranges (`std::vector`, `std::array`, ...).
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
-          std::ranges::contiguous_range P>
+template <detail::contiguous_points K, detail::contiguous_points R,
+          detail::contiguous_points P>
 [[nodiscard]] auto kochanek_bartels(K const& knots, R const& points, P const& params,
                                     bool closed = false) {
   using T = typename detail::range_vec_traits<R>::value_type;
   return kochanek_bartels(
       detail::knots_span<R>(knots), detail::points_span(points),
-      std::span<Tcb<T> const>(std::ranges::data(params), std::ranges::size(params)), closed);
+      std::span<Tcb<T> const>(std::data(params), std::size(params)), closed);
 }
 
 /// @brief `try_kochanek_bartels` from any contiguous ranges.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R,
-          std::ranges::contiguous_range P>
+template <detail::contiguous_points K, detail::contiguous_points R,
+          detail::contiguous_points P>
 [[nodiscard]] auto try_kochanek_bartels(K const& knots, R const& points, P const& params,
                                         bool closed = false, CurveError* error = nullptr) {
   using T = typename detail::range_vec_traits<R>::value_type;
   return try_kochanek_bartels(
       detail::knots_span<R>(knots), detail::points_span(points),
-      std::span<Tcb<T> const>(std::ranges::data(params), std::ranges::size(params)), closed, error);
+      std::span<Tcb<T> const>(std::data(params), std::size(params)), closed, error);
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/arc_length.hpp"
 #include "detail/closest_point.hpp"
 #include "detail/glm_vectors.hpp"
@@ -25,6 +26,7 @@
 #include "error.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief What `Measured::closest` returns.
 /// @tparam L dimension of the GLM vectors (1 to 4)
@@ -438,4 +440,5 @@ class Measured : public Curve {
 template <piecewise_curve Curve>
 Measured(Curve) -> Measured<Curve>;
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "concepts.hpp"
+#include "config.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief What an open curve does outside [t_min(), t_max()], before its first
 /// knot or after its last (Maya's pre- and post-infinity, Unreal's extrapolation).
@@ -64,4 +66,5 @@ struct Tcb {
   T bias = 0;        ///< b: > 0 towards the previous chord, < 0 towards the next
 };
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -13,11 +13,13 @@
 #include <glm/mat3x3.hpp>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "error.hpp"
 #include "frames.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief The rotation that takes +X to the frame's tangent (forward), +Y to
 /// its normal (up) and +Z to its binormal (tangent x normal): right-handed.
@@ -94,4 +96,5 @@ void path_orientation(
   }
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

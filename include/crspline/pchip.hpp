@@ -5,16 +5,17 @@
 
 #include <cstddef>
 #include <optional>
-#include <ranges>
 #include <span>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/pchip.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief The piecewise cubic Hermite interpolating polynomial (Fritsch-Carlson
 /// tangents, as scipy's `PchipInterpolator`), component by component.
@@ -51,15 +52,16 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 /// @brief `pchip` from any contiguous ranges (`std::vector`, `std::array`, ...).
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto pchip(K const& knots, R const& points) {
   return pchip(detail::knots_span<R>(knots), detail::points_span(points));
 }
 
 /// @brief `try_pchip` from any contiguous ranges.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 [[nodiscard]] auto try_pchip(K const& knots, R const& points, CurveError* error = nullptr) {
   return try_pchip(detail::knots_span<R>(knots), detail::points_span(points), error);
 }
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

@@ -9,7 +9,6 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
-#include <ranges>
 #include <span>
 #include <type_traits>
 #include <utility>
@@ -20,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include "concepts.hpp"
+#include "config.hpp"
 #include "detail/dual.hpp"
 #include "detail/quaternion.hpp"
 #include "detail/segment_lookup.hpp"
@@ -28,6 +28,7 @@
 #include "options.hpp"
 
 namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
 
 /// @brief An orientation curve through unit quaternion keys: where a camera,
 /// drone or bone faces, C1 in rotation.
@@ -458,30 +459,31 @@ struct quat_traits<glm::qua<T, Q>> {
 };
 
 template <typename R>
-using range_quat_traits = quat_traits<std::remove_cvref_t<std::ranges::range_value_t<R>>>;
+using range_quat_traits = quat_traits<std::remove_cvref_t<detail::range_value_t<R>>>;
 
 }  // namespace detail
 
 /// @brief Deduces the curve type from a contiguous range of GLM quaternions.
-template <std::ranges::contiguous_range R>
+template <detail::contiguous_points R>
 RotationCurve(R&&) -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
                                     detail::range_quat_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from keys and options (braced options too).
-template <std::ranges::contiguous_range R>
+template <detail::contiguous_points R>
 RotationCurve(R&&, CurveOptions<typename detail::range_quat_traits<R>::value_type>)
     -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
                      detail::range_quat_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from key-frame knots and keys.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 RotationCurve(K&&, R&&) -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
                                          detail::range_quat_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from key-frame knots, keys and options.
-template <std::ranges::contiguous_range K, std::ranges::contiguous_range R>
+template <detail::contiguous_points K, detail::contiguous_points R>
 RotationCurve(K&&, R&&, CurveOptions<typename detail::range_quat_traits<R>::value_type>)
     -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
                      detail::range_quat_traits<R>::qualifier>;
 
+}  // namespace CRSPLINE_ISA_NAMESPACE
 }  // namespace crspline

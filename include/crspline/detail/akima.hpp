@@ -9,10 +9,13 @@
 
 #include <glm/common.hpp>
 #include "../concepts.hpp"
+#include "../config.hpp"
 
 #include "glm_vectors.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // Akima tangents of an open curve, every component on its own. Slope i is
 // that of interval i; two more are extended linearly past each end
@@ -91,4 +94,6 @@ void akima_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

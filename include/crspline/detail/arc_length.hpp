@@ -11,13 +11,16 @@
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 #include "quadrature.hpp"
 #include "scaling.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The velocity c'(t) = d[0] + d[1] t + d[2] t^2 of one segment, scaled by a
 // power of two so that |c'|^2 neither overflows (huge curves) nor
@@ -202,4 +205,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return {t, g};
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

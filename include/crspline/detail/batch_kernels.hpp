@@ -10,16 +10,16 @@
 #include <type_traits>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "power_form.hpp"
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if CRSPLINE_DETAIL_AVX2_FMA
 #  include <immintrin.h>
-#  define CRSPLINE_DETAIL_AVX2_KERNEL 1
-#else
-#  define CRSPLINE_DETAIL_AVX2_KERNEL 0
 #endif
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // Asks for the cache line holding p ahead of its use (a hint: nothing where
 // the compiler has no such builtin).
@@ -82,7 +82,7 @@ template <scalar T>
   return whole <= limit ? whole : stop;
 }
 
-#if CRSPLINE_DETAIL_AVX2_KERNEL
+#if CRSPLINE_DETAIL_AVX2_FMA
 // The AVX register of T (std::conditional_t would drop the registers'
 // alignment attributes, and GCC warns that it does).
 template <scalar T>
@@ -323,7 +323,7 @@ class Vec3Kernel {
 // True where Vec3Kernel serves: vec3 laid out as three values, and a build
 // with AVX2 and FMA.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_KERNEL != 0 && L == 3 &&
+inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_FMA != 0 && L == 3 &&
                                     sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
                                     (std::is_same_v<T, float> || std::is_same_v<T, double>);
 
@@ -335,7 +335,7 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_segment(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> const& upper,
                       T k0, T k1, T lo, T step, std::size_t begin, std::size_t stop,
                       std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
-#if CRSPLINE_DETAIL_AVX2_KERNEL
+#if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (vec3_kernel<L, T, Q>) {
     // whole_chunks' end is at most limit, and a step past it still fits.
     if (limit <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
@@ -408,7 +408,7 @@ template <scalar T>
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_run(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> const& upper, T k0,
                   T k1, T const* xs, std::size_t count, glm::vec<L, T, Q>* out) noexcept {
-#if CRSPLINE_DETAIL_AVX2_KERNEL
+#if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (vec3_kernel<L, T, Q>) {
     Vec3Kernel<Order, T>(a0, upper, k0, k1).run(xs, count, &out[0][0]);
     return;
@@ -420,4 +420,6 @@ void evaluate_run(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> 
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -13,12 +13,15 @@
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // |d|^alpha, the knot step from a point to the next. From the squared
 // distance where that is a normal number: two square roots for centripetal
@@ -238,4 +241,6 @@ void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -9,10 +9,13 @@
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The local parameter of the segment's point nearest q, and its squared
 // distance: the ends, and every root in [0, 1] of the degree-5 polynomial
@@ -51,4 +54,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return {static_cast<T>(best[0]), static_cast<T>(best[1])};
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -9,10 +9,13 @@
 #include <vector>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // One end of an open spline: the derivative given (clamped is a given zero),
 // the second derivative zero (natural), or the third derivative continuous
@@ -153,4 +156,6 @@ void periodic_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T 
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

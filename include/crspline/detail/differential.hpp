@@ -8,10 +8,13 @@
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // v / |v|, or zero for the zero vector; scaled first so that neither huge
 // nor tiny components overflow or underflow when squared.
@@ -120,4 +123,6 @@ template <scalar T, glm::qualifier Q>
   return glm::dot(r1, r1) > T(0) ? r1 : any_perpendicular(t1);
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -5,7 +5,11 @@
 
 #include <cmath>
 
-namespace crspline::detail {
+#include "../config.hpp"
+
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 template <typename S>
 struct Dual {
@@ -82,4 +86,6 @@ template <typename S>
           (x.value * y.slope - y.value * x.slope) / (x.value * x.value + y.value * y.value)};
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

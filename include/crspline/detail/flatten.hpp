@@ -6,15 +6,43 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 
 #include <glm/geometric.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "glm_vectors.hpp"
 #include "power_form.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
+
+// What flatten writes to: an iterator `*out++ = point` takes, as
+// std::output_iterator says, without all of <iterator>.
+template <typename Out, typename V>
+concept point_output = std::movable<Out> && requires(Out out, V const& v) { *out++ = v; };
+
+// `*out++ = v` appends v to a container (std::back_inserter's job, for the
+// same reason).
+template <typename Container>
+class Appender {
+ public:
+  explicit Appender(Container& container) noexcept : container_(&container) {}
+  Appender& operator*() noexcept { return *this; }
+  Appender& operator++() noexcept { return *this; }
+  Appender operator++(int) noexcept { return *this; }
+  template <typename V>
+  Appender& operator=(V const& v) {
+    container_->push_back(v);
+    return *this;
+  }
+
+ private:
+  Container* container_;
+};
 
 // The larger second difference of a cubic Bezier's controls: M in Wang's formula.
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -109,4 +137,6 @@ Out flatten_segment(std::array<glm::vec<L, T, Q>, 4> const& h, T tolerance, Out 
   return out;
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

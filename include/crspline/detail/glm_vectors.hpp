@@ -3,8 +3,9 @@
 /// parts of a GLM vector type.
 #pragma once
 
-#include <ranges>
+#include <span>  // std::data and std::size, without all of <ranges>
 #include <type_traits>
+#include <utility>
 
 // GLM has no <glm/vec1.hpp>: the one-component vector comes from ext/.
 #include <glm/ext/vector_double1.hpp>
@@ -13,7 +14,11 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace crspline::detail {
+#include "../config.hpp"
+
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The dimension, scalar and qualifier of glm::vec<L, T, Q>.
 template <typename V>
@@ -26,13 +31,27 @@ struct vec_traits<glm::vec<L, T, Q>> {
   static constexpr glm::qualifier qualifier = Q;
 };
 
+// A range whose elements lie one after the other in memory, as std::span takes
+// it: std::vector, std::array, std::span, a built-in array, an initializer list.
+template <typename R>
+concept contiguous_points = requires(R& r) {
+  std::data(r);
+  std::size(r);
+};
+
+// The type of a contiguous range's elements.
+template <contiguous_points R>
+using range_value_t = std::remove_cvref_t<decltype(*std::data(std::declval<R&>()))>;
+
 // The GLM vector type a range of points holds.
 template <typename R>
-using range_vec_traits = vec_traits<std::remove_cvref_t<std::ranges::range_value_t<R>>>;
+using range_vec_traits = vec_traits<range_value_t<R>>;
 
 // That vector type itself.
 template <typename R>
 using range_vec_t = glm::vec<range_vec_traits<R>::length, typename range_vec_traits<R>::value_type,
                              range_vec_traits<R>::qualifier>;
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

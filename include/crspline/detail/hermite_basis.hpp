@@ -7,7 +7,9 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // Rows are powers of t (1, t, t^2, t^3); columns are the controls (p0, m0, p1, m1).
 template <scalar T>
@@ -63,4 +65,6 @@ requires derivative_order<Order>
   return w;
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

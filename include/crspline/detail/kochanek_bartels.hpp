@@ -9,11 +9,14 @@
 #include <span>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 template <scalar T>
 [[nodiscard]] std::optional<CurveError> check_tcb(std::span<Tcb<T> const> params,
@@ -71,4 +74,6 @@ void kochanek_bartels_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -13,13 +13,16 @@
 #include <vector>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "catmull_rom.hpp"
 #include "piecewise_hermite.hpp"
 #include "segment_lookup.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 enum class Edit { set, insert, erase };
 
@@ -250,4 +253,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
   return std::nullopt;
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -7,15 +7,43 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
-#if defined(__SSE2__) || defined(_M_X64)
-#  include <immintrin.h>
+#include "../config.hpp"
+
+#if CRSPLINE_DETAIL_SSE2
+#  include <emmintrin.h>
 #endif
 #if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES)
 #  include <sys/mman.h>
 #endif
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
+
+// An owned block of uninitialized bytes (new std::byte[]), move-only: what a
+// curve's storage is carved from, without all of <memory> for a unique_ptr.
+class ByteBlock {
+ public:
+  ByteBlock() noexcept = default;
+  explicit ByteBlock(std::size_t bytes) : bytes_(new std::byte[bytes]) {}
+  ByteBlock(ByteBlock const&) = delete;
+  ByteBlock& operator=(ByteBlock const&) = delete;
+  ByteBlock(ByteBlock&& other) noexcept : bytes_(std::exchange(other.bytes_, nullptr)) {}
+  ByteBlock& operator=(ByteBlock&& other) noexcept {
+    ByteBlock gone(std::move(*this));
+    bytes_ = std::exchange(other.bytes_, nullptr);
+    return *this;
+  }
+  ~ByteBlock() { delete[] bytes_; }
+
+  [[nodiscard]] std::byte* get() const noexcept { return bytes_; }
+  explicit operator bool() const noexcept { return bytes_ != nullptr; }
+
+ private:
+  std::byte* bytes_ = nullptr;
+};
 
 // Blocks this many bytes and more that a build writes and does not read
 // back (the segments' coefficients and the points' copy where the segments
@@ -34,7 +62,7 @@ inline constexpr std::size_t stream_bytes = std::size_t(4) << 20;
 inline void stream_copy(void* dst, void const* src, std::size_t bytes) noexcept {
   auto* out = static_cast<unsigned char*>(dst);
   auto const* in = static_cast<unsigned char const*>(src);
-#if defined(__SSE2__) || defined(_M_X64)
+#if CRSPLINE_DETAIL_SSE2
   constexpr std::size_t line = 64;
   std::size_t const head =
       std::min(bytes, (line - reinterpret_cast<std::uintptr_t>(out) % line) % line);
@@ -54,7 +82,7 @@ inline void stream_copy(void* dst, void const* src, std::size_t bytes) noexcept 
 
 // Orders the streaming stores before every store that follows.
 inline void stream_fence() noexcept {
-#if defined(__SSE2__) || defined(_M_X64)
+#if CRSPLINE_DETAIL_SSE2
   _mm_sfence();
 #endif
 }
@@ -88,4 +116,6 @@ inline void advise_huge_pages([[maybe_unused]] void* block,
 #endif
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -10,9 +10,12 @@
 #include <span>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 template <scalar T>
 [[nodiscard]] constexpr int sign_of(T v) noexcept {
@@ -95,4 +98,6 @@ void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
   }
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <new>
 #include <optional>
 #include <span>
@@ -17,6 +16,7 @@
 #include <utility>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
 #include "batch_kernels.hpp"
@@ -27,7 +27,9 @@
 #include "validation.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // A piecewise cubic Hermite curve: segment j runs from points[j] to
 // points[j + 1] (to points[0] for the closing segment of a loop) over
@@ -58,7 +60,7 @@ struct PiecewiseHermite {
   bool closed = false;
   Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
   Extrapolation after = Extrapolation::clamp;
-  std::unique_ptr<std::byte[]> storage;
+  ByteBlock storage;
 
   static_assert(std::is_trivially_copyable_v<vec_type> &&
                 std::is_trivially_destructible_v<vec_type>);
@@ -160,7 +162,7 @@ struct PiecewiseHermite {
     std::size_t const total = at_buckets + bucket_room * sizeof(Bucket);
     // The block starts on the first boundary of `align` in the allocation.
     std::size_t const slack = align - least;
-    storage = std::make_unique_for_overwrite<std::byte[]>(total + slack);
+    storage = ByteBlock(total + slack);
     std::byte* const base =
         storage.get() + (align - reinterpret_cast<std::uintptr_t>(storage.get()) % align) % align;
     advise_huge_pages(base, total);
@@ -266,7 +268,9 @@ struct PiecewiseHermite {
   // trivial types).
   template <typename U>
   [[nodiscard]] static std::span<U> place(std::byte* bytes, std::size_t count) noexcept {
-    std::uninitialized_default_construct_n(reinterpret_cast<U*>(bytes), count);
+    for (std::size_t i = 0; i < count; ++i) {
+      ::new (static_cast<void*>(bytes + i * sizeof(U))) U;
+    }
     return {std::launder(reinterpret_cast<U*>(bytes)), count};
   }
 
@@ -1033,4 +1037,6 @@ template <scalar T>
   };
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -8,8 +8,11 @@
 #include <limits>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // p(t) = c[0] + c[1] t + ... + c[D] t^D by Horner.
 template <scalar T, std::size_t N>
@@ -195,4 +198,6 @@ void roots_in_unit_interval(std::array<T, N> const& c, Found const& found) {
   isolate_roots(c, to_bernstein(c), T(0), T(1), 60, found);
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -11,7 +11,9 @@
 #include "glm_vectors.hpp"
 #include "hermite_basis.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // v times (1 / h)^Order, the chain-rule factor of an Order-th derivative on
 // an interval of length h, applied one factor at a time: (1 / h)^3 alone
@@ -129,4 +131,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return true;
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

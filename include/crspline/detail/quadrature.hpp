@@ -7,8 +7,11 @@
 #include <cstddef>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The 21-point Kronrod extension of the 10-point Gauss rule on [-1, 1]:
 // nodes 0, +-kronrod_nodes[0..9]; the Gauss rule uses the odd entries.
@@ -129,4 +132,6 @@ template <scalar T, typename F>
          integrate(f, mid, b, tolerance / T(2), depth - 1);
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

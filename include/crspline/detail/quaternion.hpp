@@ -5,9 +5,12 @@
 
 #include <cmath>
 
+#include "../config.hpp"
 #include "dual.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // w + x i + y j + z k. A pure quaternion (w = 0) holds half a rotation
 // vector: log of the rotation by angle a about unit n is (a / 2) n.
@@ -107,4 +110,6 @@ template <typename S>
   return a * exp_pure(scaled(log_unit(conjugate(a) * b), h));
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -7,8 +7,11 @@
 #include <limits>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // A power of two 2^-e that brings magnitude m (finite) to about 1. The
 // exponent is kept where 2^-e and 2^e are both normal numbers, so
@@ -34,4 +37,6 @@ struct PowerOfTwo {
   }
 };
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

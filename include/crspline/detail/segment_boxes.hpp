@@ -13,12 +13,15 @@
 #include <glm/common.hpp>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 #include "scaling.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The exact range of one coordinate p(t) = p[0] + p[1] t + p[2] t^2 +
 // p[3] t^3 over [0, 1]: the ends, and the extrema where p'(t) vanishes.
@@ -178,4 +181,6 @@ class BoxTree {
   std::vector<Node> nodes_;
 };
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

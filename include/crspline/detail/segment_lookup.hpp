@@ -12,9 +12,12 @@
 #include <span>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "memory.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // Clamps (open) or wraps (closed) x outside [lo, hi] into it; NaN passes
 // through untouched. Kept out of line: it is the rare path.
@@ -285,4 +288,6 @@ class KnotIndex {
   std::size_t unit_segments_ = 0;  // segments on the knots 0, 1, 2, ...; 0 for the buckets
 };
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -10,12 +10,15 @@
 #include <span>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // A loop wraps, so it has nothing to extrapolate.
 [[nodiscard]] inline std::optional<CurveError> check_extrapolation(Extrapolation before,
@@ -141,4 +144,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return error;
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline

@@ -10,15 +10,20 @@
 #include <type_traits>
 
 #include "../concepts.hpp"
+#include "../config.hpp"
 #include "glm_vectors.hpp"
 
-#if defined(__SSE2__) || defined(_M_X64)
+#if CRSPLINE_DETAIL_AVX
 #  include <immintrin.h>
-#elif defined(__ARM_NEON) && defined(__aarch64__)
+#elif CRSPLINE_DETAIL_SSE2
+#  include <emmintrin.h>
+#elif CRSPLINE_DETAIL_NEON
 #  include <arm_neon.h>
 #endif
 
-namespace crspline::detail {
+namespace crspline {
+inline namespace CRSPLINE_ISA_NAMESPACE {
+namespace detail {
 
 // The larger and the smaller of two numbers, one instruction each where
 // std::fmax and std::fmin are library calls. For numbers only: with a NaN
@@ -40,9 +45,9 @@ template <scalar T>
 void sqrt_each(T* x, std::size_t n) noexcept {
   // How many lanes the instructions below take at once; 1 where there are none.
   constexpr std::size_t lanes = [] {
-#if defined(__AVX__)
+#if CRSPLINE_DETAIL_AVX
     return std::size_t(32 / sizeof(T));
-#elif defined(__SSE2__) || defined(_M_X64) || (defined(__ARM_NEON) && defined(__aarch64__))
+#elif CRSPLINE_DETAIL_SSE2 || CRSPLINE_DETAIL_NEON
     return std::size_t(16 / sizeof(T));
 #else
     return std::size_t(1);
@@ -51,19 +56,19 @@ void sqrt_each(T* x, std::size_t n) noexcept {
   constexpr bool vector = lanes > 1 && (std::is_same_v<T, float> || std::is_same_v<T, double>);
   std::size_t const whole = vector ? n - n % lanes : 0;
   for (std::size_t i = 0; i < whole; i += lanes) {
-#if defined(__AVX__)
+#if CRSPLINE_DETAIL_AVX
     if constexpr (std::is_same_v<T, float>) {
       _mm256_storeu_ps(x + i, _mm256_sqrt_ps(_mm256_loadu_ps(x + i)));
     } else if constexpr (std::is_same_v<T, double>) {
       _mm256_storeu_pd(x + i, _mm256_sqrt_pd(_mm256_loadu_pd(x + i)));
     }
-#elif defined(__SSE2__) || defined(_M_X64)
+#elif CRSPLINE_DETAIL_SSE2
     if constexpr (std::is_same_v<T, float>) {
       _mm_storeu_ps(x + i, _mm_sqrt_ps(_mm_loadu_ps(x + i)));
     } else if constexpr (std::is_same_v<T, double>) {
       _mm_storeu_pd(x + i, _mm_sqrt_pd(_mm_loadu_pd(x + i)));
     }
-#elif defined(__ARM_NEON) && defined(__aarch64__)
+#elif CRSPLINE_DETAIL_NEON
     if constexpr (std::is_same_v<T, float>) {
       vst1q_f32(x + i, vsqrtq_f32(vld1q_f32(x + i)));
     } else if constexpr (std::is_same_v<T, double>) {
@@ -145,4 +150,6 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return largest * std::sqrt(sum);
 }
 
-}  // namespace crspline::detail
+}  // namespace detail
+}  // namespace CRSPLINE_ISA_NAMESPACE
+}  // namespace crspline
