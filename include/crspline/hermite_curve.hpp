@@ -425,15 +425,14 @@ class HermiteCurve {
 };
 
 /// @brief Deduces the curve type from knots, points and tangents.
-template <detail::contiguous_points K, detail::contiguous_points R,
-          detail::contiguous_points D>
+template <detail::contiguous_points K, detail::contiguous_points R, detail::contiguous_points D>
 HermiteCurve(K&&, R&&, D&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
                                             typename detail::range_vec_traits<R>::value_type,
                                             detail::range_vec_traits<R>::qualifier>;
 
 /// @brief Deduces the curve type from knots, points and in- and out-tangents.
-template <detail::contiguous_points K, detail::contiguous_points R,
-          detail::contiguous_points D, detail::contiguous_points E>
+template <detail::contiguous_points K, detail::contiguous_points R, detail::contiguous_points D,
+          detail::contiguous_points E>
 HermiteCurve(K&&, R&&, D&&, E&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
                                                  typename detail::range_vec_traits<R>::value_type,
                                                  detail::range_vec_traits<R>::qualifier>;

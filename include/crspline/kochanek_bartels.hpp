@@ -69,25 +69,22 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 /// @brief `kochanek_bartels` from any contiguous ranges (`std::vector`, `std::array`, ...).
-template <detail::contiguous_points K, detail::contiguous_points R,
-          detail::contiguous_points P>
+template <detail::contiguous_points K, detail::contiguous_points R, detail::contiguous_points P>
 [[nodiscard]] auto kochanek_bartels(K const& knots, R const& points, P const& params,
                                     bool closed = false) {
   using T = typename detail::range_vec_traits<R>::value_type;
-  return kochanek_bartels(
-      detail::knots_span<R>(knots), detail::points_span(points),
-      std::span<Tcb<T> const>(std::data(params), std::size(params)), closed);
+  return kochanek_bartels(detail::knots_span<R>(knots), detail::points_span(points),
+                          std::span<Tcb<T> const>(std::data(params), std::size(params)), closed);
 }
 
 /// @brief `try_kochanek_bartels` from any contiguous ranges.
-template <detail::contiguous_points K, detail::contiguous_points R,
-          detail::contiguous_points P>
+template <detail::contiguous_points K, detail::contiguous_points R, detail::contiguous_points P>
 [[nodiscard]] auto try_kochanek_bartels(K const& knots, R const& points, P const& params,
                                         bool closed = false, CurveError* error = nullptr) {
   using T = typename detail::range_vec_traits<R>::value_type;
-  return try_kochanek_bartels(
-      detail::knots_span<R>(knots), detail::points_span(points),
-      std::span<Tcb<T> const>(std::data(params), std::size(params)), closed, error);
+  return try_kochanek_bartels(detail::knots_span<R>(knots), detail::points_span(points),
+                              std::span<Tcb<T> const>(std::data(params), std::size(params)), closed,
+                              error);
 }
 
 }  // namespace CRSPLINE_ISA_NAMESPACE

@@ -23,7 +23,9 @@ namespace detail {
 // What flatten writes to: an iterator `*out++ = point` takes, as
 // std::output_iterator says, without all of <iterator>.
 template <typename Out, typename V>
-concept point_output = std::movable<Out> && requires(Out out, V const& v) { *out++ = v; };
+concept point_output = std::movable<Out> && requires(Out out, V const& v) {
+  *out++ = v;
+};
 
 // `*out++ = v` appends v to a container (std::back_inserter's job, for the
 // same reason).
