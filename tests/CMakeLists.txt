@@ -41,6 +41,7 @@ add_executable(
   hermite_segment_test.cpp
   frames_test.cpp
   measured_test.cpp
+  measured_edit_test.cpp
   hermite_curve_test.cpp
   rotation_curve_test.cpp
   scipy_reference_test.cpp

@@ -66,9 +66,18 @@ inline constexpr T minimum_length_tolerance = T(8) * std::numeric_limits<T>::eps
 ///
 /// It is publicly the curve, so every evaluation call works unchanged; build
 /// it from a curve, copied or moved: `crspline::Measured m(curve)`. The tables
-/// are computed once, at construction (linear in the number of segments); no
+/// are computed at construction (linear in the number of segments); no
 /// query allocates, and all are `noexcept` and safe from many threads on a
 /// const object.
+///
+/// Where the curve has edits (`set_point`, `insert_point`, `erase_point`),
+/// Measured has them too and they keep the tables true: each re-measures the
+/// few segments the edit changed, then redoes the cheap passes over all
+/// segments (prefix sums, bounds, and the box tree: refitted after
+/// `set_point`, rebuilt after an insertion or removal). The result equals a
+/// fresh `Measured` of the edited curve to the length tolerance (bounds
+/// exactly). Edit through the Measured object: editing its curve through a
+/// `Curve&` would leave the tables behind.
 ///
 /// Lengths and closest points are computed on coordinates scaled by powers of
 /// two (exact), so squared speeds and distances neither overflow on huge
@@ -124,9 +133,71 @@ class Measured : public Curve {
     return m;
   }
 
+  /// @brief `Curve::set_point(i, p)`, then the tables re-measured where it
+  /// changed the curve (see the class comment for the cost).
+  /// @throws InvalidCurveError as the curve's edit does, or when the edited
+  ///   curve's length overflows T; either way nothing is changed
+  void set_point(std::size_t i, vec_type const& p) requires requires(Curve& c) {
+    c.set_point(i, p);
+  }
+  {
+    vec_type const old = this->points()[i < this->points().size() ? i : 0];
+    Curve::set_point(i, p);
+    after_edit(Change::moved, i, [&] { Curve::set_point(i, old); });
+  }
+
+  /// @brief `Curve::insert_point(i, p)` (a points-only curve), then the
+  /// tables re-measured where it changed the curve.
+  /// @throws InvalidCurveError as the curve's edit does, or when the edited
+  ///   curve's length overflows T; either way nothing is changed
+  void insert_point(std::size_t i, vec_type const& p) requires requires(Curve& c) {
+    c.insert_point(i, p);
+  }
+  {
+    make_room();
+    Curve::insert_point(i, p);
+    after_edit(Change::inserted, i, [&] { Curve::erase_point(i); });
+  }
+
+  /// @brief `Curve::insert_point(i, knot, p)` (a key-frame curve), then the
+  /// tables re-measured where it changed the curve.
+  /// @throws InvalidCurveError as the curve's edit does, or when the edited
+  ///   curve's length overflows T; either way nothing is changed
+  void insert_point(std::size_t i, T knot, vec_type const& p) requires requires(Curve& c) {
+    c.insert_point(i, knot, p);
+  }
+  {
+    make_room();
+    Curve::insert_point(i, knot, p);
+    after_edit(Change::inserted, i, [&] { Curve::erase_point(i); });
+  }
+
+  /// @brief `Curve::erase_point(i)`, then the tables re-measured where it
+  /// changed the curve.
+  /// @throws InvalidCurveError as the curve's edit does, or when the edited
+  ///   curve's length overflows T; either way nothing is changed
+  void erase_point(std::size_t i) requires requires(Curve& c) { c.erase_point(i); }
+  {
+    std::size_t const n = this->points().size();
+    vec_type const old = this->points()[i < n ? i : 0];
+    T const knot = i < n ? this->knots()[i] : T(0);
+    Curve::erase_point(i);
+    after_edit(Change::erased, i, [&] {
+      if constexpr (requires(Curve & c) { c.keyed(); }) {
+        if (this->keyed()) {
+          Curve::insert_point(i, knot, old);
+          return;
+        }
+      }
+      Curve::insert_point(i, old);
+    });
+  }
+
   /// @brief The whole curve's arc length, computed once at construction to a
   /// relative error of about `default_length_tolerance<T>`.
-  [[nodiscard]] T length() const noexcept { return arc_.empty() ? quiet_nan() : arc_.back(); }
+  [[nodiscard]] T length() const noexcept {
+    return tables_.arc.empty() ? quiet_nan() : tables_.arc.back();
+  }
 
   /// @brief The arc length between parameters x0 and x1, negative when x1 < x0.
   ///
@@ -139,7 +210,7 @@ class Measured : public Curve {
   ///   construction-time lengths when it is not tighter than the default. NaN and
   ///   values below `minimum_length_tolerance<T>` are raised to that minimum.
   [[nodiscard]] T length(T x0, T x1, T tolerance = default_length_tolerance<T>) const noexcept {
-    if (arc_.empty() || std::isnan(x0) || std::isnan(x1)) {
+    if (tables_.arc.empty() || std::isnan(x0) || std::isnan(x1)) {
       return quiet_nan();
     }
     tolerance = std::fmax(tolerance, minimum_length_tolerance<T>);
@@ -149,7 +220,7 @@ class Measured : public Curve {
       }
       Lap const a = lap(x0);
       Lap const b = lap(x1);
-      return (b.count - a.count) * arc_.back() + length(a.x, b.x, tolerance);
+      return (b.count - a.count) * tables_.arc.back() + length(a.x, b.x, tolerance);
     }
     T sign(1);
     if (x1 < x0) {
@@ -162,13 +233,13 @@ class Measured : public Curve {
     std::size_t const j0 = this->find_segment(x0);
     std::size_t const j1 = this->find_segment(x1);
     bool const reuse = tolerance >= default_length_tolerance<T>;
-    T const scale = arc_.back() / T(segments());
+    T const scale = tables_.arc.back() / T(segments());
     auto const piece = [&](std::size_t j, T a, T b) {
-      T const seg = arc_[j + 1] - arc_[j];
+      T const seg = tables_.arc[j + 1] - tables_.arc[j];
       if (reuse && a == T(0) && b == T(1)) {
         return seg;
       }
-      return detail::segment_length(velocity(j), minima_[j], a, b,
+      return detail::segment_length(velocity(j), tables_.minima[j], a, b,
                                     tolerance * std::fmax(seg, scale));
     };
     if (j0 == j1) {
@@ -177,7 +248,7 @@ class Measured : public Curve {
     T total = piece(j0, local(j0, x0), T(1)) + piece(j1, T(0), local(j1, x1));
     if (reuse) {
       // The whole segments between are in the table: no loop over them.
-      total += arc_[j1] - arc_[j0 + 1];
+      total += tables_.arc[j1] - tables_.arc[j0 + 1];
     } else {
       for (std::size_t j = j0 + 1; j < j1; ++j) {
         total += piece(j, T(0), T(1));
@@ -195,10 +266,10 @@ class Measured : public Curve {
   /// drives backwards), which `position` wraps. Safeguarded Newton on the
   /// exact speed inside the segment the construction-time length table points to.
   [[nodiscard]] T parameter_at_length(T s) const noexcept {
-    if (arc_.empty() || std::isnan(s)) {
+    if (tables_.arc.empty() || std::isnan(s)) {
       return quiet_nan();
     }
-    T const total = arc_.back();
+    T const total = tables_.arc.back();
     if (this->closed() && total > T(0) && !(s >= T(0) && s < total)) {
       if (!std::isfinite(s)) {
         return quiet_nan();
@@ -219,12 +290,12 @@ class Measured : public Curve {
     if (n == 0) {
       return;
     }
-    if (arc_.empty() || n == 1) {
+    if (tables_.arc.empty() || n == 1) {
       out[0] = this->position(this->t_min());
       std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
       return;
     }
-    T const total = arc_.back();
+    T const total = tables_.arc.back();
     std::size_t const last = segments() - 1;
     std::size_t j = 0;
     detail::Velocity<L, T, Q> v = velocity(0);
@@ -233,8 +304,8 @@ class Measured : public Curve {
     out[0] = this->position(this->t_min());
     for (std::size_t i = 1; i + 1 < n; ++i) {
       T const s = total * (T(i) / T(n - 1));
-      if (j < last && s >= arc_[j + 1]) {
-        while (j < last && s >= arc_[j + 1]) {
+      if (j < last && s >= tables_.arc[j + 1]) {
+        while (j < last && s >= tables_.arc[j + 1]) {
           ++j;
         }
         v = velocity(j);
@@ -242,7 +313,7 @@ class Measured : public Curve {
         g = T(0);
       }
       std::array<T, 2> const found =
-          detail::solve_length(v, minima_[j], s - arc_[j], length_tolerance(j), t, g);
+          detail::solve_length(v, tables_.minima[j], s - tables_.arc[j], length_tolerance(j), t, g);
       t = found[0];
       g = found[1];
       out[i] = this->position(at_local(j, t));
@@ -261,19 +332,19 @@ class Measured : public Curve {
   /// before squaring, so any finite q and curve give the nearest point; a
   /// distance beyond T's range saturates at the largest finite T.
   [[nodiscard]] ClosestPoint<L, T, Q> closest(vec_type const& q) const noexcept {
-    if (arc_.empty() || !detail::all_finite(q)) {
+    if (tables_.arc.empty() || !detail::all_finite(q)) {
       return {quiet_nan(), vec_type(quiet_nan()), quiet_nan()};
     }
     T magnitude(0);
     for (glm::length_t c = 0; c < L; ++c) {
-      magnitude = std::fmax(magnitude, std::fmax(std::fabs(q[c]), std::fabs(tree_.lo()[c])));
-      magnitude = std::fmax(magnitude, std::fabs(tree_.hi()[c]));
+      magnitude = std::fmax(magnitude, std::fmax(std::fabs(q[c]), std::fabs(tables_.tree.lo()[c])));
+      magnitude = std::fmax(magnitude, std::fabs(tables_.tree.hi()[c]));
     }
     T const s = detail::PowerOfTwo<T>::for_magnitude(magnitude).factor;
     std::array<T, 2> best{T(0), std::numeric_limits<T>::infinity()};
     std::size_t best_j = 0;
-    tree_.query(
-        box_lo_, box_hi_, q, s, [&] { return best[1]; },
+    tables_.tree.query(
+        tables_.lo, tables_.hi, q, s, [&] { return best[1]; },
         [&](std::size_t j) {
           std::array<T, 2> const candidate =
               detail::closest_on_segment(this->segment(j).to_power(), q, s);
@@ -294,14 +365,26 @@ class Measured : public Curve {
   /// @brief The exact axis-aligned bounding box of the whole curve (not of
   /// its points: Catmull-Rom curves overshoot them).
   [[nodiscard]] Box<L, T, Q> bounds() const noexcept {
-    if (arc_.empty()) {
+    if (tables_.arc.empty()) {
       return {vec_type(quiet_nan()), vec_type(quiet_nan())};
     }
-    return bounds_;
+    return tables_.bounds;
   }
 
  private:
   struct Unchecked {};
+
+  // Per segment: its length, where its speed dips, its hull box; then the
+  // arc length up to each knot, the tree over the boxes and the curve's box.
+  struct Tables {
+    std::vector<T> lengths;
+    std::vector<detail::SpeedMinima<T>> minima;
+    std::vector<vec_type> lo;
+    std::vector<vec_type> hi;
+    std::vector<T> arc;
+    detail::BoxTree<L, T, Q> tree;
+    Box<L, T, Q> bounds{};
+  };
   Measured(Curve&& curve, [[maybe_unused]] Unchecked tag) : Curve(std::move(curve)) {}
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
@@ -320,7 +403,7 @@ class Measured : public Curve {
     return {laps.count, std::min(lo + laps.rest, this->t_max())};
   }
 
-  [[nodiscard]] std::size_t segments() const noexcept { return arc_.size() - 1; }
+  [[nodiscard]] std::size_t segments() const noexcept { return tables_.arc.size() - 1; }
 
   [[nodiscard]] detail::Velocity<L, T, Q> velocity(std::size_t j) const noexcept {
     return detail::Velocity<L, T, Q>(this->segment(j).to_power());
@@ -332,44 +415,159 @@ class Measured : public Curve {
     if (count == 0) {
       return std::nullopt;  // a moved-from curve: nothing to measure, queries give NaN
     }
-    std::vector<T> arc(count + 1);
-    std::vector<detail::SpeedMinima<T>> minima(count);
-    std::vector<vec_type> lo(count);
-    std::vector<vec_type> hi(count);
-    Box<L, T, Q> bounds{this->segment(0).p0, this->segment(0).p0};
-    // The chords give the scale of each segment's length cheaply: arc[j + 1]
-    // holds segment j's chord until its length replaces it.
+    Tables t;
+    t.arc.resize(count + 1);
+    t.lengths.resize(count);
+    t.minima.resize(count);
+    t.lo.resize(count);
+    t.hi.resize(count);
+    T const mean = mean_chord();
+    for (std::size_t j = 0; j < count; ++j) {
+      measure_segment(t, j, mean);
+    }
+    if (auto e = sum_lengths(t, 0)) {
+      return e;
+    }
+    t.tree = detail::BoxTree<L, T, Q>(t.lo, t.hi);
+    t.bounds = exact_bounds(t);
+    tables_ = std::move(t);
+    return std::nullopt;
+  }
+
+  // What an edit did at point i, for the tables' segment entries.
+  enum class Change { moved, inserted, erased };
+
+  // Room for one more segment in every table, before an insertion edits the
+  // curve: what follows it then allocates nothing.
+  void make_room() {
+    std::size_t const count = tables_.lengths.size() + 1;
+    tables_.arc.reserve(count + 1);
+    tables_.lengths.reserve(count);
+    tables_.minima.reserve(count);
+    tables_.lo.reserve(count);
+    tables_.hi.reserve(count);
+    tables_.tree.reserve(count);
+  }
+
+  // After the curve's edit at point i: the segment entries moved as the
+  // curve's segments did, the segments near i measured again (an edit of
+  // point i changes the tangents of points i - 1 to i + 1, so segments
+  // i - 2 to i + 1; three on each side are measured), then the prefix sums,
+  // the bounds and the tree. When the new length overflows, `undo` reverts
+  // the curve and the tables are measured back before the error is raised.
+  template <typename Undo>
+  void after_edit(Change change, std::size_t i, Undo const& undo) {
+    if (tables_.arc.empty()) {
+      return;  // a moved-from curve measured nothing (and the edit refused it)
+    }
+    if (auto e = remeasure(change, i)) {
+      undo();
+      Change const back = change == Change::inserted ? Change::erased
+                          : change == Change::erased ? Change::inserted
+                                                     : Change::moved;
+      static_cast<void>(remeasure(back, i));
+      detail::raise(*e);
+    }
+  }
+
+  [[nodiscard]] std::optional<CurveError> remeasure(Change change, std::size_t i) {
+    Tables& t = tables_;
+    std::size_t const count = this->segment_count();
+    if (change == Change::inserted) {
+      std::size_t const at = std::min(i, t.lengths.size());
+      t.lengths.insert(t.lengths.begin() + static_cast<std::ptrdiff_t>(at), T(0));
+      t.minima.insert(t.minima.begin() + static_cast<std::ptrdiff_t>(at), detail::SpeedMinima<T>{});
+      t.lo.insert(t.lo.begin() + static_cast<std::ptrdiff_t>(at), vec_type(T(0)));
+      t.hi.insert(t.hi.begin() + static_cast<std::ptrdiff_t>(at), vec_type(T(0)));
+      t.arc.push_back(T(0));
+    } else if (change == Change::erased) {
+      std::size_t const at = std::min(i, t.lengths.size() - 1);
+      t.lengths.erase(t.lengths.begin() + static_cast<std::ptrdiff_t>(at));
+      t.minima.erase(t.minima.begin() + static_cast<std::ptrdiff_t>(at));
+      t.lo.erase(t.lo.begin() + static_cast<std::ptrdiff_t>(at));
+      t.hi.erase(t.hi.begin() + static_cast<std::ptrdiff_t>(at));
+      t.arc.pop_back();
+    }
+    constexpr std::size_t reach = 3;
+    T const mean = mean_chord();
+    std::size_t first = 0;
+    if (this->closed() && count > 2 * reach) {
+      first = count;
+      for (std::size_t d = 0; d < 2 * reach; ++d) {
+        std::size_t const j = (i + count + d - reach) % count;  // i - reach + d, round the loop
+        measure_segment(t, j, mean);
+        first = std::min(first, j);
+      }
+    } else {
+      first = this->closed() ? 0 : std::min(i, count) - std::min(i, reach);
+      std::size_t const stop = this->closed() ? count : std::min(i + reach, count);
+      for (std::size_t j = first; j < stop; ++j) {
+        measure_segment(t, j, mean);
+      }
+    }
+    auto e = sum_lengths(t, change == Change::moved ? first : 0);
+    if (change == Change::moved) {
+      t.tree.refit(t.lo, t.hi);
+    } else {
+      t.tree.rebuild(t.lo, t.hi);
+    }
+    t.bounds = exact_bounds(t);
+    return e;
+  }
+
+  // The mean chord: the scale of lengths for segments much shorter than it.
+  [[nodiscard]] T mean_chord() const noexcept {
+    std::size_t const count = this->segment_count();
     T chords(0);
     for (std::size_t j = 0; j < count; ++j) {
       auto const s = this->segment(j);
-      arc[j + 1] = detail::robust_length(s.p1 - s.p0);
-      chords += arc[j + 1];
+      chords += detail::robust_length(s.p1 - s.p0);
+    }
+    return chords / T(count);
+  }
+
+  // Segment j's length to the default tolerance, relative to its chord (or to
+  // the mean chord, for segments much shorter than it), its speed minima and
+  // its hull box.
+  void measure_segment(Tables& t, std::size_t j, T mean_chord) const noexcept {
+    auto const s = this->segment(j);
+    auto const power = s.to_power();
+    detail::Velocity<L, T, Q> const v(power);
+    t.minima[j] = detail::speed_minima(v);
+    detail::hull_box(power, t.lo[j], t.hi[j]);
+    T const scale = std::fmax(detail::robust_length(s.p1 - s.p0), mean_chord);
+    t.lengths[j] =
+        detail::segment_length(v, t.minima[j], T(0), T(1), default_length_tolerance<T> * scale);
+  }
+
+  // The arc length up to each knot from segment `first` on.
+  [[nodiscard]] static std::optional<CurveError> sum_lengths(Tables& t, std::size_t first) {
+    t.arc[0] = T(0);
+    for (std::size_t j = first; j < t.lengths.size(); ++j) {
+      t.arc[j + 1] = t.arc[j] + t.lengths[j];
+      if (!std::isfinite(t.arc[j + 1])) {
+        return CurveError{ErrorCode::length_not_representable, j, 0, 0};
+      }
+    }
+    return std::nullopt;
+  }
+
+  // The curve's extremes on each axis are at ends of segments (its points)
+  // or where a segment turns back; only a segment whose hull reaches beyond
+  // the extremes so far can move them.
+  [[nodiscard]] Box<L, T, Q> exact_bounds(Tables const& t) const noexcept {
+    std::size_t const count = t.lengths.size();
+    Box<L, T, Q> bounds{this->segment(0).p0, this->segment(0).p0};
+    for (std::size_t j = 0; j < count; ++j) {
+      auto const s = this->segment(j);
       for (glm::length_t c = 0; c < L; ++c) {
         bounds.min[c] = detail::smaller(bounds.min[c], s.p1[c]);
         bounds.max[c] = detail::larger(bounds.max[c], s.p1[c]);
       }
     }
-    // Lengths to the default tolerance, relative to each segment's chord (or
-    // to the mean chord, for segments much shorter than it).
-    T const tolerance = default_length_tolerance<T>;
-    arc[0] = T(0);
-    for (std::size_t j = 0; j < count; ++j) {
-      auto const power = this->segment(j).to_power();
-      detail::Velocity<L, T, Q> const v(power);
-      minima[j] = detail::speed_minima(v);
-      detail::hull_box(power, lo[j], hi[j]);
-      T const scale = std::fmax(arc[j + 1], chords / T(count));
-      arc[j + 1] = arc[j] + detail::segment_length(v, minima[j], T(0), T(1), tolerance * scale);
-      if (!std::isfinite(arc[j + 1])) {
-        return CurveError{ErrorCode::length_not_representable, j, 0, 0};
-      }
-    }
-    // The curve's extremes on each axis are at ends of segments (the points,
-    // taken above) or where a segment turns back; only a segment whose hull
-    // reaches beyond the extremes so far can move them.
     for (std::size_t j = 0; j < count; ++j) {
       for (glm::length_t c = 0; c < L; ++c) {
-        if (lo[j][c] < bounds.min[c] || hi[j][c] > bounds.max[c]) {
+        if (t.lo[j][c] < bounds.min[c] || t.hi[j][c] > bounds.max[c]) {
           auto const a = this->segment(j).to_power();
           T low;
           T high;
@@ -379,13 +577,7 @@ class Measured : public Curve {
         }
       }
     }
-    tree_ = detail::BoxTree<L, T, Q>(lo, hi);
-    bounds_ = bounds;
-    arc_ = std::move(arc);
-    minima_ = std::move(minima);
-    box_lo_ = std::move(lo);
-    box_hi_ = std::move(hi);
-    return std::nullopt;
+    return bounds;
   }
 
   // The local parameter of x in segment j, and back.
@@ -405,34 +597,29 @@ class Measured : public Curve {
     if (!(s > T(0))) {
       return this->t_min();
     }
-    if (!(s < arc_.back())) {
+    if (!(s < tables_.arc.back())) {
       return this->t_max();
     }
     std::size_t const j = segment_at_length(s);
-    std::array<T, 2> const found =
-        detail::solve_length(velocity(j), minima_[j], s - arc_[j], length_tolerance(j), T(0), T(0));
+    std::array<T, 2> const found = detail::solve_length(
+        velocity(j), tables_.minima[j], s - tables_.arc[j], length_tolerance(j), T(0), T(0));
     return at_local(j, found[0]);
   }
 
   // The segment holding arc length s in [0, length()]; the last for length().
   [[nodiscard]] std::size_t segment_at_length(T s) const noexcept {
-    auto const first = arc_.begin() + 1;
-    auto const last = arc_.end() - 1;
+    auto const first = tables_.arc.begin() + 1;
+    auto const last = tables_.arc.end() - 1;
     return static_cast<std::size_t>(std::upper_bound(first, last, s) - first);
   }
 
   // The absolute tolerance of arc-length solves in segment j.
   [[nodiscard]] T length_tolerance(std::size_t j) const noexcept {
-    T const seg = arc_[j + 1] - arc_[j];
-    return default_length_tolerance<T> * std::fmax(seg, arc_.back() / T(segments()));
+    T const seg = tables_.arc[j + 1] - tables_.arc[j];
+    return default_length_tolerance<T> * std::fmax(seg, tables_.arc.back() / T(segments()));
   }
 
-  std::vector<T> arc_;                          // arc length up to each knot
-  std::vector<detail::SpeedMinima<T>> minima_;  // where each segment's speed dips
-  std::vector<vec_type> box_lo_;                // hull box of each segment
-  std::vector<vec_type> box_hi_;
-  detail::BoxTree<L, T, Q> tree_;  // over box_lo_, box_hi_
-  Box<L, T, Q> bounds_{};          // the exact box of the whole curve
+  Tables tables_;
 };
 
 /// @brief `crspline::Measured m(curve)` measures a copy of the curve,

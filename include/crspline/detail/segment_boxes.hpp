@@ -92,8 +92,42 @@ class BoxTree {
   BoxTree() = default;
 
   BoxTree(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi) {
-    nodes_.reserve(node_count(static_cast<std::uint32_t>(lo.size())));
+    reserve(lo.size());
     build(lo, hi, 0, static_cast<std::uint32_t>(lo.size()));
+  }
+
+  // Room for the tree over `segments` boxes, so that rebuild() for that many
+  // allocates nothing.
+  void reserve(std::size_t segments) {
+    nodes_.reserve(node_count(static_cast<std::uint32_t>(segments)));
+  }
+
+  // The tree over other boxes, in place (after reserve() for their count:
+  // no allocation).
+  void rebuild(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi) {
+    nodes_.clear();
+    build(lo, hi, 0, static_cast<std::uint32_t>(lo.size()));
+  }
+
+  // The nodes' boxes again from the same number of segment boxes, some of
+  // which changed: the shape stays, so no allocation.
+  void refit(std::vector<glm::vec<L, T, Q>> const& lo,
+             std::vector<glm::vec<L, T, Q>> const& hi) noexcept {
+    for (std::size_t k = nodes_.size(); k-- > 0;) {
+      // Children come after their parent, so going backwards they are done.
+      Node& node = nodes_[k];
+      if (node.left == 0) {
+        node.lo = lo[node.begin];
+        node.hi = hi[node.begin];
+        for (std::uint32_t j = node.begin + 1; j < node.end; ++j) {
+          node.lo = glm::min(node.lo, lo[j]);
+          node.hi = glm::max(node.hi, hi[j]);
+        }
+      } else {
+        node.lo = glm::min(nodes_[node.left].lo, nodes_[node.right].lo);
+        node.hi = glm::max(nodes_[node.left].hi, nodes_[node.right].hi);
+      }
+    }
   }
 
   // Calls visit(j) for the segments j whose box is nearer q than best(),
