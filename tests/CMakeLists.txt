@@ -45,15 +45,22 @@ add_executable(
   hermite_curve_test.cpp
   rotation_curve_test.cpp
   scipy_reference_test.cpp
-  tangent_rules_test.cpp
-  thread_test.cpp)
+  tangent_rules_test.cpp)
 crspline_link_catch2(crspline_tests)
-find_package(Threads REQUIRED)
-target_link_libraries(crspline_tests PRIVATE crspline::crspline Threads::Threads)
+target_link_libraries(crspline_tests PRIVATE crspline::crspline)
 target_compile_definitions(crspline_tests
                            PRIVATE CRSPLINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
+
+find_package(Threads REQUIRED)
+# The tests that start threads, in a program of their own: the tsan preset
+# builds and runs only this one.
+add_executable(crspline_thread_tests thread_test.cpp)
+crspline_link_catch2(crspline_thread_tests)
+target_link_libraries(crspline_thread_tests PRIVATE crspline::crspline Threads::Threads)
+crspline_target_warnings(crspline_thread_tests)
+add_test(NAME thread_tests COMMAND crspline_thread_tests --order rand --warn NoAssertions)
 
 # The batch kernels' AVX2 path (vec3 float) needs -mavx2 -mfma, which the
 # default flags leave out: the batch tests again with them, on a machine
@@ -107,7 +114,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES 
 endif()
 
 # The README's code must compile and run as pasted: every ```cpp block, each
-# in its own scope, in order.
+# in its own scope, in order, followed by readme_tour.cpp's check of what it claims.
 file(READ ${PROJECT_SOURCE_DIR}/README.md crspline_readme)
 # C++'s semicolons would split the CMake list of blocks: stand-ins until written.
 string(REPLACE ";" "@semicolon@" crspline_readme "${crspline_readme}")
@@ -116,9 +123,11 @@ if(NOT crspline_readme_blocks)
   message(FATAL_ERROR "README.md has no ```cpp block for tests/readme_tour.cpp")
 endif()
 set(crspline_readme_code "")
+set(crspline_readme_block 0)
 foreach(block IN LISTS crspline_readme_blocks)
+  math(EXPR crspline_readme_block "${crspline_readme_block} + 1")
   string(REGEX REPLACE "^```cpp\n(.*)```$" "\\1" body "${block}")
-  string(APPEND crspline_readme_code "{\n${body}}\n")
+  string(APPEND crspline_readme_code "{\n${body}CRSPLINE_README_CHECK_${crspline_readme_block}\n}\n")
 endforeach()
 string(REPLACE "@semicolon@" ";" crspline_readme_code "${crspline_readme_code}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme/readme_tour.inc "${crspline_readme_code}")

@@ -1,5 +1,6 @@
-// The batch paths (sample, evaluate) against the single-point functions, and
-// the segment lookup against a linear scan.
+// The batch paths (sample, evaluate) against the seed's Hermite basis on the
+// curve's points, tangents and knots (tests/reference.hpp: not the power form
+// the curve stores and evaluates), and the segment lookup against a linear scan.
 #include <crspline/catmull_rom_curve.hpp>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "reference.hpp"
 #include "test_framework.hpp"
 
 using crspline::CatmullRomCurve;
@@ -41,8 +43,47 @@ std::vector<CatmullRomCurve<L, T>> every_kind(std::mt19937& rng, std::size_t n) 
   return curves;
 }
 
-// Batch (power form) and single-point (Hermite form) results agree to a few
-// ulps of the size of the segment's controls, scaled by the chain rule: the
+// The curve at x restated from what it was built on: x wrapped into the
+// domain (a loop) or held at its ends (open, the default extrapolation: the
+// end point, zero derivatives); the segment by a linear scan of the knots;
+// the seed's Hermite basis on its points and their tangents times the
+// interval; the chain rule.
+template <int Order, glm::length_t L, typename T>
+glm::vec<L, T> hermite_reference(CatmullRomCurve<L, T> const& curve, T x) {
+  std::span<T const> const k = curve.knots();
+  T const lo = k.front();
+  T const hi = k.back();
+  if (std::isnan(x)) {
+    return glm::vec<L, T>(std::numeric_limits<T>::quiet_NaN());
+  }
+  if (curve.closed() && (x < lo || x > hi)) {
+    x = lo + std::fmod(x - lo, hi - lo);
+    x += x < lo ? hi - lo : T(0);
+    x = x < hi ? x : lo;  // rounded up to the seam: the loop's parameter starts there
+  } else if (!curve.closed() && (x < lo || x > hi)) {
+    return Order == 0 ? curve.points()[x < lo ? 0 : curve.points().size() - 1]
+                      : glm::vec<L, T>(T(0));
+  }
+  std::size_t const n = curve.points().size();
+  std::size_t const segments = curve.closed() ? n : n - 1;
+  std::size_t j = 0;
+  while (j + 1 < segments && x >= k[j + 1]) {
+    ++j;
+  }
+  T const h = k[j + 1] - k[j];
+  glm::vec<L, T> const d = crspline::test::seed_hermite<Order>(
+      curve.points()[j], h * curve.out_tangents()[j], curve.points()[(j + 1) % n],
+      h * curve.in_tangents()[(j + 1) % n], (x - k[j]) / h);
+  T scale(1);
+  for (int i = 0; i < Order; ++i) {
+    scale /= h;
+  }
+  return scale * d;
+}
+
+// Batch results (power form) and the reference (Hermite form) agree to a few
+// ulps of the size of the segment's controls (the two roundings together),
+// scaled by the chain rule: the
 // rounding error of evaluating a cubic is relative to its coefficients, not
 // to its value, which may cancel to near zero. Where the batch made the
 // parameter itself (sample: x0 + i step, with or without a fused
@@ -50,9 +91,9 @@ std::vector<CatmullRomCurve<L, T>> every_kind(std::mt19937& rng, std::size_t n) 
 // the next derivative's bound times dx: 6 a3 / h^3 at most, with a3 up to 6
 // times the controls' size.
 template <int Order, glm::length_t L, typename T>
-bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch,
-            glm::vec<L, T> const& single, T dx = T(0)) {
-  if (crspline::test::is_nan(single)) {
+bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch, T dx = T(0)) {
+  glm::vec<L, T> const reference = hermite_reference<Order>(curve, x);
+  if (crspline::test::is_nan(reference)) {
     return crspline::test::is_nan(batch);
   }
   using crspline::test::max_abs;
@@ -63,8 +104,9 @@ bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch
   for (int k = 0; k < Order; ++k) {
     size /= h;
   }
-  return near(batch, single,
-              T(64) * std::numeric_limits<T>::epsilon() * size + T(36) * size / h * dx);
+  INFO("batch " << str(batch) << " reference " << str(reference));
+  return near(batch, reference,
+              T(128) * std::numeric_limits<T>::epsilon() * size + T(36) * size / h * dx);
 }
 
 template <int Order, glm::length_t L, typename T>
@@ -75,12 +117,10 @@ void check_sample(CatmullRomCurve<L, T> const& curve, std::size_t n) {
   T const hi = curve.t_max();
   for (std::size_t i = 0; i < n; ++i) {
     T const x = n == 1 ? lo : (i + 1 == n ? hi : lo + T(i) * ((hi - lo) / T(n - 1)));
-    auto const single = curve.template derivative<Order>(x);
-    INFO("order " << Order << " n " << n << " i " << i << " batch " << str(out[i]) << " single "
-                  << str(single));
+    INFO("order " << Order << " n " << n << " i " << i);
     // x0 + i step rounded once (fused) or twice: an ulp of its terms apart.
     T const dx = T(2) * std::numeric_limits<T>::epsilon() * (std::abs(x) + std::abs(lo));
-    CHECK(agrees<Order>(curve, x, out[i], single, dx));
+    CHECK(agrees<Order>(curve, x, out[i], dx));
   }
 }
 
@@ -90,13 +130,13 @@ void check_evaluate(CatmullRomCurve<L, T> const& curve, std::vector<T> const& xs
   curve.template evaluate<Order>(xs, out);
   for (std::size_t i = 0; i < xs.size(); ++i) {
     INFO("order " << Order << " x " << xs[i]);
-    CHECK(agrees<Order>(curve, xs[i], out[i], curve.template derivative<Order>(xs[i])));
+    CHECK(agrees<Order>(curve, xs[i], out[i]));
   }
 }
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of curve", "[batch]",
+TEMPLATE_TEST_CASE("sample matches the Hermite reference on every kind of curve", "[batch]",
                    (Config<1, double>), (Config<2, float>), (Config<3, float>), (Config<3, double>),
                    (Config<4, float>)) {
   using T = typename TestType::T;
@@ -115,8 +155,8 @@ TEMPLATE_TEST_CASE("sample matches the single-point functions on every kind of c
 // On 300 points, evaluate on sorted parameters in blocks over a few segments
 // (each run through the vectorized kernel) or over many (each parameter on
 // its own), with knots, repeats and a step back among them.
-TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from sparse to dense",
-                   "[batch]", (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
+TEMPLATE_TEST_CASE("sorted evaluate matches the Hermite reference from sparse to dense", "[batch]",
+                   (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
   std::mt19937 rng(35);
@@ -147,7 +187,7 @@ TEMPLATE_TEST_CASE("sorted evaluate matches the single-point functions from spar
 // its own, with segments between them skipped through the lookup) to many
 // (the vectorized runs, whose rounding up to whole vectors the next
 // segment's samples must overwrite).
-TEMPLATE_TEST_CASE("sample matches the single-point functions from sparse to dense", "[batch]",
+TEMPLATE_TEST_CASE("sample matches the Hermite reference from sparse to dense", "[batch]",
                    (Config<3, float>), (Config<3, double>), (Config<2, double>)) {
   using T = typename TestType::T;
   constexpr auto L = TestType::L;
@@ -192,7 +232,7 @@ TEST_CASE("sample includes both ends exactly", "[batch]") {
   CHECK(one[0] == curve.points().front());
 }
 
-TEMPLATE_TEST_CASE("evaluate matches the single-point functions, sorted and shuffled", "[batch]",
+TEMPLATE_TEST_CASE("evaluate matches the Hermite reference, sorted and shuffled", "[batch]",
                    (Config<2, double>), (Config<3, float>), (Config<3, double>),
                    (Config<4, double>)) {
   using T = typename TestType::T;
@@ -307,7 +347,7 @@ TEST_CASE("evaluate handles sorted runs broken by NaN and out-of-order values", 
   curve.evaluate(xs, out);
   for (std::size_t i = 0; i < xs.size(); ++i) {
     INFO("i " << i << " x " << xs[i]);
-    CHECK(agrees<0>(curve, xs[i], out[i], curve.position(xs[i])));
+    CHECK(agrees<0>(curve, xs[i], out[i]));
   }
 }
 
@@ -334,7 +374,7 @@ TEST_CASE("evaluate on scattered parameters, then sorted ones, in one call", "[b
   curve.evaluate<1>(xs, slope);
   for (std::size_t i = 0; i < xs.size(); ++i) {
     INFO("i " << i << " x " << xs[i]);
-    CHECK(agrees<0>(curve, xs[i], out[i], curve.position(xs[i])));
-    CHECK(agrees<1>(curve, xs[i], slope[i], curve.derivative<1>(xs[i])));
+    CHECK(agrees<0>(curve, xs[i], out[i]));
+    CHECK(agrees<1>(curve, xs[i], slope[i]));
   }
 }

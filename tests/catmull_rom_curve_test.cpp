@@ -632,7 +632,17 @@ std::string mapping_flags(void const* p) {
 TEST_CASE("A curve of 32 MiB and more asks Linux for huge pages; a smaller one does not",
           "[curve]") {
   // The advice shows as the flag "hg" of the mapping that holds the middle
-  // of the curve's points (the first whole 2 MiB page on is advised).
+  // of the curve's points (the first whole 2 MiB page on is advised). Only
+  // where the kernel has transparent huge pages and leaves them to madvise or
+  // always: elsewhere the advice is refused, as it should be.
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string setting;
+  std::getline(mode, setting);
+  if (setting.find("[always]") == std::string::npos &&
+      setting.find("[madvise]") == std::string::npos) {
+    SUCCEED("skipped: no transparent huge pages to advise ('" << setting << "')");
+    return;
+  }
   std::mt19937 rng(53);
   auto const small_points = crspline::test::random_points<3, float>(rng, 100000);  // 8 MB
   auto const large_points = crspline::test::random_points<3, float>(rng, 500000);  // 40 MB

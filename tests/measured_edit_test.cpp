@@ -91,6 +91,7 @@ void edit_many(CatmullRomCurve<2, T> const& start, unsigned seed) {
 template <typename T>
 std::vector<glm::vec<2, T>> wiggle(int n) {
   std::vector<glm::vec<2, T>> p;
+  p.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     p.emplace_back(T(i), T(3) * std::sin(T(0.9) * T(i)));
   }
@@ -128,6 +129,7 @@ TEMPLATE_TEST_CASE("Edits through Measured equal a fresh Measured", "[measured]"
   SECTION("uniform, closed") { edit_many(CatmullRomCurve<2, T>(p, {.closed = true}), 4); }
   SECTION("key frames, open") {
     std::vector<T> knots;
+    knots.reserve(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
       knots.push_back(T(i) * T(0.5) + T(i * i) * T(0.01));
     }
@@ -139,6 +141,7 @@ TEST_CASE("An edit whose curve's length overflows is refused and changes nothing
   // Back and forth over 1e37 in float, 20 times: 2e38 long. Moving one
   // point to 3e38 would make it longer than float holds.
   std::vector<glm::vec2> p;
+  p.reserve(21);
   for (int i = 0; i <= 20; ++i) {
     p.emplace_back(i % 2 == 0 ? 0.0f : 1e37f, 0.0f);
   }

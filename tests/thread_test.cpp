@@ -1,9 +1,14 @@
-// One const curve evaluated from several threads at once: every call must
-// give what the same call gives on one thread. Under ThreadSanitizer (the
-// tsan preset) this also proves evaluation writes no shared state.
+// One const curve evaluated from four threads at once, released together,
+// each walking the parameters in its own order (forwards, backwards,
+// shuffled, interleaved): every result must equal what the same call gave on
+// one thread before, bit for bit. Evaluation that kept a shared cursor or
+// cache would be caught here on any build (a thread would read another's
+// segment); under ThreadSanitizer (the tsan preset) any shared write is.
 #include <crspline/catmull_rom_curve.hpp>
 #include <crspline/measured.hpp>
 
+#include <algorithm>
+#include <latch>
 #include <random>
 #include <thread>
 #include <vector>
@@ -33,17 +38,33 @@ TEST_CASE("A const curve evaluates concurrently with the same results", "[thread
   }
 
   constexpr int kThreads = 4;
+  // Each thread's order of the parameters' indices.
+  std::vector<std::vector<std::size_t>> orders(kThreads, std::vector<std::size_t>(xs.size()));
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    orders[0][i] = i;
+    orders[1][i] = xs.size() - 1 - i;
+    orders[2][i] = i;
+    orders[3][i] = (i % 2 == 0 ? i / 2 : xs.size() - 1 - i / 2);
+  }
+  std::shuffle(orders[2].begin(), orders[2].end(), rng);
   std::vector<int> mismatches(kThreads, 0);
   std::vector<std::thread> threads;
   threads.reserve(kThreads);
+  std::latch start(kThreads);
   for (int id = 0; id < kThreads; ++id) {
     threads.emplace_back([&, id] {
+      std::vector<std::size_t> const& order = orders[static_cast<std::size_t>(id)];
+      std::vector<double> mine(xs.size());
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        mine[i] = xs[order[i]];
+      }
       std::vector<glm::dvec3> out(xs.size());
+      start.arrive_and_wait();
       for (int round = 0; round < 5; ++round) {
-        curve.evaluate(xs, out);
+        curve.evaluate(mine, out);
         for (std::size_t i = 0; i < xs.size(); ++i) {
           mismatches[static_cast<std::size_t>(id)] += static_cast<int>(
-              out[i] != expected[i] || curve.position(xs[i]) != expected_single[i]);
+              out[i] != expected[order[i]] || curve.position(mine[i]) != expected_single[order[i]]);
         }
         for (std::size_t i = 0; i < expected_closest.size(); ++i) {
           mismatches[static_cast<std::size_t>(id)] += static_cast<int>(

@@ -32,8 +32,10 @@ class ByteBlock {
   ByteBlock& operator=(ByteBlock const&) = delete;
   ByteBlock(ByteBlock&& other) noexcept : bytes_(std::exchange(other.bytes_, nullptr)) {}
   ByteBlock& operator=(ByteBlock&& other) noexcept {
-    ByteBlock gone(std::move(*this));
-    bytes_ = std::exchange(other.bytes_, nullptr);
+    if (this != &other) {
+      delete[] bytes_;
+      bytes_ = std::exchange(other.bytes_, nullptr);
+    }
     return *this;
   }
   ~ByteBlock() { delete[] bytes_; }
