@@ -87,5 +87,18 @@ foreach(example IN LISTS CRSPLINE_EXAMPLES)
   crspline_example_test(${example}_help COMMAND $<TARGET_FILE:${example}> --help EXIT 0
                         EXPECT "^usage: ${example}")
 endforeach()
+# Arguments that are missing or wrong say what is wrong.
+crspline_example_test(animation_channels_o_without_file COMMAND $<TARGET_FILE:animation_channels> -o
+                      EXIT 2 EXPECT "-o needs a file name")
+crspline_example_test(animation_channels_gltf_to_file COMMAND $<TARGET_FILE:animation_channels>
+                      --gltf -o ${CMAKE_CURRENT_BINARY_DIR}/animation_channels.csv EXIT 0 EXPECT "^$")
+crspline_example_test(svg_curves_o_without_file COMMAND $<TARGET_FILE:svg_curves> -o EXIT 2
+                      EXPECT "-o needs a file name")
+crspline_example_test(resample_points_n_without_value COMMAND $<TARGET_FILE:resample_points> -n
+                      EXIT 2 EXPECT "-n needs a value")
+crspline_example_test(resample_points_directory COMMAND $<TARGET_FILE:resample_points> ${data}
+                      EXIT 1 EXPECT "testdata: is a directory, not a file of points")
+crspline_example_test(resample_points_spaces COMMAND $<TARGET_FILE:resample_points>
+                      ${data}/spaces.csv EXIT 1 EXPECT "spaces.csv:1: numbers separated by spaces, not commas: '0 0'")
 crspline_example_test(resample_points_bad_count COMMAND $<TARGET_FILE:resample_points> -n many
                       EXIT 2 STDIN ${data}/square.csv EXPECT "-n wants a whole number")

@@ -10,7 +10,7 @@
 //
 //   animation_channels                 the SVG on stdout
 //   animation_channels -o FILE.svg     the SVG into a file
-//   animation_channels --gltf          frame,time,x,y,z at 60 fps on stdout
+//   animation_channels --gltf [-o F]   frame,time,x,y,z at 60 fps on stdout (or in F)
 #include <crspline/crspline.hpp>
 
 #include <algorithm>
@@ -134,7 +134,7 @@ std::string draw() {
 }
 
 // A glTF CUBICSPLINE translation sampler: four keys, three vec3 per key.
-int play_gltf() {
+int play_gltf(std::FILE* out) {
   std::vector<float> const times = {0.0F, 0.5F, 1.25F, 2.0F};
   std::vector<glm::vec3> const values = {
       // in-tangent, value, out-tangent (units per second)
@@ -157,17 +157,17 @@ int play_gltf() {
   }
   std::vector<glm::vec3> positions(frames);
   sampler->evaluate(at, positions);
-  std::printf("frame,time,x,y,z\n");
+  std::fprintf(out, "frame,time,x,y,z\n");
   for (std::size_t f = 0; f < frames; ++f) {
-    std::printf("%zu,%.4f,%.5f,%.5f,%.5f\n", f, static_cast<double>(at[f]),
-                static_cast<double>(positions[f].x), static_cast<double>(positions[f].y),
-                static_cast<double>(positions[f].z));
+    std::fprintf(out, "%zu,%.4f,%.5f,%.5f,%.5f\n", f, static_cast<double>(at[f]),
+                 static_cast<double>(positions[f].x), static_cast<double>(positions[f].y),
+                 static_cast<double>(positions[f].z));
   }
   return 0;
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: animation_channels [-o FILE.svg | --gltf]\n");
+  std::fprintf(stderr, "usage: animation_channels [-o FILE] [--gltf]\n");
   return 2;
 }
 
@@ -175,36 +175,49 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::string output;
+  bool gltf = false;
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       std::printf(
-          "usage: animation_channels [-o FILE.svg | --gltf]\n"
+          "usage: animation_channels [-o FILE] [--gltf]\n"
           "Draws one animation channel with holds and steps through four tangent rules\n"
           "(Catmull-Rom, natural cubic spline, Akima, PCHIP) as an SVG on standard output\n"
-          "or in FILE.svg; with --gltf, plays a glTF CUBICSPLINE sampler at 60 frames a\n"
-          "second as CSV (frame, time, x, y, z).\n");
+          "or in FILE; with --gltf, plays a glTF CUBICSPLINE sampler at 60 frames a\n"
+          "second as CSV (frame, time, x, y, z) instead.\n");
       return 0;
     }
-    if (arg == "--gltf" && argc == 2) {
-      return play_gltf();
-    }
-    if (arg == "-o" && i + 1 < argc) {
+    if (arg == "--gltf") {
+      gltf = true;
+    } else if (arg == "-o") {
+      if (i + 1 == argc) {
+        std::fprintf(stderr, "animation_channels: -o needs a file name\n");
+        return usage();
+      }
       output = argv[++i];
     } else {
       std::fprintf(stderr, "animation_channels: unknown argument '%s'\n", arg.c_str());
       return usage();
     }
   }
-  std::string const svg = draw();
-  if (output.empty()) {
-    std::fwrite(svg.data(), 1, svg.size(), stdout);
-    return 0;
+  std::FILE* out = stdout;
+  if (!output.empty()) {
+    out = std::fopen(output.c_str(), "w");
+    if (out == nullptr) {
+      std::fprintf(stderr, "animation_channels: %s: cannot write the file\n", output.c_str());
+      return 1;
+    }
   }
-  std::ofstream out(output);
-  if (!(out << svg)) {
+  int code = 0;
+  if (gltf) {
+    code = play_gltf(out);
+  } else {
+    std::string const svg = draw();
+    std::fwrite(svg.data(), 1, svg.size(), out);
+  }
+  if (out != stdout && std::fclose(out) != 0) {
     std::fprintf(stderr, "animation_channels: %s: cannot write the file\n", output.c_str());
     return 1;
   }
-  return 0;
+  return code;
 }

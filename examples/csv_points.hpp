@@ -10,8 +10,10 @@
 
 #include <charconv>
 #include <cstddef>
+#include <filesystem>
 #include <istream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -55,6 +57,33 @@ inline Field parse_field(std::string_view field, double& value) {
     return Field::out_of_range;
   }
   return ec == std::errc() ? Field::number : Field::text;
+}
+
+// Why `path` cannot be read as a file of points ("is a directory"), or empty.
+inline std::string cannot_read(std::string const& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return "is a directory, not a file of points";
+  }
+  return {};
+}
+
+// True for a line of 2 or 3 numbers separated by spaces or tabs (no comma).
+inline bool spaced_numbers(std::string_view text) {
+  if (text.find(',') != std::string_view::npos) {
+    return false;
+  }
+  std::istringstream words{std::string(text)};
+  std::string word;
+  int count = 0;
+  while (words >> word) {
+    double v = 0;
+    if (parse_field(word, v) != Field::number) {
+      return false;
+    }
+    ++count;
+  }
+  return count >= 2 && count <= 3;
 }
 
 // "source:line: what" on failure, in error.
@@ -101,6 +130,10 @@ inline std::optional<PointTable> read_points(std::istream& in, std::string const
       start = comma + 1;
     }
     bool const all_numbers = numbers == static_cast<int>(values.size());
+    if (first && numbers == 0 && spaced_numbers(text)) {
+      return fail("numbers separated by spaces, not commas: '" + std::string(text) +
+                  "' (write x,y or x,y,z)");
+    }
     if (first && numbers == 0) {
       first = false;  // a header: only the first line, and only without numbers
       continue;

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if ((arg == "-n" || arg == "--alpha") && i + 1 == argc) {
+      std::fprintf(stderr, "resample_points: %s needs a value\n", arg.c_str());
       return usage();
     }
     if (arg == "-n") {
@@ -84,6 +85,10 @@ int main(int argc, char** argv) {
   std::string const source = input.empty() ? "<stdin>" : input;
   std::ifstream file;
   if (!input.empty()) {
+    if (std::string const why = examples::cannot_read(input); !why.empty()) {
+      std::fprintf(stderr, "resample_points: %s: %s\n", input.c_str(), why.c_str());
+      return 1;
+    }
     file.open(input);
     if (!file) {
       std::fprintf(stderr, "resample_points: %s: cannot open the file\n", input.c_str());

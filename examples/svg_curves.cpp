@@ -220,6 +220,7 @@ int main(int argc, char** argv) {
     }
     if (arg == "-o") {
       if (i + 1 == argc) {
+        std::fprintf(stderr, "svg_curves: -o needs a file name\n");
         return usage();
       }
       output = argv[++i];
@@ -229,6 +230,8 @@ int main(int argc, char** argv) {
     } else if (input.empty()) {
       input = arg;
     } else {
+      std::fprintf(stderr, "svg_curves: one input file only, got '%s' after '%s'\n", arg.c_str(),
+                   input.c_str());
       return usage();
     }
   }
@@ -237,6 +240,10 @@ int main(int argc, char** argv) {
   examples::PointTable table;
   bool flattened_3d = false;
   if (!input.empty()) {
+    if (std::string const why = examples::cannot_read(input); !why.empty()) {
+      std::fprintf(stderr, "svg_curves: %s: %s\n", input.c_str(), why.c_str());
+      return 1;
+    }
     std::ifstream file(input);
     if (!file) {
       std::fprintf(stderr, "svg_curves: %s: cannot open the file\n", input.c_str());

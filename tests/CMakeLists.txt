@@ -53,6 +53,16 @@ target_compile_definitions(crspline_tests
 crspline_target_warnings(crspline_tests)
 add_test(NAME crspline_tests COMMAND crspline_tests --order rand --warn NoAssertions)
 
+# The dense scan of arc-length inversion, in a program of its own built with
+# optimization in every preset: a million inversions take a second there.
+add_executable(crspline_length_scan_tests length_scan_test.cpp)
+crspline_link_catch2(crspline_length_scan_tests)
+target_link_libraries(crspline_length_scan_tests PRIVATE crspline::crspline)
+target_compile_options(crspline_length_scan_tests PRIVATE -O2)
+crspline_target_warnings(crspline_length_scan_tests)
+add_test(NAME length_scan_tests COMMAND crspline_length_scan_tests --order rand
+                                        --warn NoAssertions)
+
 find_package(Threads REQUIRED)
 # The tests that start threads, in a program of their own: the tsan preset
 # builds and runs only this one.

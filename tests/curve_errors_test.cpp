@@ -98,9 +98,9 @@ TEST_CASE("Knot count, finiteness and order are checked with the index", "[error
   expect_refused({0.0, 1.0, 2.0}, p, {.closed = true}, ErrorCode::knot_count_mismatch, 4,
                  "expected 4 knots");
   expect_refused({0.0, 1.0, 1.0}, p, {}, ErrorCode::knots_not_increasing, 2,
-                 "knot 2 (1) is not greater than knot 1");
+                 "knot 2 (1) is not greater than knot 1 (1)");
   expect_refused({0.0, -1.0, 2.0}, p, {}, ErrorCode::knots_not_increasing, 1,
-                 "knot 1 (-1) is not greater than knot 0");
+                 "knot 1 (-1) is not greater than knot 0 (0)");
   expect_refused({0.0, kNaN, 2.0}, p, {}, ErrorCode::knot_not_finite, 1, "knot 1 is not finite");
   expect_refused({0.0, 1.0, kInf}, p, {}, ErrorCode::knot_not_finite, 2, "knot 2 is not finite");
   expect_refused({-1e308, 1e308, 1.5e308}, p, {}, ErrorCode::not_representable, 0,

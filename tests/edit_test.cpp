@@ -224,13 +224,29 @@ TEST_CASE("A refused edit throws, names the problem and leaves the curve unchang
       [&](auto& c) {
         c.insert_point(2, 1.0f, {9, 9});
       },
-      ErrorCode::knots_not_increasing);
+      ErrorCode::insert_knot_out_of_order);
   refused(
       keys,
       [&](auto& c) {
         c.insert_point(2, 2.5f, {9, 9});
       },
-      ErrorCode::knots_not_increasing);
+      ErrorCode::insert_knot_out_of_order);
+  // The message gives the knot as passed and the two it must lie between.
+  CHECK(crspline::test::thrown_message([&] {
+          keys.insert_point(2, 2.5f, {9, 9});
+        }) ==
+        "crspline::CatmullRomCurve: insert_point(2, 2.5, ...): the new knot must lie strictly "
+        "between knot 1 (1) and knot 2 (2)");
+  CHECK(crspline::test::thrown_message([&] {
+          keys.insert_point(0, 0.0f, {9, 9});
+        }) ==
+        "crspline::CatmullRomCurve: insert_point(0, 0, ...): the new first knot must be below "
+        "knot 0 (0)");
+  CHECK(crspline::test::thrown_message([&] {
+          keys.insert_point(4, 3.0f, {9, 9});
+        }) ==
+        "crspline::CatmullRomCurve: insert_point(4, 3, ...): the new last knot must be above "
+        "knot 3 (3)");
   refused(
       keys,
       [&](auto& c) {

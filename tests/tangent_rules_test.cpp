@@ -397,7 +397,7 @@ TEST_CASE("Every rule refuses bad input, naming the rule, the index and the valu
   CHECK_FALSE(crspline::try_pchip(bad_k, p, &e));
   CHECK(e.code == crspline::ErrorCode::knots_not_increasing);
   CHECK(e.message() ==
-        "crspline::pchip: knot 2 (0.5) is not greater than knot 1: knots must be strictly "
+        "crspline::pchip: knot 2 (0.5) is not greater than knot 1 (1): knots must be strictly "
         "increasing");
   CHECK_FALSE(crspline::try_akima(std::vector<double>{0, 1, 2}, p, &e));
   CHECK(e.code == crspline::ErrorCode::knot_count_mismatch);
@@ -447,4 +447,21 @@ TEST_CASE("Every rule refuses bad input, naming the rule, the index and the valu
   CHECK_FALSE(crspline::try_kochanek_bartels(k, p, params, true, &e));
   CHECK(e.code == crspline::ErrorCode::knot_count_mismatch);
   CHECK(crspline::try_kochanek_bartels(closing, p, params, true).has_value());
+}
+
+TEST_CASE("Coincident points: the uniform curve runs forward and back, PCHIP holds", "[rules]") {
+  // Through (0,0), (1,0), (1,0), (2,0): the uniform segment between the
+  // duplicates keeps its neighbours' tangents (0.5, 0), so by the Hermite
+  // basis x(t) = 1 + (h10(t) + h11(t)) / 2 = 1 + (2t^3 - 3t^2 + t) / 2.
+  std::vector<glm::dvec2> const p{{0, 0}, {1, 0}, {1, 0}, {2, 0}};
+  crspline::CatmullRomCurve<2, double> const uniform(p);
+  std::vector<double> const knots{0, 1, 2, 3};
+  auto const held = crspline::pchip(knots, p);
+  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    double const x = 1 + (2 * t * t * t - 3 * t * t + t) / 2;
+    CHECK(std::fabs(uniform.position(1 + t).x - x) < 1e-15);
+    CHECK(held.position(1 + t) == glm::dvec2(1, 0));
+  }
+  CHECK(uniform.position(1.25).x > 1.04);
+  CHECK(uniform.position(1.75).x < 0.96);
 }

@@ -13,8 +13,7 @@
 #include "error.hpp"
 #include "hermite_curve.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief Akima's curve (Akima 1970, as scipy 1.10's `Akima1DInterpolator`),
 /// component by component.
@@ -58,5 +57,4 @@ template <detail::contiguous_points K, detail::contiguous_points R>
   return try_akima(detail::knots_span<R>(knots), detail::points_span(points), error);
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

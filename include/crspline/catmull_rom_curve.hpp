@@ -23,8 +23,7 @@
 #include "hermite_segment.hpp"
 #include "options.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief A Catmull-Rom (cardinal) curve through a sequence of points.
 ///
@@ -295,5 +294,4 @@ CatmullRomCurve(K&&, R&&, CurveOptions<typename detail::range_vec_traits<R>::val
                        typename detail::range_vec_traits<R>::value_type,
                        detail::range_vec_traits<R>::qualifier>;
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -11,8 +11,7 @@
 
 #include "config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief A scalar type crspline can interpolate with: `float`, `double` or `long double`.
 ///
@@ -68,5 +67,4 @@ concept piecewise_curve = curve<C> &&
   { c.closed() } -> std::convertible_to<bool>;
 };
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

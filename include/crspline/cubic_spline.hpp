@@ -16,8 +16,7 @@
 #include "hermite_curve.hpp"
 #include "options.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 namespace detail {
 
@@ -148,5 +147,4 @@ template <detail::contiguous_points K, detail::contiguous_points R>
   return try_cubic_spline(detail::knots_span<R>(knots), detail::points_span(points), end, error);
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -10,8 +10,7 @@
 
 #include "config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief Which construction rule the input broke.
 enum class ErrorCode {
@@ -50,6 +49,8 @@ enum class ErrorCode {
                                  ///< (count + 1 places to insert)
   insert_knot_mismatch,          ///< `insert_point`: a key-frame curve without the new knot
                                  ///< (count 1), or a points-only curve with one (count 0)
+  insert_knot_out_of_order,      ///< `insert_point`: the new knot (value) is not strictly between
+                                 ///< the knots of the points it goes between (lower, upper)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -74,6 +75,12 @@ struct CurveError {
   /// @brief What refused the input, as the message names it: null for
   /// `CatmullRomCurve`, otherwise for example "crspline::pchip".
   char const* source = nullptr;
+  /// @brief For `knots_not_increasing`: the knot before, which knot index must exceed. For
+  /// `insert_knot_out_of_order`: the knot the new one must exceed (none before point 0).
+  double lower = 0;
+  /// @brief For `insert_knot_out_of_order`: the knot the new one must stay below (none
+  /// after the last point).
+  double upper = 0;
 
   /// @brief A one-line description that says what is wrong and where.
   [[nodiscard]] std::string message() const {
@@ -106,9 +113,9 @@ struct CurveError {
         break;
       case ErrorCode::knots_not_increasing:
         std::snprintf(buffer, sizeof buffer,
-                      "%sknot %zu (%.17g) is not greater than knot %zu: knots must be strictly "
-                      "increasing",
-                      prefix, index, value, index - 1);
+                      "%sknot %zu (%.17g) is not greater than knot %zu (%.17g): knots must be "
+                      "strictly increasing",
+                      prefix, index, value, index - 1, lower);
         break;
       case ErrorCode::kappa_not_finite:
         std::snprintf(buffer, sizeof buffer, "%soption kappa is not finite (%g)", prefix, value);
@@ -203,6 +210,24 @@ struct CurveError {
                                  : "insert_point: a points-only curve computes its knots, so "
                                    "it takes no knot");
         break;
+      case ErrorCode::insert_knot_out_of_order:
+        if (count == 1) {
+          std::snprintf(buffer, sizeof buffer,
+                        "%sinsert_point(%zu, %.17g, ...): the new first knot must be below "
+                        "knot 0 (%.17g)",
+                        prefix, index, value, upper);
+        } else if (count == 2) {
+          std::snprintf(buffer, sizeof buffer,
+                        "%sinsert_point(%zu, %.17g, ...): the new last knot must be above "
+                        "knot %zu (%.17g)",
+                        prefix, index, value, index - 1, lower);
+        } else {
+          std::snprintf(buffer, sizeof buffer,
+                        "%sinsert_point(%zu, %.17g, ...): the new knot must lie strictly between "
+                        "knot %zu (%.17g) and knot %zu (%.17g)",
+                        prefix, index, value, index - 1, lower, index, upper);
+        }
+        break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,
                       "%ssegment %zu overflows the scalar type (coordinates or knots too large)",
@@ -268,5 +293,4 @@ namespace detail {
 
 }  // namespace detail
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -19,8 +19,7 @@
 #include "detail/vec_math.hpp"
 #include "error.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief An orthonormal frame on a 3D curve: tangent, normal, binormal = tangent x normal.
 /// @tparam T floating-point scalar type
@@ -302,5 +301,4 @@ void rotation_minimizing_frames(C const& c, std::span<typename C::value_type con
   }
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

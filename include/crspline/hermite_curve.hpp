@@ -23,8 +23,7 @@
 #include "hermite_segment.hpp"
 #include "options.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief A piecewise cubic Hermite curve on strictly increasing knots: the
 /// evaluation core every crspline curve kind shares.
@@ -507,5 +506,4 @@ template <typename R, typename K>
 
 }  // namespace detail
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

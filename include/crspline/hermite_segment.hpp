@@ -12,8 +12,7 @@
 #include "detail/hermite_basis.hpp"
 #include "detail/power_form.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief A cubic Hermite segment: end points and end tangents on t in [0, 1].
 ///
@@ -114,5 +113,4 @@ struct HermiteSegment {
                                                  HermiteSegment const&) noexcept = default;
 };
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

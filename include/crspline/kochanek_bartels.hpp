@@ -15,8 +15,7 @@
 #include "hermite_curve.hpp"
 #include "options.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief The Kochanek-Bartels curve through points at knots, shaped by one
 /// `Tcb` per key.
@@ -87,5 +86,4 @@ template <detail::contiguous_points K, detail::contiguous_points R, detail::cont
                               error);
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

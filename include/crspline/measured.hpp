@@ -25,8 +25,7 @@
 #include "detail/vec_math.hpp"
 #include "error.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief What `Measured::closest` returns.
 /// @tparam L dimension of the GLM vectors (1 to 4)
@@ -312,8 +311,8 @@ class Measured : public Curve {
         t = T(0);
         g = T(0);
       }
-      std::array<T, 2> const found =
-          detail::solve_length(v, tables_.minima[j], s - tables_.arc[j], length_tolerance(j), t, g);
+      std::array<T, 2> const found = detail::solve_length(v, tables_.minima[j], s - tables_.arc[j],
+                                                          length_tolerance(j), t, g, t);
       t = found[0];
       g = found[1];
       out[i] = this->position(at_local(j, t));
@@ -601,8 +600,16 @@ class Measured : public Curve {
       return this->t_max();
     }
     std::size_t const j = segment_at_length(s);
-    std::array<T, 2> const found = detail::solve_length(
-        velocity(j), tables_.minima[j], s - tables_.arc[j], length_tolerance(j), T(0), T(0));
+    detail::Velocity<L, T, Q> const v = velocity(j);
+    T const target = s - tables_.arc[j];
+    T const tolerance = length_tolerance(j);
+    // Start in proportion to the segment's length: near the answer where the
+    // speed varies little, and one quadrature either way.
+    T const share = tables_.lengths[j] > T(0) ? target / tables_.lengths[j] : T(0);
+    T const t = std::clamp(share, T(0), T(1));
+    T const g = detail::segment_length(v, tables_.minima[j], T(0), t, tolerance / T(8));
+    std::array<T, 2> const found =
+        detail::solve_length(v, tables_.minima[j], target, tolerance, t, g, T(0));
     return at_local(j, found[0]);
   }
 
@@ -627,5 +634,4 @@ class Measured : public Curve {
 template <piecewise_curve Curve>
 Measured(Curve) -> Measured<Curve>;
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

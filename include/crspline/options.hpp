@@ -6,8 +6,7 @@
 #include "concepts.hpp"
 #include "config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief What an open curve does outside [t_min(), t_max()], before its first
 /// knot or after its last (Maya's pre- and post-infinity, Unreal's extrapolation).
@@ -66,5 +65,4 @@ struct Tcb {
   T bias = 0;        ///< b: > 0 towards the previous chord, < 0 towards the next
 };
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -18,8 +18,7 @@
 #include "error.hpp"
 #include "frames.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief The rotation that takes +X to the frame's tangent (forward), +Y to
 /// its normal (up) and +Z to its binormal (tangent x normal): right-handed.
@@ -96,5 +95,4 @@ void path_orientation(
   }
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -14,8 +14,7 @@
 #include "error.hpp"
 #include "hermite_curve.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief The piecewise cubic Hermite interpolating polynomial (Fritsch-Carlson
 /// tangents, as scipy's `PchipInterpolator`), component by component.
@@ -63,5 +62,4 @@ template <detail::contiguous_points K, detail::contiguous_points R>
   return try_pchip(detail::knots_span<R>(knots), detail::points_span(points), error);
 }
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

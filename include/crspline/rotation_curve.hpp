@@ -27,8 +27,7 @@
 #include "error.hpp"
 #include "options.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 
 /// @brief An orientation curve through unit quaternion keys: where a camera,
 /// drone or bone faces, C1 in rotation.
@@ -485,5 +484,4 @@ RotationCurve(K&&, R&&, CurveOptions<typename detail::range_quat_traits<R>::valu
     -> RotationCurve<typename detail::range_quat_traits<R>::value_type,
                      detail::range_quat_traits<R>::qualifier>;
 
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -13,8 +13,7 @@
 
 #include "glm_vectors.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // Akima tangents of an open curve, every component on its own. Slope i is
@@ -95,5 +94,4 @@ void akima_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

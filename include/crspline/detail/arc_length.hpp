@@ -18,8 +18,7 @@
 #include "scaling.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The velocity c'(t) = d[0] + d[1] t + d[2] t^2 of one segment, scaled by a
@@ -168,18 +167,24 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 // The local parameter where the arc length from the segment start reaches
-// target, starting from t0 whose length from the start is g0 <= target.
-// Newton on the exact speed, kept inside a shrinking bracket and replaced by
-// bisection whenever it would leave it or the speed vanishes.
+// target, starting from t whose length from the start is g, knowing that
+// the answer is no lower than `lo` (a parameter whose length is at most
+// target: 0, or an earlier answer). Newton on the exact speed inside a
+// shrinking bracket, replaced by bisection whenever its step would leave the
+// bracket or would not at least halve the step before last (rtsafe's rule:
+// where the speed is low at one end, plain Newton can leap from end to end of
+// the bracket without shrinking it, dozens of times). Lengths of the steps
+// are added up to tolerance / 8 each.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::array<T, 2> solve_length(Velocity<L, T, Q> const& velocity,
                                             SpeedMinima<T> const& minima, T target, T tolerance,
-                                            T t0, T g0) noexcept {
-  T lo = t0;
+                                            T t, T g, T lo) noexcept {
   T hi = T(1);
-  T t = t0;
-  T g = g0;
-  for (int iteration = 0; iteration < 64; ++iteration) {
+  T step = hi - lo;  // the last step, and the one before it
+  T before = step;
+  // Bisection alone halves the bracket to adjacent floating-point numbers
+  // within digits + exponent range steps; Newton's are fewer.
+  for (int iteration = 0; iteration < 200; ++iteration) {
     T const error = g - target;
     if (std::fabs(error) <= tolerance) {
       break;
@@ -192,19 +197,20 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     // Newton in scaled units: both the error and the speed carry the factor.
     T const v = velocity.scaled_speed(t);
     T next = v > T(0) ? t - (error * velocity.scale.factor) / v : lo;
-    if (!(next > lo && next < hi)) {
+    if (!(next > lo && next < hi) || !(T(2) * std::fabs(next - t) <= before)) {
       next = lo + (hi - lo) / T(2);
     }
     if (!(next > lo && next < hi)) {
       break;  // the bracket is down to adjacent floating-point numbers
     }
-    g += next > t ? segment_length(velocity, minima, t, next, tolerance / T(4))
-                  : -segment_length(velocity, minima, next, t, tolerance / T(4));
+    before = step;
+    step = std::fabs(next - t);
+    g += next > t ? segment_length(velocity, minima, t, next, tolerance / T(8))
+                  : -segment_length(velocity, minima, next, t, tolerance / T(8));
     t = next;
   }
   return {t, g};
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

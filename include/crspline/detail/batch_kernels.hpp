@@ -17,8 +17,7 @@
 #  include <immintrin.h>
 #endif
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // Asks for the cache line holding p ahead of its use (a hint: nothing where
@@ -421,5 +420,4 @@ void evaluate_run(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> 
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

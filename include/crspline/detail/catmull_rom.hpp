@@ -19,8 +19,7 @@
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // |d|^alpha, the knot step from a point to the next. From the squared
@@ -242,5 +241,4 @@ void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -13,8 +13,7 @@
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The local parameter of the segment's point nearest q, and its squared
@@ -55,5 +54,4 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

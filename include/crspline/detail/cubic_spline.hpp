@@ -13,8 +13,7 @@
 #include "../error.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // One end of an open spline: the derivative given (clamped is a given zero),
@@ -157,5 +156,4 @@ void periodic_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T 
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -12,8 +12,7 @@
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // v / |v|, or zero for the zero vector; scaled first so that neither huge
@@ -124,5 +123,4 @@ template <scalar T, glm::qualifier Q>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

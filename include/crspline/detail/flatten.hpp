@@ -16,8 +16,7 @@
 #include "glm_vectors.hpp"
 #include "power_form.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // What flatten writes to: an iterator `*out++ = point` takes, as
@@ -140,5 +139,4 @@ Out flatten_segment(std::array<glm::vec<L, T, Q>, 4> const& h, T tolerance, Out 
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

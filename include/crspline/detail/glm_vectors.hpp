@@ -16,8 +16,7 @@
 
 #include "../config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The dimension, scalar and qualifier of glm::vec<L, T, Q>.
@@ -53,5 +52,4 @@ using range_vec_t = glm::vec<range_vec_traits<R>::length, typename range_vec_tra
                              range_vec_traits<R>::qualifier>;
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

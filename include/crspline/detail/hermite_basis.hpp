@@ -7,8 +7,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // Rows are powers of t (1, t, t^2, t^3); columns are the controls (p0, m0, p1, m1).
@@ -66,5 +65,4 @@ requires derivative_order<Order>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

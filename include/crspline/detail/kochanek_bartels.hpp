@@ -14,8 +14,7 @@
 #include "../options.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 template <scalar T>
@@ -75,5 +74,4 @@ void kochanek_bartels_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -20,8 +20,7 @@
 #include "segment_lookup.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 enum class Edit { set, insert, erase };
@@ -62,12 +61,15 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     if (!std::isfinite(knot)) {
       return CurveError{ErrorCode::knot_not_finite, i, 0, static_cast<double>(knot)};
     }
-    if (i > 0 && !(knot > core.knots[i - 1])) {
-      return CurveError{ErrorCode::knots_not_increasing, i, 0, static_cast<double>(knot)};
-    }
-    if (i < core.knots.size() && !(core.knots[i] > knot)) {
-      return CurveError{ErrorCode::knots_not_increasing, i + 1, 0,
-                        static_cast<double>(core.knots[i])};
+    bool const has_lower = i > 0;
+    bool const has_upper = i < core.knots.size();
+    if ((has_lower && !(knot > core.knots[i - 1])) || (has_upper && !(core.knots[i] > knot))) {
+      // The knot as the caller passed it, and the neighbours' it must lie between.
+      CurveError e{ErrorCode::insert_knot_out_of_order, i,
+                   has_lower && has_upper ? 0u : (has_lower ? 2u : 1u), static_cast<double>(knot)};
+      e.lower = has_lower ? static_cast<double>(core.knots[i - 1]) : 0.0;
+      e.upper = has_upper ? static_cast<double>(core.knots[i]) : 0.0;
+      return e;
     }
   }
 
@@ -254,5 +256,4 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -18,8 +18,7 @@
 #  include <sys/mman.h>
 #endif
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // An owned block of uninitialized bytes (new std::byte[]), move-only: what a
@@ -119,5 +118,4 @@ inline void advise_huge_pages([[maybe_unused]] void* block,
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -13,8 +13,7 @@
 #include "../config.hpp"
 #include "glm_vectors.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 template <scalar T>
@@ -99,5 +98,4 @@ void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

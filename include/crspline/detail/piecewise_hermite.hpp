@@ -27,8 +27,7 @@
 #include "validation.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // A piecewise cubic Hermite curve: segment j runs from points[j] to
@@ -1038,5 +1037,4 @@ template <scalar T>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -42,8 +42,9 @@
 #  define CRSPLINE_DETAIL_ISA_FMA
 #endif
 
-/// @brief Define before including crspline to keep its kernels to plain C++ (no
-/// intrinsics) whatever the file's flags; the compiler may still vectorize them.
+// CRSPLINE_FORCE_PORTABLE, defined before including crspline, keeps its kernels to
+// plain C++ (no intrinsics) whatever the file's flags; the compiler may still
+// vectorize them.
 #if defined(CRSPLINE_FORCE_PORTABLE)
 #  define CRSPLINE_DETAIL_ISA_PORTABLE _portable
 #else
@@ -53,11 +54,19 @@
 #define CRSPLINE_DETAIL_CONCAT3(a, b, c) a##b##c
 #define CRSPLINE_DETAIL_NAME3(a, b, c) CRSPLINE_DETAIL_CONCAT3(a, b, c)
 
-/// @brief The inline namespace inside `crspline` that holds everything crspline
-/// defines, named after this file's instruction sets (`isa_sse2`, `isa_avx2_fma`, ...).
+// The inline namespace inside `crspline` that holds everything crspline
+// defines, named after this file's instruction sets (isa_sse2, isa_avx2_fma, ...),
+// and the lines that open and close it around every header's code. (The API
+// reference, made by Doxygen, sees plain `namespace crspline`: docs/Doxyfile.in.)
 #define CRSPLINE_ISA_NAMESPACE                                              \
   CRSPLINE_DETAIL_NAME3(CRSPLINE_DETAIL_ISA_LEVEL, CRSPLINE_DETAIL_ISA_FMA, \
                         CRSPLINE_DETAIL_ISA_PORTABLE)
+#define CRSPLINE_NAMESPACE_BEGIN \
+  namespace crspline {           \
+  inline namespace CRSPLINE_ISA_NAMESPACE {
+#define CRSPLINE_NAMESPACE_END \
+  }                            \
+  }
 
 // The kernels' instruction sets, decided here once: 1 where a kernel may use it.
 #if !defined(CRSPLINE_FORCE_PORTABLE) && defined(__AVX2__) && defined(__FMA__)

@@ -10,8 +10,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // p(t) = c[0] + c[1] t + ... + c[D] t^D by Horner.
@@ -199,5 +198,4 @@ void roots_in_unit_interval(std::array<T, N> const& c, Found const& found) {
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -11,8 +11,7 @@
 #include "glm_vectors.hpp"
 #include "hermite_basis.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // v times (1 / h)^Order, the chain-rule factor of an Order-th derivative on
@@ -132,5 +131,4 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -9,8 +9,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The 21-point Kronrod extension of the 10-point Gauss rule on [-1, 1]:
@@ -133,5 +132,4 @@ template <scalar T, typename F>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -8,8 +8,7 @@
 #include "../config.hpp"
 #include "dual.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // w + x i + y j + z k. A pure quaternion (w = 0) holds half a rotation
@@ -111,5 +110,4 @@ template <typename S>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

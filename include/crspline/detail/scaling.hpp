@@ -9,8 +9,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // A power of two 2^-e that brings magnitude m (finite) to about 1. The
@@ -38,5 +37,4 @@ struct PowerOfTwo {
 };
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -19,8 +19,7 @@
 #include "scaling.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The exact range of one coordinate p(t) = p[0] + p[1] t + p[2] t^2 +
@@ -216,5 +215,4 @@ class BoxTree {
 };
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

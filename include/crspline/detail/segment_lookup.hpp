@@ -15,8 +15,7 @@
 #include "../config.hpp"
 #include "memory.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // Clamps (open) or wraps (closed) x outside [lo, hi] into it; NaN passes
@@ -289,5 +288,4 @@ class KnotIndex {
 };
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -16,8 +16,7 @@
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // A loop wraps, so it has nothing to extrapolate.
@@ -113,7 +112,9 @@ template <scalar T>
     }
     if (i > 0) {
       if (!(knots[i] > knots[i - 1])) {
-        return CurveError{ErrorCode::knots_not_increasing, i, 0, static_cast<double>(knots[i])};
+        CurveError e{ErrorCode::knots_not_increasing, i, 0, static_cast<double>(knots[i])};
+        e.lower = static_cast<double>(knots[i - 1]);
+        return e;
       }
       if (!std::isfinite(knots[i] - knots[i - 1])) {
         return CurveError{ErrorCode::not_representable, i - 1, 0, 0};
@@ -145,5 +146,4 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END

@@ -21,8 +21,7 @@
 #  include <arm_neon.h>
 #endif
 
-namespace crspline {
-inline namespace CRSPLINE_ISA_NAMESPACE {
+CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The larger and the smaller of two numbers, one instruction each where
@@ -151,5 +150,4 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 }
 
 }  // namespace detail
-}  // namespace CRSPLINE_ISA_NAMESPACE
-}  // namespace crspline
+CRSPLINE_NAMESPACE_END
