@@ -39,6 +39,7 @@ target_sources(
             include/crspline/rotation_curve.hpp
             include/crspline/version.hpp
             include/crspline/detail/akima.hpp
+            include/crspline/detail/algorithm.hpp
             include/crspline/detail/arc_length.hpp
             include/crspline/detail/batch_kernels.hpp
             include/crspline/detail/catmull_rom.hpp

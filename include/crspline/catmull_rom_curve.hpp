@@ -2,7 +2,6 @@
 /// @brief `crspline::CatmullRomCurve`: an interpolating cubic curve through points.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <initializer_list>

@@ -3,7 +3,6 @@
 /// curvature, torsion, Frenet frame and rotation-minimizing frames.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -14,6 +13,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/differential.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/vec_math.hpp"
@@ -58,7 +58,7 @@ template <curve C>
 template <curve C>
 [[nodiscard]] std::size_t segments_of(C const& c) noexcept {
   if constexpr (requires { c.segment_count(); }) {
-    return std::max<std::size_t>(c.segment_count(), 1);
+    return detail::larger<std::size_t>(c.segment_count(), 1);
   } else {
     return 1;
   }

@@ -3,7 +3,6 @@
 /// tangents, broken (in and out) or not, and glTF CUBICSPLINE samplers.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -15,6 +14,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/piecewise_hermite.hpp"
@@ -377,12 +377,12 @@ class HermiteCurve {
       if (auto e = detail::check_tangents(out_tangents, n, ErrorCode::tangent_not_finite)) {
         return e;
       }
-      std::copy(out_tangents.begin(), out_tangents.end(), core.tangents.begin());
+      detail::copy(out_tangents.begin(), out_tangents.end(), core.tangents.begin());
       if (broken) {
         if (auto e = detail::check_tangents(in_tangents, n, ErrorCode::in_tangent_not_finite)) {
           return e;
         }
-        std::copy(in_tangents.begin(), in_tangents.end(), core.in_tangents.begin());
+        detail::copy(in_tangents.begin(), in_tangents.end(), core.in_tangents.begin());
       }
       return std::nullopt;
     };

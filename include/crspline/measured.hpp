@@ -3,7 +3,6 @@
 /// length, constant-speed sampling, closest points and bounds.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -16,6 +15,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/arc_length.hpp"
 #include "detail/closest_point.hpp"
 #include "detail/glm_vectors.hpp"
@@ -227,8 +227,8 @@ class Measured : public Curve {
       sign = T(-1);
     }
     std::span<T const> const k = this->knots();
-    x0 = std::clamp(x0, k.front(), k.back());
-    x1 = std::clamp(x1, k.front(), k.back());
+    x0 = detail::clamp(x0, k.front(), k.back());
+    x1 = detail::clamp(x1, k.front(), k.back());
     std::size_t const j0 = this->find_segment(x0);
     std::size_t const j1 = this->find_segment(x1);
     bool const reuse = tolerance >= default_length_tolerance<T>;
@@ -291,7 +291,7 @@ class Measured : public Curve {
     }
     if (tables_.arc.empty() || n == 1) {
       out[0] = this->position(this->t_min());
-      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      detail::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
       return;
     }
     T const total = tables_.arc.back();
@@ -399,7 +399,7 @@ class Measured : public Curve {
   [[nodiscard]] Lap lap(T x) const noexcept {
     T const lo = this->t_min();
     detail::Laps<T> const laps = detail::whole_laps(x - lo, this->t_max() - lo);
-    return {laps.count, std::min(lo + laps.rest, this->t_max())};
+    return {laps.count, detail::smaller(lo + laps.rest, this->t_max())};
   }
 
   [[nodiscard]] std::size_t segments() const noexcept { return tables_.arc.size() - 1; }
@@ -473,14 +473,14 @@ class Measured : public Curve {
     Tables& t = tables_;
     std::size_t const count = this->segment_count();
     if (change == Change::inserted) {
-      std::size_t const at = std::min(i, t.lengths.size());
+      std::size_t const at = detail::smaller(i, t.lengths.size());
       t.lengths.insert(t.lengths.begin() + static_cast<std::ptrdiff_t>(at), T(0));
       t.minima.insert(t.minima.begin() + static_cast<std::ptrdiff_t>(at), detail::SpeedMinima<T>{});
       t.lo.insert(t.lo.begin() + static_cast<std::ptrdiff_t>(at), vec_type(T(0)));
       t.hi.insert(t.hi.begin() + static_cast<std::ptrdiff_t>(at), vec_type(T(0)));
       t.arc.push_back(T(0));
     } else if (change == Change::erased) {
-      std::size_t const at = std::min(i, t.lengths.size() - 1);
+      std::size_t const at = detail::smaller(i, t.lengths.size() - 1);
       t.lengths.erase(t.lengths.begin() + static_cast<std::ptrdiff_t>(at));
       t.minima.erase(t.minima.begin() + static_cast<std::ptrdiff_t>(at));
       t.lo.erase(t.lo.begin() + static_cast<std::ptrdiff_t>(at));
@@ -495,11 +495,11 @@ class Measured : public Curve {
       for (std::size_t d = 0; d < 2 * reach; ++d) {
         std::size_t const j = (i + count + d - reach) % count;  // i - reach + d, round the loop
         measure_segment(t, j, mean);
-        first = std::min(first, j);
+        first = detail::smaller(first, j);
       }
     } else {
-      first = this->closed() ? 0 : std::min(i, count) - std::min(i, reach);
-      std::size_t const stop = this->closed() ? count : std::min(i + reach, count);
+      first = this->closed() ? 0 : detail::smaller(i, count) - detail::smaller(i, reach);
+      std::size_t const stop = this->closed() ? count : detail::smaller(i + reach, count);
       for (std::size_t j = first; j < stop; ++j) {
         measure_segment(t, j, mean);
       }
@@ -588,7 +588,7 @@ class Measured : public Curve {
     std::span<T const> const k = this->knots();
     T const k0 = k[j];
     T const k1 = k[j + 1];
-    return t >= T(1) ? k1 : std::clamp(k0 + t * (k1 - k0), k0, k1);
+    return t >= T(1) ? k1 : detail::clamp(k0 + t * (k1 - k0), k0, k1);
   }
 
   // parameter_at_length for s clamped to [0, length()].
@@ -606,7 +606,7 @@ class Measured : public Curve {
     // Start in proportion to the segment's length: near the answer where the
     // speed varies little, and one quadrature either way.
     T const share = tables_.lengths[j] > T(0) ? target / tables_.lengths[j] : T(0);
-    T const t = std::clamp(share, T(0), T(1));
+    T const t = detail::clamp(share, T(0), T(1));
     T const g = detail::segment_length(v, tables_.minima[j], T(0), t, tolerance / T(8));
     std::array<T, 2> const found =
         detail::solve_length(v, tables_.minima[j], target, tolerance, t, g, T(0));
@@ -617,7 +617,7 @@ class Measured : public Curve {
   [[nodiscard]] std::size_t segment_at_length(T s) const noexcept {
     auto const first = tables_.arc.begin() + 1;
     auto const last = tables_.arc.end() - 1;
-    return static_cast<std::size_t>(std::upper_bound(first, last, s) - first);
+    return static_cast<std::size_t>(detail::upper_bound(first, last, s) - first);
   }
 
   // The absolute tolerance of arc-length solves in segment j.

@@ -20,6 +20,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/dual.hpp"
 #include "detail/quaternion.hpp"
 #include "detail/segment_lookup.hpp"
@@ -341,7 +342,7 @@ class RotationCurve {
       if (auto e = detail::check_knots(knots, n, closed)) {
         return refuse(*e);
       }
-      std::copy(knots.begin(), knots.end(), x.begin());
+      detail::copy(knots.begin(), knots.end(), x.begin());
     } else {
       for (std::size_t j = 0; j <= count; ++j) {
         x[j] = T(j);
@@ -359,7 +360,8 @@ class RotationCurve {
         }
       }
       // The length from scaled components, so that huge and tiny keys normalize.
-      T const big = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2]), std::fabs(c[3])});
+      T const big = detail::larger(detail::larger(std::fabs(c[0]), std::fabs(c[1])),
+                                   detail::larger(std::fabs(c[2]), std::fabs(c[3])));
       if (!(big > T(0))) {
         return refuse({ErrorCode::key_zero_length, j, 0, 0});
       }

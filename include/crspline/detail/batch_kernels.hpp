@@ -2,7 +2,6 @@
 /// @brief Batch kernels: many samples of one segment in a branch-free, vectorizable loop.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +10,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "power_form.hpp"
 
 #if CRSPLINE_DETAIL_AVX2_FMA
@@ -387,8 +387,8 @@ template <scalar T>
     step *= 2;
     probe = inside + step;
   }
-  probe = std::min(probe, n);
-  T const* const end = std::lower_bound(xs + inside + 1, xs + probe, hi);
+  probe = detail::smaller(probe, n);
+  T const* const end = detail::lower_bound(xs + inside + 1, xs + probe, hi);
   auto const e = static_cast<std::size_t>(end - xs);
   if (all_in(xs + i, e - i, lo, hi)) [[likely]] {
     return e;

@@ -3,7 +3,6 @@
 /// tangents from the neighbours.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -16,6 +15,7 @@
 #include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
+#include "algorithm.hpp"
 #include "glm_vectors.hpp"
 #include "vec_math.hpp"
 
@@ -101,9 +101,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   bool grows = true;
   knots[0] = T(0);
   for (std::size_t first = 0; first < intervals; first += block) {
-    std::size_t const last = std::min(first + block, intervals);
+    std::size_t const last = detail::smaller(first + block, intervals);
     std::span<T> const steps = knots.subspan(first + 1, last - first);
-    for (std::size_t j = first; j < std::min(last, n - 1); ++j) {
+    for (std::size_t j = first; j < detail::smaller(last, n - 1); ++j) {
       glm::vec<L, T, Q> const d = points[j + 1] - points[j];
       steps[j - first] = glm::dot(d, d);
     }
@@ -210,10 +210,10 @@ void catmull_rom_tangents(std::span<glm::vec<L, T, Q> const> points, std::span<T
                           std::size_t first = 0,
                           std::size_t last = std::numeric_limits<std::size_t>::max()) noexcept {
   std::size_t const n = points.size();
-  last = std::min(last, n);
+  last = detail::smaller(last, n);
   T const kappa = options.kappa;
-  std::size_t const begin = std::max(first, std::size_t(1));
-  std::size_t const end = std::min(last, n - 1);
+  std::size_t const begin = detail::larger(first, std::size_t(1));
+  std::size_t const end = detail::smaller(last, n - 1);
   if (options.alpha == T(0)) {
     for (std::size_t j = begin; j < end; ++j) {
       T const h0 = knots[j] - knots[j - 1];

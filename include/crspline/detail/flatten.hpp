@@ -3,7 +3,6 @@
 /// with more pieces than Wang's formula gives for uniform subdivision.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <concepts>
@@ -13,6 +12,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "glm_vectors.hpp"
 #include "power_form.hpp"
 
@@ -48,7 +48,8 @@ class Appender {
 // The larger second difference of a cubic Bezier's controls: M in Wang's formula.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T second_difference(std::array<glm::vec<L, T, Q>, 4> const& b) noexcept {
-  return std::max(glm::length(b[0] - T(2) * b[1] + b[2]), glm::length(b[1] - T(2) * b[2] + b[3]));
+  return detail::larger(glm::length(b[0] - T(2) * b[1] + b[2]),
+                        glm::length(b[1] - T(2) * b[2] + b[3]));
 }
 
 // Wang's formula: the uniform pieces a cubic Bezier b0..b3 needs for every
@@ -60,7 +61,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                                       T tolerance) noexcept {
   T const n = std::ceil(std::sqrt(T(0.75) * second_difference(b) / tolerance));
   constexpr T cap = T(1 << 24);
-  return n >= T(1) ? static_cast<std::size_t>(std::min(n, cap)) : 1;
+  return n >= T(1) ? static_cast<std::size_t>(detail::smaller(n, cap)) : 1;
 }
 
 // Distance from q to the segment a-b.
@@ -69,7 +70,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                                   glm::vec<L, T, Q> const& b) noexcept {
   glm::vec<L, T, Q> const d = b - a;
   T const dd = glm::dot(d, d);
-  T const u = dd > T(0) ? std::clamp(glm::dot(q - a, d) / dd, T(0), T(1)) : T(0);
+  T const u = dd > T(0) ? detail::clamp(glm::dot(q - a, d) / dd, T(0), T(1)) : T(0);
   return glm::length(q - (a + u * d));
 }
 
@@ -82,10 +83,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T chord_error(std::array<glm::vec<L, T, Q>, 4> const& c) noexcept {
   T const m = second_difference(c);
-  T const hull = std::max(distance_to_chord(c[1], c[0], c[3]), distance_to_chord(c[2], c[0], c[3]));
-  T const e = std::max(glm::length(c[1] - (T(2) * c[0] + c[3]) / T(3)),
-                       glm::length(c[2] - (c[0] + T(2) * c[3]) / T(3)));
-  return std::min({T(0.75) * m, hull, T(0.75) * e});
+  T const hull =
+      detail::larger(distance_to_chord(c[1], c[0], c[3]), distance_to_chord(c[2], c[0], c[3]));
+  T const e = detail::larger(glm::length(c[1] - (T(2) * c[0] + c[3]) / T(3)),
+                             glm::length(c[2] - (c[0] + T(2) * c[3]) / T(3)));
+  return detail::smaller(detail::smaller(T(0.75) * m, hull), T(0.75) * e);
 }
 
 // Writes the polyline of one segment with Hermite controls p0, m0, p1, m1 on
@@ -109,7 +111,7 @@ Out flatten_segment(std::array<glm::vec<L, T, Q>, 4> const& h, T tolerance, Out 
   vec_type velocity = h[1];
   T step = T(1);
   while (t < T(1)) {
-    step = std::max(std::min(step, T(1) - t), std::min(shortest, T(1) - t));
+    step = detail::larger(detail::smaller(step, T(1) - t), detail::smaller(shortest, T(1) - t));
     if (T(1) - t <= last) {
       step = T(1) - t;
     }
@@ -117,7 +119,7 @@ Out flatten_segment(std::array<glm::vec<L, T, Q>, 4> const& h, T tolerance, Out 
       if (step <= last) {
         break;  // within the tolerance by Wang's bound
       }
-      T const e = std::min(t + step, T(1));
+      T const e = detail::smaller(t + step, T(1));
       vec_type const end = position(e);
       std::array<vec_type, 4> const piece{at, at + (step / T(3)) * velocity,
                                           end - (step / T(3)) * evaluate_power<1>(a, e), end};
@@ -126,7 +128,7 @@ Out flatten_segment(std::array<glm::vec<L, T, Q>, 4> const& h, T tolerance, Out 
         break;
       }
       T const shrink = T(0.95) * std::sqrt(tolerance / error);
-      step = std::max(step * std::clamp(shrink, T(0.1), T(0.9)), shortest);
+      step = detail::larger(step * detail::clamp(shrink, T(0.1), T(0.9)), shortest);
     }
     T const e = t + step >= T(1) - T(4) * std::numeric_limits<T>::epsilon() ? T(1) : t + step;
     at = position(e);

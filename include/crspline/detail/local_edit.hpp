@@ -3,7 +3,6 @@
 /// rule reads only the neighbours, recomputing only the tangents and segments it changes.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -15,6 +14,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 #include "../error.hpp"
+#include "algorithm.hpp"
 #include "catmull_rom.hpp"
 #include "piecewise_hermite.hpp"
 #include "segment_lookup.hpp"
@@ -75,7 +75,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
 
   // The segment that comes or goes: an open curve's first (point 0) or last
   // (the end point) one, otherwise the one that starts at point i.
-  std::size_t const seg = closed ? i : std::min(i, edit == Edit::insert ? n - 1 : n - 2);
+  std::size_t const seg = closed ? i : detail::smaller(i, edit == Edit::insert ? n - 1 : n - 2);
   bool const knots_move = !keyed && (edit != Edit::set || alpha != T(0));
   // Uniform knots are 0, 1, 2, ... again after any edit; others are kept to undo the shift.
   bool const uniform = !keyed && alpha == T(0);
@@ -127,7 +127,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     }
     auto const j = static_cast<std::ptrdiff_t>(changed[c]);
     for (std::size_t s : {wrap(j - 1), changed[c]}) {
-      if (s < count && std::find(segments.begin(), segments.begin() + segment_count, s) ==
+      if (s < count && detail::find(segments.begin(), segments.begin() + segment_count, s) ==
                            segments.begin() + segment_count) {
         segments[segment_count++] = s;
       }
@@ -170,7 +170,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
         core.knots[j] = T(j);
       }
     } else if (knots_move) {
-      std::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
+      detail::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
     }
     core.reindex();
   };

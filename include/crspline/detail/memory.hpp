@@ -3,13 +3,13 @@
 /// largest blocks on Linux.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <utility>
 
 #include "../config.hpp"
+#include "algorithm.hpp"
 
 #if CRSPLINE_DETAIL_SSE2
 #  include <emmintrin.h>
@@ -66,7 +66,7 @@ inline void stream_copy(void* dst, void const* src, std::size_t bytes) noexcept 
 #if CRSPLINE_DETAIL_SSE2
   constexpr std::size_t line = 64;
   std::size_t const head =
-      std::min(bytes, (line - reinterpret_cast<std::uintptr_t>(out) % line) % line);
+      detail::smaller(bytes, (line - reinterpret_cast<std::uintptr_t>(out) % line) % line);
   std::memcpy(out, in, head);
   std::size_t i = head;
   for (; i + line <= bytes; i += line) {

@@ -3,7 +3,6 @@
 /// tangents, component by component, that never overshoot the data.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -11,6 +10,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "glm_vectors.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
@@ -59,7 +59,7 @@ void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
                     std::span<glm::vec<L, T, Q>> out, std::size_t first = 0,
                     std::size_t last = std::numeric_limits<std::size_t>::max()) noexcept {
   std::size_t const n = p.size();
-  last = std::min(last, n);
+  last = detail::smaller(last, n);
   auto const h = [&](std::size_t i) { return x[i + 1] - x[i]; };
   auto const m = [&](std::size_t i) { return (p[i + 1] - p[i]) / h(i); };
   if (n == 2) {
@@ -69,8 +69,8 @@ void pchip_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T const> x,
     return;
   }
   // Each slope is computed once and carried to the next point.
-  std::size_t const begin = std::max(first, std::size_t(1));
-  std::size_t const end = std::min(last, n - 1);
+  std::size_t const begin = detail::larger(first, std::size_t(1));
+  std::size_t const end = detail::smaller(last, n - 1);
   if (begin < end) {
     glm::vec<L, T, Q> m0 = m(begin - 1);
     for (std::size_t i = begin; i < end; ++i) {

@@ -3,7 +3,6 @@
 /// piecewise cubic Hermite curve, the segment lookup, single-point and batch evaluation.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -19,6 +18,7 @@
 #include "../config.hpp"
 #include "../error.hpp"
 #include "../options.hpp"
+#include "algorithm.hpp"
 #include "batch_kernels.hpp"
 #include "glm_vectors.hpp"
 #include "memory.hpp"
@@ -74,15 +74,15 @@ struct PiecewiseHermite {
       return;
     }
     allocate(other.points.size(), other.knots.size() - 1, other.broken());
-    std::copy(other.points.begin(), other.points.end(), points.begin());
-    std::copy(other.knots.begin(), other.knots.end(), knots.begin());
-    std::copy(other.tangents.begin(), other.tangents.end(), tangents.begin());
+    detail::copy(other.points.begin(), other.points.end(), points.begin());
+    detail::copy(other.knots.begin(), other.knots.end(), knots.begin());
+    detail::copy(other.tangents.begin(), other.tangents.end(), tangents.begin());
     if (other.broken()) {
-      std::copy(other.in_tangents.begin(), other.in_tangents.end(), in_tangents.begin());
+      detail::copy(other.in_tangents.begin(), other.in_tangents.end(), in_tangents.begin());
     }
-    std::copy(other.upper.begin(), other.upper.end(), upper.begin());
+    detail::copy(other.upper.begin(), other.upper.end(), upper.begin());
     if (other.buckets.size() == buckets.size()) {
-      std::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
+      detail::copy(other.buckets.begin(), other.buckets.end(), buckets.begin());
       index = other.index;
       index.rebind(buckets);
     } else {
@@ -141,7 +141,7 @@ struct PiecewiseHermite {
   // insert into the room without reallocating); the values are left for the
   // builder to write.
   void allocate(std::size_t n, std::size_t count, bool broken = false, std::size_t room = 0) {
-    room = std::max(room, n);
+    room = detail::larger(room, n);
     std::size_t const segment_room = count + (room - n);  // no slack unless asked for
     // Where the segments will be streamed (stream_segments), the sections
     // start on cache lines (64 bytes), so that the streaming stores write
@@ -187,13 +187,13 @@ struct PiecewiseHermite {
     if (open && n + 1 > capacity) {
       PiecewiseHermite bigger;
       bigger.allocate(n, count, broken(), n + n / 2 + 1);
-      std::copy(points.begin(), points.end(), bigger.points.begin());
-      std::copy(tangents.begin(), tangents.end(), bigger.tangents.begin());
+      detail::copy(points.begin(), points.end(), bigger.points.begin());
+      detail::copy(tangents.begin(), tangents.end(), bigger.tangents.begin());
       if (broken()) {
-        std::copy(in_tangents.begin(), in_tangents.end(), bigger.in_tangents.begin());
+        detail::copy(in_tangents.begin(), in_tangents.end(), bigger.in_tangents.begin());
       }
-      std::copy(upper.begin(), upper.end(), bigger.upper.begin());
-      std::copy(knots.begin(), knots.end(), bigger.knots.begin());
+      detail::copy(upper.begin(), upper.end(), bigger.upper.begin());
+      detail::copy(knots.begin(), knots.end(), bigger.knots.begin());
       bigger.closed = closed;
       bigger.before = before;
       bigger.after = after;
@@ -205,11 +205,11 @@ struct PiecewiseHermite {
       std::size_t const size = span.size();
       if (open) {
         span = std::span<U>(span.data(), size + 1);
-        std::copy_backward(span.begin() + static_cast<std::ptrdiff_t>(at), span.end() - 1,
-                           span.end());
+        detail::copy_backward(span.begin() + static_cast<std::ptrdiff_t>(at), span.end() - 1,
+                              span.end());
       } else {
-        std::copy(span.begin() + static_cast<std::ptrdiff_t>(at) + 1, span.end(),
-                  span.begin() + static_cast<std::ptrdiff_t>(at));
+        detail::copy(span.begin() + static_cast<std::ptrdiff_t>(at) + 1, span.end(),
+                     span.begin() + static_cast<std::ptrdiff_t>(at));
         span = span.first(size - 1);
       }
     };
@@ -306,7 +306,7 @@ struct PiecewiseHermite {
     bool const copy = source.data() != points.data();
     Fit fit;
     for (std::size_t first = 0; first < n; first += block) {
-      std::size_t const last = std::min(first + block, n);
+      std::size_t const last = detail::smaller(first + block, n);
       tangents_of(source, first, last);
       fit.add(*this, source, first, last);
       // The segments whose both tangents are now known.
@@ -316,9 +316,9 @@ struct PiecewiseHermite {
       } else {
         write_segments(source, first_segment, last);
         if (copy) {
-          std::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
-                    source.begin() + static_cast<std::ptrdiff_t>(last),
-                    points.begin() + static_cast<std::ptrdiff_t>(first));
+          detail::copy(source.begin() + static_cast<std::ptrdiff_t>(first),
+                       source.begin() + static_cast<std::ptrdiff_t>(last),
+                       points.begin() + static_cast<std::ptrdiff_t>(first));
         }
       }
     }
@@ -371,13 +371,13 @@ struct PiecewiseHermite {
     std::size_t copied = copy_first;
     for (std::size_t j = first; j < end;) {
       // Chunks on multiples of 16, whose records start on a line.
-      std::size_t const m = std::min(chunk - j % chunk, end - j);
+      std::size_t const m = detail::smaller(chunk - j % chunk, end - j);
       for (std::size_t k = 0; k < m; ++k) {
         write_segment(from, j + k, j + k + 1 == n ? 0 : j + k + 1, buffer[k]);
       }
       stream_copy(&upper[j], buffer.data(), m * sizeof(buffer[0]));
       j += m;
-      std::size_t const to = std::min(j, last);
+      std::size_t const to = detail::smaller(j, last);
       if (to > copied) {
         stream_copy(&points[copied], &from[copied], (to - copied) * sizeof(vec_type));
         copied = to;
@@ -415,7 +415,7 @@ struct PiecewiseHermite {
       std::array<T, 4> lo{};
       std::array<T, 4> hi{};
       lo.fill(std::numeric_limits<T>::infinity());
-      std::size_t const end = std::min(last, core.knots.size() - 1);
+      std::size_t const end = detail::smaller(last, core.knots.size() - 1);
       std::size_t j = first;
       for (; j + 4 <= end; j += 4) {
         for (std::size_t k = 0; k < 4; ++k) {
@@ -435,7 +435,7 @@ struct PiecewiseHermite {
 
     [[nodiscard]] bool holds() const noexcept {
       T const m = h_max * tangent;
-      T const f = std::max(T(1), T(1) / h_min);
+      T const f = detail::larger(T(1), T(1) / h_min);
       T const bound = T(64) * (point + m) * f * f * f;
       return std::isfinite(bound) && bound < std::numeric_limits<T>::max() / T(2);
     }
@@ -483,7 +483,7 @@ struct PiecewiseHermite {
   // tangents times the knot interval (the chain rule). j is clamped
   // to the last segment; there must be one.
   [[nodiscard]] std::array<vec_type, 4> controls(std::size_t j) const noexcept {
-    j = std::min(j, knots.size() - 2);
+    j = detail::smaller(j, knots.size() - 2);
     std::size_t const next = j + 1 == points.size() ? 0 : j + 1;
     T const h = knots[j + 1] - knots[j];
     return {points[j], h * tangents[j], points[next], h * in_tangents[next]};
@@ -625,7 +625,7 @@ struct PiecewiseHermite {
     }
     auto const [laps, r] = whole_laps(offset, period);
     bool const backwards = mode == Extrapolation::oscillate && std::fmod(laps, T(2)) != T(0);
-    T const at = backwards ? hi - r : std::min(lo + r, hi);
+    T const at = backwards ? hi - r : detail::smaller(lo + r, hi);
     vec_type value = evaluate_in<Order>(index.find(knots, at), at);
     if (backwards && Order % 2 == 1) {
       value = -value;
@@ -646,7 +646,7 @@ struct PiecewiseHermite {
     }
     if (knots.empty() || n == 1) {
       out[0] = derivative<Order>(t_min());
-      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      detail::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
       return;
     }
     T const lo = knots.front();
@@ -667,7 +667,7 @@ struct PiecewiseHermite {
     }
     if (knots.empty() || n == 1) {
       out[0] = derivative<Order>(x0);
-      std::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
+      detail::fill(out.begin() + 1, out.end(), vec_type(quiet_nan()));
       return;
     }
     T const lo = knots.front();
@@ -693,7 +693,7 @@ struct PiecewiseHermite {
         return a;
       };
       begin = first_at_least(lo);
-      end = std::max(begin, first_at_least(hi));
+      end = detail::larger(begin, first_at_least(hi));
     }
     for (std::size_t i = 0; i < begin; ++i) {
       out[i] = derivative<Order>(at(i));
@@ -729,7 +729,7 @@ struct PiecewiseHermite {
         T const knot = k[j + 1];
         T const guess = std::ceil((knot - x0) / step);
         stop = guess >= T(end) ? end : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
-        stop = std::max(stop, begin);
+        stop = detail::larger(stop, begin);
         while (stop > begin && at(stop - 1) >= knot) {
           --stop;
         }
@@ -768,10 +768,10 @@ struct PiecewiseHermite {
     if (index.unit()) {
       for (std::size_t i = 0; i < count; ++i) {
         T const x = x_at(i);
-        std::size_t const s = std::min(static_cast<std::size_t>(x), last);
+        std::size_t const s = detail::smaller(static_cast<std::size_t>(x), last);
         out[i] = evaluate_power<Order>(points[s], upper[s], x - T(s));
       }
-      j = count > 0 ? std::min(static_cast<std::size_t>(x_at(count - 1)), last) : j;
+      j = count > 0 ? detail::smaller(static_cast<std::size_t>(x_at(count - 1)), last) : j;
       return;
     }
     std::span<T const> const k(knots);
@@ -787,7 +787,7 @@ struct PiecewiseHermite {
   template <int Order>
   void evaluate(std::span<T const> xs, std::span<vec_type> out) const noexcept {
     if (knots.empty()) {
-      std::fill(out.begin(), out.end(), vec_type(quiet_nan()));
+      detail::fill(out.begin(), out.end(), vec_type(quiet_nan()));
       return;
     }
     std::span<T const> const k(knots);
@@ -837,7 +837,7 @@ struct PiecewiseHermite {
         next = step ? j + 1 : index.find(k, x);
       }
       bool const hit = next == j || next == j + 1;
-      misses = hit ? std::max(misses - 1, 0) : std::min(misses + 1, 2 * threshold);
+      misses = hit ? detail::larger(misses - 1, 0) : detail::smaller(misses + 1, 2 * threshold);
       j = next;
       // A run: parameters already in the domain, inside [k[j], end), where
       // end excludes t_max so that the end point stays exact.
@@ -938,7 +938,7 @@ struct PiecewiseHermite {
     constexpr std::size_t block = 64;
     constexpr auto outside_domain = std::numeric_limits<std::uint32_t>::max();
     std::array<std::uint32_t, block> segment{};
-    std::size_t const m = std::min(block, n - i);
+    std::size_t const m = detail::smaller(block, n - i);
     T const lo = knots.front();
     T const hi = knots.back();
     for (std::size_t b = 0; b < m; ++b) {
@@ -1012,7 +1012,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typen
     if (auto e = make_knots(core.knots)) {
       return e;
     }
-    std::copy(points.begin(), points.end(), core.points.begin());
+    detail::copy(points.begin(), points.end(), core.points.begin());
     if (auto e = rule(core)) {
       return e;
     }
@@ -1031,7 +1031,7 @@ template <scalar T>
     if (auto e = check_knots(knots, points, closed)) {
       return e;
     }
-    std::copy(knots.begin(), knots.end(), out.begin());
+    detail::copy(knots.begin(), knots.end(), out.begin());
     return std::nullopt;
   };
 }

@@ -2,12 +2,12 @@
 /// @brief Exact power-of-two scaling, so that squared magnitudes neither overflow nor underflow.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
@@ -31,7 +31,7 @@ struct PowerOfTwo {
     }
     constexpr int lowest = std::numeric_limits<T>::min_exponent;   // 2^(lowest - 1): min normal
     constexpr int highest = std::numeric_limits<T>::max_exponent;  // 2^highest overflows
-    int const e = std::clamp(std::ilogb(m), lowest, highest - 2);
+    int const e = detail::clamp(std::ilogb(m), lowest, highest - 2);
     return {std::ldexp(T(1), -e), std::ldexp(T(1), e)};
   }
 };

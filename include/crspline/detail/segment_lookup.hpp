@@ -3,7 +3,6 @@
 /// that holds a parameter.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -13,6 +12,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "memory.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
@@ -35,7 +35,7 @@ template <scalar T>
     while (r >= period) {
       r -= period;
     }
-    return std::min(lo + r, hi);
+    return detail::smaller(lo + r, hi);
   }
   return x < lo ? lo : (x > hi ? hi : x);
 }
@@ -137,7 +137,7 @@ class KnotIndex {
     std::uint32_t before = 0;  // interior knots in the buckets so far
     std::size_t next = 1;      // the first interior knot not yet in a bucket
     for (std::size_t b0 = 0; b0 < count; b0 += block) {
-      std::size_t const b1 = std::min(b0 + block, count);
+      std::size_t const b1 = detail::smaller(b0 + block, count);
       // Bucket b of this block is grid[b - b0].
       Bucket* const grid = stream ? buffer.data() : buckets_.data() + b0;
       for (std::size_t b = b0; b < b1; ++b) {
@@ -157,10 +157,10 @@ class KnotIndex {
         low += step;
         step *= 2;
       }
-      std::size_t const high = std::min(low + step, segments);
+      std::size_t const high = detail::smaller(low + step, segments);
       next = static_cast<std::size_t>(
-          std::partition_point(knots.begin() + static_cast<std::ptrdiff_t>(low),
-                               knots.begin() + static_cast<std::ptrdiff_t>(high), in_block) -
+          detail::partition_point(knots.begin() + static_cast<std::ptrdiff_t>(low),
+                                  knots.begin() + static_cast<std::ptrdiff_t>(high), in_block) -
           knots.begin());
       for (std::size_t i = next; i-- > from;) {
         Bucket& bucket = grid[bucket_of(knots[i]) - b0];
@@ -262,7 +262,7 @@ class KnotIndex {
     }
     auto const first = knots.begin() + static_cast<std::ptrdiff_t>(bucket.first) + 1;
     auto const last = first + static_cast<std::ptrdiff_t>(held);
-    return bucket.first + static_cast<std::size_t>(std::upper_bound(first, last, x) - first);
+    return bucket.first + static_cast<std::size_t>(detail::upper_bound(first, last, x) - first);
   }
 
  private:

@@ -11,6 +11,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "glm_vectors.hpp"
 
 #if CRSPLINE_DETAIL_AVX
@@ -23,18 +24,6 @@
 
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
-
-// The larger and the smaller of two numbers, one instruction each where
-// std::fmax and std::fmin are library calls. For numbers only: with a NaN
-// they return one of the arguments.
-template <scalar T>
-[[nodiscard]] constexpr T larger(T a, T b) noexcept {
-  return a < b ? b : a;
-}
-template <scalar T>
-[[nodiscard]] constexpr T smaller(T a, T b) noexcept {
-  return b < a ? b : a;
-}
 
 // x[i] = sqrt(x[i]) for i < n, several at a time. Compilers keep
 // std::sqrt scalar inside a loop unless told that errno need not be set
