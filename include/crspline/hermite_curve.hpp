@@ -17,6 +17,7 @@
 #include "detail/algorithm.hpp"
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
+#include "detail/memory.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -400,7 +401,7 @@ class HermiteCurve {
     if (values.size() != 3 * keys) {
       return CurveError{ErrorCode::value_count_mismatch, 3 * keys, values.size(), 0};
     }
-    std::vector<vec_type> points(keys);
+    detail::Buffer<vec_type> points(keys);
     for (std::size_t k = 0; k < keys; ++k) {
       points[k] = values[3 * k + 1];
     }

@@ -19,6 +19,7 @@
 #include "detail/arc_length.hpp"
 #include "detail/closest_point.hpp"
 #include "detail/glm_vectors.hpp"
+#include "detail/memory.hpp"
 #include "detail/scaling.hpp"
 #include "detail/segment_boxes.hpp"
 #include "detail/segment_lookup.hpp"
@@ -376,11 +377,11 @@ class Measured : public Curve {
   // Per segment: its length, where its speed dips, its hull box; then the
   // arc length up to each knot, the tree over the boxes and the curve's box.
   struct Tables {
-    std::vector<T> lengths;
-    std::vector<detail::SpeedMinima<T>> minima;
-    std::vector<vec_type> lo;
-    std::vector<vec_type> hi;
-    std::vector<T> arc;
+    detail::Buffer<T> lengths;
+    detail::Buffer<detail::SpeedMinima<T>> minima;
+    detail::Buffer<vec_type> lo;
+    detail::Buffer<vec_type> hi;
+    detail::Buffer<T> arc;
     detail::BoxTree<L, T, Q> tree;
     Box<L, T, Q> bounds{};
   };

@@ -15,6 +15,7 @@
 #include "concepts.hpp"
 #include "config.hpp"
 #include "detail/glm_vectors.hpp"
+#include "detail/memory.hpp"
 #include "error.hpp"
 #include "frames.hpp"
 
@@ -73,7 +74,7 @@ void path_orientation(
   if (xs.size() != out.size()) {
     detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
   }
-  std::vector<frame_type<C>> frames(xs.size());
+  detail::Buffer<frame_type<C>> frames(xs.size());
   rotation_minimizing_frames(path, xs, std::span<frame_type<C>>(frames));
   frame_orientations(std::span<frame_type<C> const>(frames), xs, roll, out);
 }
@@ -88,7 +89,7 @@ void path_orientation(
   if (xs.size() != out.size()) {
     detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
   }
-  std::vector<frame_type<C>> frames(xs.size());
+  detail::Buffer<frame_type<C>> frames(xs.size());
   rotation_minimizing_frames(path, xs, std::span<frame_type<C>>(frames));
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = frame_orientation(frames[i]);

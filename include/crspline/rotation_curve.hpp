@@ -22,6 +22,7 @@
 #include "config.hpp"
 #include "detail/algorithm.hpp"
 #include "detail/dual.hpp"
+#include "detail/memory.hpp"
 #include "detail/quaternion.hpp"
 #include "detail/segment_lookup.hpp"
 #include "detail/validation.hpp"
@@ -337,7 +338,7 @@ class RotationCurve {
       return refuse({ErrorCode::too_few_points, needed, n, 0});
     }
     std::size_t const count = closed ? n : n - 1;
-    std::vector<T> x(count + 1);
+    detail::Buffer<T> x(count + 1);
     if (keyed) {
       if (auto e = detail::check_knots(knots, n, closed)) {
         return refuse(*e);
@@ -351,7 +352,7 @@ class RotationCurve {
     if (!detail::KnotIndex<T>::spans(x)) {
       return refuse({ErrorCode::not_representable, count - 1, 0, 0});
     }
-    std::vector<detail::Quat<T>> q(n);
+    detail::Buffer<detail::Quat<T>> q(n);
     for (std::size_t j = 0; j < n; ++j) {
       T const c[4] = {keys[j].w, keys[j].x, keys[j].y, keys[j].z};
       for (std::size_t k = 0; k < 4; ++k) {
@@ -372,7 +373,7 @@ class RotationCurve {
         q[j] = detail::scaled(q[j], T(-1));
       }
     }
-    std::vector<Segment> segments(count);
+    detail::Buffer<Segment> segments(count);
     for (std::size_t j = 0; j < count; ++j) {
       detail::Quat<T> end = q[j + 1 == n ? 0 : j + 1];
       if (detail::dot(end, q[j]) < T(0)) {
@@ -422,11 +423,11 @@ class RotationCurve {
         }
       }
     }
-    std::vector<quat_type> kept(n);
+    detail::Buffer<quat_type> kept(n);
     for (std::size_t j = 0; j < n; ++j) {
       kept[j] = to_glm(q[j]);
     }
-    std::vector<typename detail::KnotIndex<T>::Bucket> buckets(
+    detail::Buffer<typename detail::KnotIndex<T>::Bucket> buckets(
         detail::KnotIndex<T>::bucket_count(count));
     using Bucket = typename detail::KnotIndex<T>::Bucket;
     detail::KnotIndex<T> const index{std::span<T const>(x), std::span<Bucket>(buckets)};
@@ -439,10 +440,10 @@ class RotationCurve {
     return std::nullopt;
   }
 
-  std::vector<T> knots_;
-  std::vector<quat_type> keys_;
-  std::vector<Segment> segments_;
-  std::vector<typename detail::KnotIndex<T>::Bucket> buckets_;
+  detail::Buffer<T> knots_;
+  detail::Buffer<quat_type> keys_;
+  detail::Buffer<Segment> segments_;
+  detail::Buffer<typename detail::KnotIndex<T>::Bucket> buckets_;
   detail::KnotIndex<T> index_;
   options_type options_;
 };

@@ -12,6 +12,7 @@
 #include "../config.hpp"
 #include "../error.hpp"
 #include "glm_vectors.hpp"
+#include "memory.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
@@ -53,7 +54,7 @@ void open_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T cons
     return;
   }
   // Row i: a s(i-1) + b s(i) + c s(i+1) = r.
-  std::vector<T> c_prime(n);
+  Buffer<T> c_prime(n);
   auto const solve_row = [&](std::size_t i, T a, T b, T c, vec const& r) {
     T const pivot = i == 0 ? b : b - a * c_prime[i - 1];
     c_prime[i] = c / pivot;
@@ -123,7 +124,7 @@ void periodic_spline_tangents(std::span<glm::vec<L, T, Q> const> p, std::span<T 
   T const alpha = below(0);     // row 0's coefficient of s(n-1)
   T const beta = above(n - 1);  // row n-1's coefficient of s(0)
   T const gamma = -diagonal(0);
-  std::vector<T> scratch(2 * n);
+  Buffer<T> scratch(2 * n);
   std::span<T> const c_prime(scratch.data(), n);
   std::span<T> const z(scratch.data() + n, n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -16,6 +16,7 @@
 #include "../error.hpp"
 #include "algorithm.hpp"
 #include "catmull_rom.hpp"
+#include "memory.hpp"
 #include "piecewise_hermite.hpp"
 #include "segment_lookup.hpp"
 #include "vec_math.hpp"
@@ -79,7 +80,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
   bool const knots_move = !keyed && (edit != Edit::set || alpha != T(0));
   // Uniform knots are 0, 1, 2, ... again after any edit; others are kept to undo the shift.
   bool const uniform = !keyed && alpha == T(0);
-  std::vector<T> old_knots;
+  Buffer<T> old_knots;
   if (knots_move && !uniform) {
     old_knots.assign(core.knots.begin(), core.knots.end());
   }

@@ -6,7 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <new>
 #include <utility>
+#include <vector>
 
 #include "../config.hpp"
 #include "algorithm.hpp"
@@ -45,6 +47,46 @@ class ByteBlock {
  private:
   std::byte* bytes_ = nullptr;
 };
+
+// The allocator of crspline's own std::vectors: std::allocator's work under a
+// name in the instruction-set namespace, so that those vectors' member
+// functions (weak symbols, as every template's are) carry the file's
+// instruction sets in their names too, and a file built for older CPUs never
+// gets a copy compiled for newer ones. (std::vector<float> alone would be the
+// same symbol in both files.)
+template <typename T>
+struct Allocator {
+  using value_type = T;
+
+  Allocator() noexcept = default;
+  template <typename U>
+  explicit(false) Allocator(Allocator<U> const& /*other*/) noexcept {}
+
+  [[nodiscard]] T* allocate(std::size_t n) {
+    if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__) {
+      return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(alignof(T))));
+    } else {
+      return static_cast<T*>(::operator new(n * sizeof(T)));
+    }
+  }
+  void deallocate(T* p, [[maybe_unused]] std::size_t n) noexcept {
+    if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__) {
+      ::operator delete(p, std::align_val_t(alignof(T)));
+    } else {
+      ::operator delete(p);
+    }
+  }
+
+  template <typename U>
+  [[nodiscard]] friend constexpr bool operator==(Allocator const& /*a*/,
+                                                 Allocator<U> const& /*b*/) noexcept {
+    return true;
+  }
+};
+
+// A growable array of crspline's own (never one a caller sees).
+template <typename T>
+using Buffer = std::vector<T, Allocator<T>>;
 
 // Blocks this many bytes and more that a build writes and does not read
 // back (the segments' coefficients and the points' copy where the segments

@@ -14,6 +14,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "memory.hpp"
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 #include "scaling.hpp"
@@ -90,7 +91,7 @@ class BoxTree {
  public:
   BoxTree() = default;
 
-  BoxTree(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi) {
+  BoxTree(Buffer<glm::vec<L, T, Q>> const& lo, Buffer<glm::vec<L, T, Q>> const& hi) {
     reserve(lo.size());
     build(lo, hi, 0, static_cast<std::uint32_t>(lo.size()));
   }
@@ -103,15 +104,14 @@ class BoxTree {
 
   // The tree over other boxes, in place (after reserve() for their count:
   // no allocation).
-  void rebuild(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi) {
+  void rebuild(Buffer<glm::vec<L, T, Q>> const& lo, Buffer<glm::vec<L, T, Q>> const& hi) {
     nodes_.clear();
     build(lo, hi, 0, static_cast<std::uint32_t>(lo.size()));
   }
 
   // The nodes' boxes again from the same number of segment boxes, some of
   // which changed: the shape stays, so no allocation.
-  void refit(std::vector<glm::vec<L, T, Q>> const& lo,
-             std::vector<glm::vec<L, T, Q>> const& hi) noexcept {
+  void refit(Buffer<glm::vec<L, T, Q>> const& lo, Buffer<glm::vec<L, T, Q>> const& hi) noexcept {
     for (std::size_t k = nodes_.size(); k-- > 0;) {
       // Children come after their parent, so going backwards they are done.
       Node& node = nodes_[k];
@@ -133,7 +133,7 @@ class BoxTree {
   // which visit may lower; nearest subtrees first. Distances are squared and
   // in coordinates multiplied by the power of two s.
   template <typename Best, typename Visit>
-  void query(std::vector<glm::vec<L, T, Q>> const& lo, std::vector<glm::vec<L, T, Q>> const& hi,
+  void query(Buffer<glm::vec<L, T, Q>> const& lo, Buffer<glm::vec<L, T, Q>> const& hi,
              glm::vec<L, T, Q> const& q, T s, Best const& best, Visit const& visit) const noexcept {
     if (nodes_.empty()) {
       return;
@@ -189,9 +189,8 @@ class BoxTree {
     return 1 + node_count(size / 2) + node_count(size - size / 2);
   }
 
-  std::uint32_t build(std::vector<glm::vec<L, T, Q>> const& lo,
-                      std::vector<glm::vec<L, T, Q>> const& hi, std::uint32_t begin,
-                      std::uint32_t end) {
+  std::uint32_t build(Buffer<glm::vec<L, T, Q>> const& lo, Buffer<glm::vec<L, T, Q>> const& hi,
+                      std::uint32_t begin, std::uint32_t end) {
     auto const index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(Node{lo[begin], hi[begin], begin, end, 0, 0});
     if (end - begin <= leaf_size) {
@@ -211,7 +210,7 @@ class BoxTree {
     return index;
   }
 
-  std::vector<Node> nodes_;
+  Buffer<Node> nodes_;
 };
 
 }  // namespace detail
