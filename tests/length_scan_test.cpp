@@ -62,7 +62,6 @@ struct Scan {
 template <typename T>
 void scan(Measured<CatmullRomCurve<2, T>> const& m, std::size_t count, Scan& out) {
   T const total = m.length();
-  T const period = m.t_max() - m.t_min();
   // Open curves: [0, length()]. Loops: from -1/2 lap to 3/2 laps as well.
   int const laps = m.closed() ? 2 : 1;
   T const from = m.closed() ? -total / T(2) : T(0);
@@ -79,7 +78,6 @@ void scan(Measured<CatmullRomCurve<2, T>> const& m, std::size_t count, Scan& out
     previous = x;
     ++out.queries;
   }
-  static_cast<void>(period);
 }
 
 template <typename T>
