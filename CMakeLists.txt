@@ -42,6 +42,7 @@ target_sources(
             include/crspline/detail/algorithm.hpp
             include/crspline/detail/arc_length.hpp
             include/crspline/detail/batch_kernels.hpp
+            include/crspline/detail/batch_evaluate.hpp
             include/crspline/detail/catmull_rom.hpp
             include/crspline/detail/closest_point.hpp
             include/crspline/detail/cubic_spline.hpp
@@ -50,6 +51,9 @@ target_sources(
             include/crspline/detail/flatten.hpp
             include/crspline/detail/glm_vectors.hpp
             include/crspline/detail/hermite_basis.hpp
+            include/crspline/detail/hermite_build.hpp
+            include/crspline/detail/hermite_evaluate.hpp
+            include/crspline/detail/hermite_storage.hpp
             include/crspline/detail/kochanek_bartels.hpp
             include/crspline/detail/local_edit.hpp
             include/crspline/detail/memory.hpp

@@ -644,8 +644,9 @@ TEST_CASE("A curve of 32 MiB and more asks Linux for huge pages; a smaller one d
     return;
   }
   std::mt19937 rng(53);
-  auto const small_points = crspline::test::random_points<3, float>(rng, 100000);  // 8 MB
-  auto const large_points = crspline::test::random_points<3, float>(rng, 500000);  // 40 MB
+  // 32 bytes a point in the compact layout these sizes take.
+  auto const small_points = crspline::test::random_points<3, float>(rng, 100000);   // 3.2 MB
+  auto const large_points = crspline::test::random_points<3, float>(rng, 1500000);  // 48 MB
   CatmullRomCurve<3, float> const small(small_points);
   CatmullRomCurve<3, float> const large(large_points);
   std::string const small_flags = mapping_flags(&small.points()[small_points.size() / 2]);

@@ -15,6 +15,7 @@
 #include "config.hpp"
 #include "detail/catmull_rom.hpp"
 #include "detail/local_edit.hpp"
+#include "detail/hermite_build.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -209,10 +210,9 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
   // A local rule (each tangent from its neighbours), so the core builds the
   // tangents block by block, each block's segments after it.
   [[nodiscard]] static auto tangent_rule(options_type const& options) {
-    return [options](core_type& core, std::span<vec_type const> points, std::size_t first,
-                     std::size_t last) {
-      detail::catmull_rom_tangents(points, std::span<T const>(core.knots), options, core.tangents,
-                                   first, last);
+    return [options](detail::TangentSlots<L, T, Q> const& slots, std::span<vec_type const> points,
+                     std::size_t first, std::size_t last) {
+      detail::catmull_rom_tangents(points, slots.knots, options, slots.tangents, first, last);
     };
   }
 
@@ -225,8 +225,7 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
       built.error = detail::build_piecewise(points, options.closed, false, knots,
                                             tangent_rule(options), built.core);
     }
-    built.core.before = options.before;
-    built.core.after = options.after;
+    built.core.set_extrapolation(options.before, options.after);
     return built;
   }
 
@@ -240,20 +239,18 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
           points, options.closed, false, detail::given_knots(knots, points.size(), options.closed),
           tangent_rule(options), built.core);
     }
-    built.core.before = options.before;
-    built.core.after = options.after;
+    built.core.set_extrapolation(options.before, options.after);
     return built;
   }
 
   void edit(detail::Edit kind, std::size_t i, vec_type const& p, T knot) {
     core_type& core = this->core();
-    if (core.knots.empty()) {
+    if (core.knots().empty()) {
       detail::raise({ErrorCode::too_few_points, options_.closed ? 3u : 2u, 0, 0});
     }
     options_type const options = options_;
     auto const tangent = [&options](core_type& c, std::size_t j) {
-      c.tangents[j] = detail::catmull_rom_tangent(std::span<vec_type const>(c.points),
-                                                  std::span<T const>(c.knots), j, options);
+      c.writable_tangents()[j] = detail::catmull_rom_tangent(c.points(), c.knots(), j, options);
     };
     if (auto e = detail::edit_point(core, kind, i, p, keyed_, knot, options.alpha, tangent)) {
       detail::raise(*e);

@@ -10,6 +10,7 @@
 #include "config.hpp"
 #include "detail/cubic_spline.hpp"
 #include "detail/glm_vectors.hpp"
+#include "detail/hermite_build.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -36,13 +37,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
                            static_cast<std::size_t>(c), static_cast<double>(d[c])});
           }
         }
-        auto const rule = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
-          std::span<glm::vec<L, T, Q> const> const p(core.points);
-          std::span<T const> const x(core.knots);
+        auto const rule = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
           if (periodic) {
-            periodic_spline_tangents(p, x, core.tangents);
+            periodic_spline_tangents(slots.points, slots.knots, slots.tangents);
           } else {
-            open_spline_tangents(p, x, start, end, core.tangents);
+            open_spline_tangents(slots.points, slots.knots, start, end, slots.tangents);
           }
           return std::nullopt;
         };

@@ -18,6 +18,9 @@
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/memory.hpp"
+#include "detail/batch_evaluate.hpp"
+#include "detail/hermite_build.hpp"
+#include "detail/hermite_evaluate.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -173,52 +176,51 @@ class HermiteCurve {
   [[nodiscard]] std::size_t segment_count() const noexcept { return core_.segment_count(); }
 
   /// @brief The knots, one per point, plus the closing knot of a loop.
-  [[nodiscard]] std::span<T const> knots() const noexcept { return core_.knots; }
+  [[nodiscard]] std::span<T const> knots() const noexcept { return core_.knots(); }
 
   /// @brief The points, as given.
-  [[nodiscard]] std::span<vec_type const> points() const noexcept { return core_.points; }
+  [[nodiscard]] std::span<vec_type const> points() const noexcept { return core_.points(); }
 
   /// @brief The derivative with respect to the curve parameter leaving each
   /// point: the one tangent per point of a C1 curve, `out_tangents()` of a broken one.
-  [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return core_.tangents; }
+  [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return core_.tangents(); }
 
   /// @brief The derivative leaving each point (the same as `tangents()`).
-  [[nodiscard]] std::span<vec_type const> out_tangents() const noexcept { return core_.tangents; }
+  [[nodiscard]] std::span<vec_type const> out_tangents() const noexcept { return core_.tangents(); }
 
   /// @brief The derivative arriving at each point: `tangents()` itself unless
   /// the curve has broken tangents.
-  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept { return core_.in_tangents; }
+  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept { return core_.in_tangents(); }
 
   /// @brief True for a loop.
-  [[nodiscard]] bool closed() const noexcept { return core_.closed; }
+  [[nodiscard]] bool closed() const noexcept { return core_.closed(); }
 
   /// @brief What the curve does before t_min() (`Extrapolation::clamp` unless set).
-  [[nodiscard]] Extrapolation before() const noexcept { return core_.before; }
+  [[nodiscard]] Extrapolation before() const noexcept { return core_.before(); }
 
   /// @brief What the curve does after t_max() (`Extrapolation::clamp` unless set).
-  [[nodiscard]] Extrapolation after() const noexcept { return core_.after; }
+  [[nodiscard]] Extrapolation after() const noexcept { return core_.after(); }
 
   /// @brief Chooses what an open curve does outside [t_min(), t_max()]: see
   /// `Extrapolation` for the definitions. Nothing is recomputed.
   /// @pre the curve is open, or both modes are `Extrapolation::clamp` (a loop wraps)
   /// @throws InvalidCurveError (`extrapolation_on_loop`), leaving the curve unchanged
   void set_extrapolation(Extrapolation before, Extrapolation after) {
-    if (auto e = detail::check_extrapolation(before, after, core_.closed)) {
+    if (auto e = detail::check_extrapolation(before, after, core_.closed())) {
       detail::raise(*e);
     }
-    core_.before = before;
-    core_.after = after;
+    core_.set_extrapolation(before, after);
   }
 
   /// @brief Segment i on the unit parameter: its tangents are the curve-parameter
   /// derivatives times the knot interval.
   /// @pre i < segment_count(); a larger i gives the last segment (never out of bounds)
   [[nodiscard]] segment_type segment(std::size_t i) const noexcept {
-    if (core_.knots.empty()) {
-      vec_type const nan(core_.quiet_nan());
+    if (core_.knots().empty()) {
+      vec_type const nan(detail::quiet_nan<T>());
       return segment_type{nan, nan, nan, nan};
     }
-    std::array<vec_type, 4> const c = core_.controls(i);
+    std::array<vec_type, 4> const c = detail::controls(core_.view(), i);
     return segment_type{c[0], c[1], c[2], c[3]};
   }
 
@@ -240,7 +242,7 @@ class HermiteCurve {
   /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
   /// binary search inside a bucket only where knots cluster.
   [[nodiscard]] std::size_t find_segment(T x) const noexcept {
-    return core_.knots.empty() ? 0 : core_.locate(x).index;
+    return core_.find_segment(x);
   }
 
   /// @brief The position at curve parameter x.
@@ -248,7 +250,9 @@ class HermiteCurve {
   /// Outside [t_min(), t_max()] a loop wraps x with the period t_max() -
   /// t_min(), and an open curve follows `before()` and `after()` (by default
   /// it holds its end points). NaN in gives NaN out.
-  [[nodiscard]] vec_type position(T x) const noexcept { return core_.template derivative<0>(x); }
+  [[nodiscard]] vec_type position(T x) const noexcept {
+    return detail::derivative<0>(core_.view(), x);
+  }
 
   /// @brief The derivative d^Order c / dx^Order with respect to the curve parameter.
   ///
@@ -261,13 +265,13 @@ class HermiteCurve {
   template <int Order = 1>
   requires derivative_order<Order>
   [[nodiscard]] vec_type derivative(T x) const noexcept {
-    return core_.template derivative<Order>(x);
+    return detail::derivative<Order>(core_.view(), x);
   }
 
   /// @brief The position and the derivatives of orders 1 to 3 at x, from one
   /// segment lookup: the same values as `derivative<0..3>(x)`.
   [[nodiscard]] std::array<vec_type, 4> derivatives(T x) const noexcept {
-    return core_.derivatives(x);
+    return detail::derivatives(core_.view(), x);
   }
 
   /// @brief Writes out.size() values at parameters evenly spaced from t_min() to
@@ -278,7 +282,9 @@ class HermiteCurve {
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   template <int Order = 0>
   requires derivative_order<Order>
-  void sample(std::span<vec_type> out) const noexcept { core_.template sample<Order>(out); }
+  void sample(std::span<vec_type> out) const noexcept {
+    detail::sample<Order>(core_.view(), out);
+  }
 
   /// @brief Writes out.size() values at parameters evenly spaced from x0 to
   /// x1, both included (one value: at x0), through the extrapolation rules
@@ -292,7 +298,7 @@ class HermiteCurve {
   template <int Order = 0>
   requires derivative_order<Order>
   void sample(std::span<vec_type> out, T x0, T x1) const noexcept {
-    core_.template sample<Order>(out, x0, x1);
+    detail::sample<Order>(core_.view(), out, x0, x1);
   }
 
   /// @brief Writes the value at each parameter of xs into out.
@@ -308,7 +314,7 @@ class HermiteCurve {
     if (xs.size() != out.size()) {
       detail::raise_size_mismatch("evaluate", xs.size(), out.size());
     }
-    core_.template evaluate<Order>(xs, out);
+    detail::evaluate<Order>(core_.view(), xs, out);
   }
 
   /// @brief A polyline from the first point to the last (round a loop, back
@@ -337,12 +343,12 @@ class HermiteCurve {
       detail::raise_argument("flatten: the tolerance must be positive and finite",
                              static_cast<double>(tolerance));
     }
-    if (core_.knots.empty()) {
+    if (core_.knots().empty()) {
       return out;
     }
-    *out++ = core_.points[0];
+    *out++ = core_.points()[0];
     for (std::size_t j = 0; j < segment_count(); ++j) {
-      out = detail::flatten_segment(core_.controls(j), tolerance, std::move(out));
+      out = detail::flatten_segment(detail::controls(core_.view(), j), tolerance, std::move(out));
     }
     return out;
   }
@@ -369,27 +375,29 @@ class HermiteCurve {
                                                        std::span<vec_type const> points,
                                                        std::span<vec_type const> in_tangents,
                                                        std::span<vec_type const> out_tangents,
-                                                       core_type& out) {
+                                                       core_type& out,
+                                                       std::optional<detail::Layout> layout = {}) {
     bool const closed = knots.size() == points.size() + 1;
     bool const broken =
         in_tangents.data() != out_tangents.data() || in_tangents.size() != out_tangents.size();
-    auto const rule = [&](core_type& core) -> std::optional<CurveError> {
-      std::size_t const n = core.points.size();
+    auto const rule = [&](detail::TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+      std::size_t const n = slots.points.size();
       if (auto e = detail::check_tangents(out_tangents, n, ErrorCode::tangent_not_finite)) {
         return e;
       }
-      detail::copy(out_tangents.begin(), out_tangents.end(), core.tangents.begin());
+      detail::copy(out_tangents.begin(), out_tangents.end(), slots.tangents.begin());
       if (broken) {
         if (auto e = detail::check_tangents(in_tangents, n, ErrorCode::in_tangent_not_finite)) {
           return e;
         }
-        detail::copy(in_tangents.begin(), in_tangents.end(), core.in_tangents.begin());
+        detail::copy(in_tangents.begin(), in_tangents.end(), slots.in_tangents.begin());
       }
       return std::nullopt;
     };
     return detail::from_source(
         detail::build_piecewise(points, closed, broken,
-                                detail::given_knots(knots, points.size(), closed), rule, out),
+                                detail::given_knots(knots, points.size(), closed), rule, out,
+                                layout),
         "crspline::HermiteCurve");
   }
 
@@ -405,13 +413,13 @@ class HermiteCurve {
     for (std::size_t k = 0; k < keys; ++k) {
       points[k] = values[3 * k + 1];
     }
-    auto const rule = [&](core_type& core) -> std::optional<CurveError> {
+    auto const rule = [&](detail::TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
       for (std::size_t k = 0; k < keys; ++k) {
-        core.in_tangents[k] = values[3 * k];
-        core.tangents[k] = values[3 * k + 2];
+        slots.in_tangents[k] = values[3 * k];
+        slots.tangents[k] = values[3 * k + 2];
       }
-      std::span<vec_type const> const in(core.in_tangents);
-      std::span<vec_type const> const out_tangents(core.tangents);
+      std::span<vec_type const> const in(slots.in_tangents);
+      std::span<vec_type const> const out_tangents(slots.tangents);
       if (auto e = detail::check_tangents(in, keys, ErrorCode::in_tangent_not_finite)) {
         return e;
       }
@@ -466,21 +474,45 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Rule>
     if constexpr (std::is_invocable_v<Rule const&, Points, std::span<T const>,
                                       std::span<glm::vec<L, T, Q>>, std::size_t, std::size_t>) {
       // A local rule, which writes the tangents of points a..b-1: block by block.
-      auto const fill = [&](PiecewiseHermite<L, T, Q>& core, Points from, std::size_t a,
-                            std::size_t b) {
-        rule(from, std::span<T const>(core.knots), core.tangents, a, b);
-      };
+      auto const fill = [&](TangentSlots<L, T, Q> const& slots, Points from, std::size_t a,
+                            std::size_t b) { rule(from, slots.knots, slots.tangents, a, b); };
       return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
                              out);
     } else {
-      auto const fill = [&](PiecewiseHermite<L, T, Q>& core) -> std::optional<CurveError> {
-        rule(Points(core.points), std::span<T const>(core.knots), core.tangents);
+      auto const fill = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+        rule(slots.points, slots.knots, slots.tangents);
         return std::nullopt;
       };
       return build_piecewise(points, false, false, given_knots(knots, points.size(), false), fill,
                              out);
     }
   });
+}
+
+// The same curve (points, tangents, knots, extrapolation) in the given
+// layout, which the point count would otherwise choose: for tests and
+// benchmarks that compare the two layouts at one size.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> with_layout(HermiteCurve<L, T, Q> const& curve,
+                                                Layout layout) {
+  std::span<glm::vec<L, T, Q> const> const in = curve.in_tangents();
+  std::span<glm::vec<L, T, Q> const> const out = curve.out_tangents();
+  bool const broken = in.data() != out.data();
+  auto const rule = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+    detail::copy(out.begin(), out.end(), slots.tangents.begin());
+    if (broken) {
+      detail::copy(in.begin(), in.end(), slots.in_tangents.begin());
+    }
+    return std::nullopt;
+  };
+  PiecewiseHermite<L, T, Q> core;
+  if (auto e = build_piecewise(curve.points(), curve.closed(), broken,
+                               given_knots(curve.knots(), curve.points().size(), curve.closed()),
+                               rule, core, layout)) {
+    raise(*e);
+  }
+  core.set_extrapolation(curve.before(), curve.after());
+  return HermiteCurve<L, T, Q>(std::move(core));
 }
 
 // The throwing form of a rule from its non-throwing one.

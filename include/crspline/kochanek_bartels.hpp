@@ -10,6 +10,7 @@
 #include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/kochanek_bartels.hpp"
+#include "detail/hermite_build.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "error.hpp"
 #include "hermite_curve.hpp"
@@ -42,13 +43,12 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     std::span<Tcb<T> const> params, bool closed = false, CurveError* error = nullptr) {
   return detail::curve_by_rule<L, T, Q>(
       "crspline::kochanek_bartels", error, [&](detail::PiecewiseHermite<L, T, Q>& out) {
-        auto const rule = [&](detail::PiecewiseHermite<L, T, Q>& core) {
+        auto const rule = [&](detail::TangentSlots<L, T, Q> const& slots) {
           if (auto e = detail::check_tcb(params, points.size())) {
             return e;
           }
-          detail::kochanek_bartels_tangents(std::span<glm::vec<L, T, Q> const>(core.points),
-                                            std::span<T const>(core.knots), params, closed,
-                                            core.in_tangents, core.tangents);
+          detail::kochanek_bartels_tangents(slots.points, slots.knots, params, closed,
+                                            slots.in_tangents, slots.tangents);
           return std::optional<CurveError>();
         };
         return detail::build_piecewise(

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "../concepts.hpp"
@@ -38,8 +39,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
                                                    bool keyed, T knot, T alpha,
                                                    Tangent const& tangent) {
   using vec_type = glm::vec<L, T, Q>;
-  std::size_t const n = core.points.size();
-  bool const closed = core.closed;
+  std::size_t const n = core.points().size();
+  bool const closed = core.closed();
   std::size_t const needed = closed ? 3 : 2;
   if (edit == Edit::insert ? i > n : i >= n) {
     return CurveError{ErrorCode::point_index_out_of_range, i, n, 0};
@@ -59,17 +60,18 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     }
   }
   if (keyed && edit == Edit::insert) {
+    std::span<T const> const k = core.knots();
     if (!std::isfinite(knot)) {
       return CurveError{ErrorCode::knot_not_finite, i, 0, static_cast<double>(knot)};
     }
     bool const has_lower = i > 0;
-    bool const has_upper = i < core.knots.size();
-    if ((has_lower && !(knot > core.knots[i - 1])) || (has_upper && !(core.knots[i] > knot))) {
+    bool const has_upper = i < k.size();
+    if ((has_lower && !(knot > k[i - 1])) || (has_upper && !(k[i] > knot))) {
       // The knot as the caller passed it, and the neighbours' it must lie between.
       CurveError e{ErrorCode::insert_knot_out_of_order, i,
                    has_lower && has_upper ? 0u : (has_lower ? 2u : 1u), static_cast<double>(knot)};
-      e.lower = has_lower ? static_cast<double>(core.knots[i - 1]) : 0.0;
-      e.upper = has_upper ? static_cast<double>(core.knots[i]) : 0.0;
+      e.lower = has_lower ? static_cast<double>(k[i - 1]) : 0.0;
+      e.upper = has_upper ? static_cast<double>(k[i]) : 0.0;
       return e;
     }
   }
@@ -82,30 +84,29 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
   bool const uniform = !keyed && alpha == T(0);
   Buffer<T> old_knots;
   if (knots_move && !uniform) {
-    old_knots.assign(core.knots.begin(), core.knots.end());
+    old_knots.assign(core.knots().begin(), core.knots().end());
   }
   struct Removed {
     vec_type point, tangent, in_tangent;
-    std::array<vec_type, 3> upper;
     T knot;
   } removed{};
-  vec_type const old_point = edit == Edit::set ? core.points[i] : vec_type(T(0));
+  vec_type const old_point = edit == Edit::set ? core.points()[i] : vec_type(T(0));
   bool reallocated = false;
   if (edit == Edit::insert) {
-    reallocated = core.move_tail(true, i, seg);
-    core.points[i] = p;
+    reallocated = core.insert_slot(i, seg);
+    core.writable_points()[i] = p;
     if (keyed) {
-      core.knots[i] = knot;
+      core.writable_knots()[i] = knot;
     }
   } else if (edit == Edit::erase) {
-    removed = {core.points[i], core.tangents[i], core.in_tangents[i], core.upper[seg],
-               core.knots[i]};
-    core.move_tail(false, i, seg);
+    removed = {core.points()[i], core.tangents()[i], core.in_tangents()[i], core.knots()[i]};
+    core.erase_slot(i, seg);
   } else {
-    core.points[i] = p;
+    core.writable_points()[i] = p;
   }
-  std::size_t const m = core.points.size();
-  std::size_t const count = core.upper.size();
+  std::size_t const m = core.points().size();
+  std::size_t const count = core.segment_count();
+  std::span<T> const knots = core.writable_knots();
 
   // Point j's index if it exists (wrapping round a loop); m otherwise.
   auto const wrap = [&](std::ptrdiff_t j) -> std::size_t {
@@ -135,49 +136,53 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     }
   }
   std::array<vec_type, 3> saved_tangents{};
-  std::array<std::array<vec_type, 3>, 6> saved_upper{};
   for (std::size_t c = 0; c < changed_count; ++c) {
     if (changed[c] != m) {
-      saved_tangents[c] = core.tangents[changed[c]];
+      saved_tangents[c] = core.tangents()[changed[c]];
     }
-  }
-  for (std::size_t s = 0; s < segment_count; ++s) {
-    saved_upper[s] = core.upper[segments[s]];
   }
 
+  // The Hermite data restored exactly, then the segments near i made from it
+  // again (a segment's power form is a function of its Hermite data).
   auto const undo = [&] {
+    std::span<vec_type> const tangents = core.writable_tangents();
     for (std::size_t c = 0; c < changed_count; ++c) {
       if (changed[c] != m) {
-        core.tangents[changed[c]] = saved_tangents[c];
+        tangents[changed[c]] = saved_tangents[c];
       }
-    }
-    for (std::size_t s = 0; s < segment_count; ++s) {
-      core.upper[segments[s]] = saved_upper[s];
     }
     if (edit == Edit::insert) {
-      core.move_tail(false, i, seg);
+      core.erase_slot(i, seg);
     } else if (edit == Edit::erase) {
-      core.move_tail(true, i, seg);
-      core.points[i] = removed.point;
-      core.tangents[i] = removed.tangent;
-      core.in_tangents[i] = removed.in_tangent;
-      core.upper[seg] = removed.upper;
-      core.knots[i] = removed.knot;
+      core.insert_slot(i, seg);  // into the room the erase left: no allocation
+      core.writable_points()[i] = removed.point;
+      core.writable_tangents()[i] = removed.tangent;
+      core.writable_in_tangents()[i] = removed.in_tangent;
+      core.writable_knots()[i] = removed.knot;
     } else {
-      core.points[i] = old_point;
+      core.writable_points()[i] = old_point;
     }
+    std::span<T> const k = core.writable_knots();
     if (knots_move && uniform) {
-      for (std::size_t j = 0; j < core.knots.size(); ++j) {
-        core.knots[j] = T(j);
+      for (std::size_t j = 0; j < k.size(); ++j) {
+        k[j] = T(j);
       }
     } else if (knots_move) {
-      detail::copy(old_knots.begin(), old_knots.end(), core.knots.begin());
+      detail::copy(old_knots.begin(), old_knots.end(), k.begin());
+    }
+    std::size_t const restored = core.segment_count();
+    for (std::ptrdiff_t d = -3; d <= 3; ++d) {
+      auto const j = static_cast<std::ptrdiff_t>(i) + d;
+      if (closed || (j >= 0 && static_cast<std::size_t>(j) < restored)) {
+        auto const r = static_cast<std::ptrdiff_t>(restored);
+        core.rewrite_segment(static_cast<std::size_t>((j % r + r) % r));
+      }
     }
     core.reindex();
   };
 
   if (knots_move) {
-    core.knots[0] = T(0);  // where points-only knots start, even when point 0 goes
+    knots[0] = T(0);  // where points-only knots start, even when point 0 goes
     // Intervals (new numbering) whose step the edit changes; the others keep
     // theirs, read from the old knots.
     std::size_t const before = wrap(at - 1);
@@ -200,10 +205,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
                           static_cast<double>(count - 1)};
       }
       for (std::size_t j = first; j <= count; ++j) {
-        core.knots[j] = T(j);
+        knots[j] = T(j);
       }
     }
-    std::span<vec_type const> const points(core.points);
+    std::span<vec_type const> const points = core.points();
     for (std::size_t j = first; j < count && !uniform; ++j) {
       std::size_t const next = j + 1 == m ? 0 : j + 1;
       T step(1);
@@ -215,7 +220,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
         step = old_knots[o + 1] - old_knots[o];
       }
       if (!e) {
-        e = append_knot(points, core.knots, j, next, step, false);
+        e = append_knot(points, knots, j, next, step, false);
       }
       if (e) {
         undo();
@@ -223,7 +228,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
       }
     }
   }
-  if (!KnotIndex<T>::spans(core.knots)) {
+  if (!KnotIndex<T>::spans(core.knots())) {
     undo();
     return CurveError{ErrorCode::not_representable, count - 1, 0, 0};
   }
@@ -233,25 +238,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangent>
     }
   }
   for (std::size_t s = 0; s < segment_count; ++s) {
-    core.update_segment(segments[s]);
-  }
-  for (std::size_t s = 0; s < segment_count; ++s) {
     if (auto e = core.check_segments(segments[s], 1)) {
       undo();
       return e;
     }
   }
+  for (std::size_t s = 0; s < segment_count; ++s) {
+    core.rewrite_segment(segments[s]);
+  }
   // The lookup: in place where only an interior knot came or went (key
   // frames), rebuilt where the knots moved.
-  bool const interior = i > 0 && i < core.knots.size() - (edit == Edit::insert ? 1 : 0);
+  bool const interior = i > 0 && i < core.knots().size() - (edit == Edit::insert ? 1 : 0);
   bool updated = false;
   if (keyed && interior && !reallocated && edit == Edit::insert) {
-    updated = core.index.insert_interior(core.knots, i);
+    updated = core.index().insert_interior(core.knots(), i);
   } else if (keyed && interior && edit == Edit::erase) {
-    updated = core.index.erase_interior(core.knots, removed.knot);
+    updated = core.index().erase_interior(core.knots(), removed.knot);
   }
   if (!updated && (edit != Edit::set || knots_move)) {
-    core.reindex(uniform && core.knots.size() < (std::size_t(1) << std::numeric_limits<T>::digits));
+    core.reindex(uniform &&
+                 core.knots().size() < (std::size_t(1) << std::numeric_limits<T>::digits));
   }
   return std::nullopt;
 }

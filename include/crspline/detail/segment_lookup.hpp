@@ -93,6 +93,12 @@ class KnotIndex {
     return 2 * segments + 1;
   }
 
+  // How many entries the compact form (one first segment a bucket, no knot
+  // copy: 4 bytes a segment) uses: one bucket per segment and the sentinel.
+  [[nodiscard]] static constexpr std::size_t start_count(std::size_t segments) noexcept {
+    return segments + 1;
+  }
+
   KnotIndex() = default;
 
   // Whether knots can be indexed (and a loop on them wrapped): their span
@@ -180,6 +186,34 @@ class KnotIndex {
     buckets_[count] = Bucket{none, static_cast<std::uint32_t>(segments - 1)};
   }
 
+  // The compact form over `starts` (start_count(knots.size() - 1) of them):
+  // one bucket a segment, each holding only the segment just before its
+  // knots; find then compares x with the knot itself, which the segment's
+  // evaluation reads next anyway. For curves past the caches, where bytes
+  // held decide the speed. One pass that walks the buckets and the knots
+  // together.
+  KnotIndex(std::span<T const> knots, std::span<std::uint32_t> starts,
+            bool known_integers = false) noexcept
+      : starts_(starts) {
+    std::size_t const segments = knots.size() - 1;
+    if (known_integers || integers(knots)) {
+      unit_segments_ = segments;
+      return;
+    }
+    lo_ = knots.front();
+    scale_ = T(segments) / (knots.back() - knots.front());
+    std::size_t b = 0;
+    for (std::size_t i = 1; i < segments; ++i) {
+      std::size_t const at = bucket_of(knots[i]);
+      for (; b <= at; ++b) {
+        starts_[b] = static_cast<std::uint32_t>(i - 1);
+      }
+    }
+    for (; b <= segments; ++b) {
+      starts_[b] = static_cast<std::uint32_t>(segments - 1);
+    }
+  }
+
   // True for the knots 0, 1, 2, ... (uniform points-only curves, and key
   // frames at whole seconds): exact in T, so floor(x) is the segment. One
   // counting pass without early exit, which vectorizes.
@@ -201,11 +235,17 @@ class KnotIndex {
   // changed) when the grid must be rebuilt instead: knots 0, 1, 2, ..., or
   // fewer buckets than segments.
   [[nodiscard]] bool insert_interior(std::span<T const> knots, std::size_t i) noexcept {
-    std::size_t const count = buckets_.size() - 1;
+    std::size_t const count = bucket_total() - 1;
     if (!same_grid(knots) || count < knots.size() - 1) {
       return false;
     }
     std::size_t const b = bucket_of(knots[i]);
+    if (!starts_.empty()) {
+      for (std::size_t c = b + 1; c <= count; ++c) {
+        ++starts_[c];
+      }
+      return true;
+    }
     for (std::size_t c = b + 1; c <= count; ++c) {
       ++buckets_[c].first;
     }
@@ -218,11 +258,17 @@ class KnotIndex {
   // The same after the interior knot `removed` was erased from `knots`;
   // false when the grid must be rebuilt (it has grown to over four buckets a segment).
   [[nodiscard]] bool erase_interior(std::span<T const> knots, T removed) noexcept {
-    std::size_t const count = buckets_.size() - 1;
+    std::size_t const count = bucket_total() - 1;
     if (!same_grid(knots) || count > 4 * (knots.size() - 1)) {
       return false;
     }
     std::size_t const b = bucket_of(removed);
+    if (!starts_.empty()) {
+      for (std::size_t c = b + 1; c <= count; ++c) {
+        --starts_[c];
+      }
+      return true;
+    }
     for (std::size_t c = b + 1; c <= count; ++c) {
       --buckets_[c].first;
     }
@@ -240,6 +286,29 @@ class KnotIndex {
 
   // The same index reading buckets copied elsewhere (by a curve's copy).
   void rebind(std::span<Bucket> buckets) noexcept { buckets_ = buckets; }
+  // The same index reading its buckets from a copy or a larger block that
+  // starts at grid or starts (whichever its form uses), its count unchanged.
+  void rebind(Bucket* grid, std::uint32_t* starts) noexcept {
+    buckets_ = std::span<Bucket>(grid, grid != nullptr ? buckets_.size() : 0);
+    starts_ = std::span<std::uint32_t>(starts, starts != nullptr ? starts_.size() : 0);
+  }
+
+  // How many buckets the index reads (its grid's or its compact form's).
+  [[nodiscard]] std::size_t bucket_total() const noexcept {
+    return starts_.empty() ? buckets_.size() : starts_.size();
+  }
+
+  // The bucket x falls in, for prefetching ahead of find (null on the knots
+  // 0, 1, 2, ..., where find reads no memory).
+  [[nodiscard]] void const* bucket_address(T x) const noexcept {
+    if (unit_segments_ != 0) {
+      return nullptr;
+    }
+    T const u = (x - lo_) * scale_;
+    std::size_t const b = u >= T(0) ? bucket_index(u) : 0;
+    return starts_.empty() ? static_cast<void const*>(&buckets_[b])
+                           : static_cast<void const*>(&starts_[b]);
+  }
 
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
   // one at kn), the first for NaN.
@@ -255,6 +324,9 @@ class KnotIndex {
       return 0;
     }
     std::size_t const b = bucket_index(u);
+    if (!starts_.empty()) {
+      return find_compact(knots, b, x);
+    }
     Bucket const& bucket = buckets_[b];
     std::uint32_t const held = buckets_[b + 1].first - bucket.first;
     if (held <= 1) [[likely]] {
@@ -266,22 +338,40 @@ class KnotIndex {
   }
 
  private:
+  // The compact form's find in bucket b: its knots are knots[first + 1 ..
+  // first + held], every earlier knot below x and every later one above it.
+  // An empty bucket's next knot lies in a later bucket, so the one
+  // comparison is right for it too, except at the last knot itself.
+  [[nodiscard]] std::size_t find_compact(std::span<T const> knots, std::size_t b,
+                                         T x) const noexcept {
+    std::size_t const first = starts_[b];
+    std::uint32_t const held = starts_[b + 1] - starts_[b];
+    if (held <= 1) [[likely]] {
+      std::size_t const j = first + static_cast<std::size_t>(x >= knots[first + 1]);
+      return detail::smaller(j, knots.size() - 2);
+    }
+    auto const from = knots.begin() + static_cast<std::ptrdiff_t>(first) + 1;
+    auto const to = from + static_cast<std::ptrdiff_t>(held);
+    return first + static_cast<std::size_t>(detail::upper_bound(from, to, x) - from);
+  }
+
   [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
-    std::size_t const count = buckets_.size() - 1;
+    std::size_t const count = bucket_total() - 1;
     return u < T(count) ? static_cast<std::size_t>(u) : count - 1;
   }
 
   // True when the bucket grid still spans knots: built over the same ends.
   [[nodiscard]] bool same_grid(std::span<T const> knots) const noexcept {
-    return unit_segments_ == 0 && !buckets_.empty() && knots.front() == lo_ &&
-           T(buckets_.size() - 1) / (knots.back() - knots.front()) == scale_;
+    return unit_segments_ == 0 && bucket_total() > 0 && knots.front() == lo_ &&
+           T(bucket_total() - 1) / (knots.back() - knots.front()) == scale_;
   }
 
   [[nodiscard]] std::size_t bucket_of(T knot) const noexcept {
     return bucket_index((knot - lo_) * scale_);
   }
 
-  std::span<Bucket> buckets_;
+  std::span<Bucket> buckets_;          // the grid form's
+  std::span<std::uint32_t> starts_;    // the compact form's
   T lo_ = T(0);
   T scale_ = T(0);
   std::size_t unit_segments_ = 0;  // segments on the knots 0, 1, 2, ...; 0 for the buckets

@@ -1,0 +1,329 @@
+/// @file
+/// @brief Batch evaluation over `HermiteView`: evenly spaced samples, and values at a
+/// caller's parameters, sorted or scattered. One strategy per case, stated here:
+///
+/// - `sample`: segment by segment, each segment's run of samples through one vectorized
+///   kernel, with no lookup per sample (where segments hold fewer than four samples on
+///   average, one sample at a time from a cursor instead).
+/// - `evaluate`, block by block of 64 parameters: a block in order inside the domain streams
+///   (each run inside one segment through the kernel, the cursor carried on); any other block
+///   is scattered, and a software pipeline keeps many lookups in flight: the bucket of the
+///   parameter `bucket_ahead` places on is prefetched, the segment of the one
+///   `segment_ahead` places on is found and its data prefetched, and the value of the current
+///   one is computed from data already asked for.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include "../concepts.hpp"
+#include "../config.hpp"
+#include "algorithm.hpp"
+#include "batch_kernels.hpp"
+#include "hermite_evaluate.hpp"
+
+CRSPLINE_NAMESPACE_BEGIN
+namespace detail {
+
+// The prefetch distances of the scattered pipeline, in parameters (chosen by
+// measurement: bench/README.md, "Batch prefetch distances").
+inline constexpr std::size_t bucket_ahead = 32;
+inline constexpr std::size_t segment_ahead = 8;  // a power of two: the ring's size
+inline constexpr std::size_t sorted_block = 64;
+
+// Calls f with segment j's a1..a3: a reference into the in-cache layout, a
+// copy made from the Hermite data in the compact one.
+template <glm::length_t L, scalar T, glm::qualifier Q, typename F>
+void with_power(HermiteView<L, T, Q> const& v, std::size_t j, F&& f) noexcept {
+  if (!v.power.empty()) {
+    f(v.power[j]);
+  } else {
+    std::array<glm::vec<L, T, Q>, 3> const upper = upper_power(v, j, v.knots[j + 1] - v.knots[j]);
+    f(upper);
+  }
+}
+
+// Asks for the lines segment j's value reads: its point and the next, and
+// either its power coefficients or both tangents, and its knots.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void prefetch_segment(HermiteView<L, T, Q> const& v, std::size_t j) noexcept {
+  auto const both_ends = [](auto const* first) {
+    prefetch(first);
+    prefetch(reinterpret_cast<char const*>(first + 2) - 1);
+  };
+  both_ends(&v.points[j]);
+  if (!v.power.empty()) {
+    prefetch(&v.power[j]);
+    prefetch(reinterpret_cast<char const*>(&v.power[j] + 1) - 1);
+  } else {
+    both_ends(&v.tangents[j]);
+  }
+  if (!v.index.unit()) {
+    prefetch(&v.knots[j]);
+  }
+}
+
+// The values at x_at(0 .. count-1), which do not decrease, lie in
+// [t_min, t_max) and start in segment j (left on the last one's segment),
+// each on its own: a cursor steps along the knots, and jumps through the
+// lookup past segments without a parameter.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q, typename At>
+void each_in_order(HermiteView<L, T, Q> const& v, At&& x_at, std::size_t count,
+                   glm::vec<L, T, Q>* out, std::size_t& j) noexcept {
+  std::size_t const last = v.segment_count() - 1;
+  std::span<T const> const k = v.knots;
+  for (std::size_t i = 0; i < count; ++i) {
+    T const x = x_at(i);
+    if (!(x < k[j + 1])) {
+      j = j + 1 < last && x < k[j + 2] ? j + 1 : v.index.find(k, x);
+    }
+    out[i] = evaluate_in<Order>(v, j, x);
+  }
+}
+
+// Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
+// the first in segment j: each segment's run through the vectorized kernel,
+// or, where the segments hold fewer than four samples on average, each
+// sample on its own (a segment's set-up then costs more than its samples).
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin,
+                   std::size_t end, std::size_t j, glm::vec<L, T, Q>* out) noexcept {
+  std::span<T const> const k = v.knots;
+  auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
+  std::size_t const last = v.segment_count() - 1;
+  if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
+    each_in_order<Order>(v, [&](std::size_t i) { return at(begin + i); }, end - begin,
+                         out + begin, j);
+    return;
+  }
+  for (; j <= last && begin < end; ++j) {
+    std::size_t stop = end;
+    if (j < last) {
+      // First sample at or past knot j + 1, from an estimate corrected
+      // with the same arithmetic `at` uses.
+      T const knot = k[j + 1];
+      T const guess = std::ceil((knot - x0) / step);
+      stop = guess >= T(end) ? end : (guess > T(0) ? static_cast<std::size_t>(guess) : 0);
+      stop = detail::larger(stop, begin);
+      while (stop > begin && at(stop - 1) >= knot) {
+        --stop;
+      }
+      while (stop < end && at(stop) < knot) {
+        ++stop;
+      }
+    }
+    if (stop > begin) {
+      with_power(v, j, [&](std::array<glm::vec<L, T, Q>, 3> const& upper) {
+        evaluate_segment<Order>(v.points[j], upper, k[j], k[j + 1], x0, step, begin, stop, end,
+                                out);
+      });
+    }
+    begin = stop;
+  }
+}
+
+// out.size() values evenly spaced over [t_min, t_max], the last exactly at t_max.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void sample(HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q>> out) noexcept {
+  std::size_t const n = out.size();
+  if (n == 0) {
+    return;
+  }
+  if (v.knots.empty() || n == 1) {
+    out[0] = v.knots.empty() ? glm::vec<L, T, Q>(quiet_nan<T>())
+                             : derivative<Order>(v, v.knots.front());
+    detail::fill(out.begin() + 1, out.end(), glm::vec<L, T, Q>(quiet_nan<T>()));
+    return;
+  }
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  sample_inside<Order>(v, lo, (hi - lo) / T(n - 1), 0, n - 1, 0, out.data());
+  out[n - 1] = evaluate_in<Order>(v, v.segment_count() - 1, hi);
+}
+
+// out.size() values at x0 + i (x1 - x0) / (n - 1), the last exactly at x1:
+// the samples inside [t_min, t_max) segment by segment, as `sample` does,
+// the others (and every sample of a descending or non-finite range) one by one.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void sample(HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q>> out, T x0,
+            T x1) noexcept {
+  std::size_t const n = out.size();
+  if (n == 0) {
+    return;
+  }
+  if (v.knots.empty() || n == 1) {
+    out[0] = derivative<Order>(v, x0);
+    detail::fill(out.begin() + 1, out.end(), glm::vec<L, T, Q>(quiet_nan<T>()));
+    return;
+  }
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  T const step = (x1 - x0) / T(n - 1);
+  // The first sample is x0 itself, even where 0 * step is NaN (x1 infinite).
+  auto const at = [&](std::size_t i) { return i == 0 ? x0 : x0 + T(i) * step; };
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  if (step > T(0) && std::isfinite(step) && std::isfinite(x0)) {
+    // The samples in [lo, hi): at() is monotonic, so two binary searches.
+    auto const first_at_least = [&](T bound) {
+      std::size_t a = 0;
+      std::size_t b = n - 1;
+      while (a < b) {
+        std::size_t const m = a + (b - a) / 2;
+        if (at(m) < bound) {
+          a = m + 1;
+        } else {
+          b = m;
+        }
+      }
+      return a;
+    };
+    begin = first_at_least(lo);
+    end = detail::larger(begin, first_at_least(hi));
+  }
+  for (std::size_t i = 0; i < begin; ++i) {
+    out[i] = derivative<Order>(v, at(i));
+  }
+  if (end > begin) {
+    sample_inside<Order>(v, x0, step, begin, end, v.index.find(v.knots, at(begin)), out.data());
+  }
+  for (std::size_t i = end; i + 1 < n; ++i) {
+    out[i] = derivative<Order>(v, at(i));
+  }
+  out[n - 1] = derivative<Order>(v, x1);
+}
+
+// True when xs[0 .. sorted_block-1] do not decrease (and none is NaN): a
+// count of the steps down, of fixed length, so that it vectorizes and its
+// loop is predicted.
+template <scalar T>
+[[nodiscard]] bool in_order(T const* xs) noexcept {
+  std::size_t up = 0;
+  for (std::size_t b = 0; b + 1 < sorted_block; ++b) {
+    up += static_cast<std::size_t>(xs[b] <= xs[b + 1]);
+  }
+  return up == sorted_block - 1;
+}
+
+// sorted_block parameters that run in order inside [knots[j], t_max): the
+// runs' ends found all at once, each from a count of the block's parameters
+// below a knot (branch-free and vectorized), and each run through the
+// vectorized kernel; over more than a segment in four parameters, each
+// parameter from the cursor instead. j is left on the block's last segment.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<L, T, Q>* out,
+                           std::size_t& j) noexcept {
+  std::span<T const> const k = v.knots;
+  std::size_t const j_end = v.index.find(k, xs[sorted_block - 1]);
+  if (j_end - j > sorted_block / 4) {
+    each_in_order<Order>(v, [xs](std::size_t b) { return xs[b]; }, sorted_block, out, j);
+    return;
+  }
+  std::size_t s = 0;
+  for (std::size_t segment = j; segment <= j_end; ++segment) {
+    std::size_t e = sorted_block;
+    if (segment < j_end) {
+      T const knot = k[segment + 1];
+      e = 0;
+      for (std::size_t b = 0; b < sorted_block; ++b) {
+        e += static_cast<std::size_t>(xs[b] < knot);
+      }
+    }
+    if (e > s) {
+      // Rounded up to whole vectors inside the block: the block's later
+      // runs overwrite the values past e, computed at their parameters.
+      with_power(v, segment, [&](std::array<glm::vec<L, T, Q>, 3> const& upper) {
+        evaluate_run<Order>(v.points[segment], upper, k[segment], k[segment + 1], xs + s,
+                            whole_chunks<T>(s, e, sorted_block) - s, out + s);
+      });
+      s = e;
+    }
+  }
+  j = j_end;
+}
+
+// Parameters begin..end-1, in any order, through the prefetching pipeline;
+// xs has n parameters (the pipeline looks ahead up to n).
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
+                        std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+  constexpr auto outside_domain = std::numeric_limits<std::size_t>::max();
+  static_assert((segment_ahead & (segment_ahead - 1)) == 0);
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  bool const buckets = !v.index.unit();
+  // The segment of parameter i, its data asked for; outside_domain elsewhere.
+  auto const locate = [&](std::size_t i) {
+    T const x = xs[i];
+    if (!(x >= lo && x <= hi)) [[unlikely]] {
+      return outside_domain;
+    }
+    std::size_t const s = v.index.find(v.knots, x);
+    prefetch_segment(v, s);
+    return s;
+  };
+  if (buckets) {
+    for (std::size_t i = begin; i < detail::smaller(begin + bucket_ahead, n); ++i) {
+      prefetch(v.index.bucket_address(xs[i]));
+    }
+  }
+  std::array<std::size_t, segment_ahead> ring{};
+  for (std::size_t i = begin; i < detail::smaller(begin + segment_ahead, end); ++i) {
+    ring[i % segment_ahead] = locate(i);
+  }
+  for (std::size_t i = begin; i < end; ++i) {
+    if (buckets && i + bucket_ahead < n) {
+      prefetch(v.index.bucket_address(xs[i + bucket_ahead]));
+    }
+    std::size_t const s = ring[i % segment_ahead];
+    if (i + segment_ahead < end) {
+      ring[i % segment_ahead] = locate(i + segment_ahead);
+    }
+    out[i] = s != outside_domain ? evaluate_in<Order>(v, s, xs[i]) : outside<Order>(v, xs[i]);
+  }
+}
+
+// The values at xs: block by block of sorted_block parameters, a block in
+// order inside the domain streamed from the cursor, the others scattered.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate(HermiteView<L, T, Q> const& v, std::span<T const> xs,
+              std::span<glm::vec<L, T, Q>> out) noexcept {
+  if (v.knots.empty()) {
+    detail::fill(out.begin(), out.end(), glm::vec<L, T, Q>(quiet_nan<T>()));
+    return;
+  }
+  std::size_t const n = xs.size();
+  T const* const x = xs.data();
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  std::size_t j = 0;  // the cursor: the segment of the last sorted block's last parameter
+  auto const streams = [&](std::size_t i) {
+    return i + sorted_block <= n && x[i] >= lo && x[i + sorted_block - 1] < hi &&
+           in_order(x + i);
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    if (streams(i)) {
+      if (!(x[i] >= v.knots[j] && x[i] < v.knots[j + 1])) {
+        j = v.index.find(v.knots, x[i]);
+      }
+      evaluate_sorted_block<Order>(v, x + i, out.data() + i, j);
+      i += sorted_block;
+      continue;
+    }
+    // Scattered up to the next block that streams (or to the end).
+    std::size_t e = detail::smaller(i + sorted_block, n);
+    while (e < n && !streams(e)) {
+      e = detail::smaller(e + sorted_block, n);
+    }
+    evaluate_scattered<Order>(v, x, i, e, n, out.data());
+    i = e;
+  }
+}
+
+}  // namespace detail
+CRSPLINE_NAMESPACE_END

@@ -1,0 +1,233 @@
+/// @file
+/// @brief Single-point evaluation of a piecewise cubic Hermite curve, as free functions over
+/// `HermiteView`, the read-only view of what evaluation reads.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+
+#include "../concepts.hpp"
+#include "../config.hpp"
+#include "../options.hpp"
+#include "algorithm.hpp"
+#include "glm_vectors.hpp"
+#include "power_form.hpp"
+#include "segment_lookup.hpp"
+
+CRSPLINE_NAMESPACE_BEGIN
+namespace detail {
+
+// What evaluation reads: segment j runs from points[j] to points[j + 1] (to
+// points[0] for the closing segment of a loop) over [knots[j], knots[j + 1]],
+// with derivatives tangents[j] at its start and in_tangents[j + 1] at its end
+// with respect to the curve parameter. `power` holds each segment's power
+// coefficients a1..a3 (a0 is its point) in the in-cache layout and is empty
+// in the compact one, where evaluation makes them from the Hermite data.
+// Empty spans (no knots) evaluate to NaN.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct HermiteView {
+  using vec_type = glm::vec<L, T, Q>;
+  using Power = std::array<vec_type, 3>;
+
+  std::span<vec_type const> points;
+  std::span<vec_type const> tangents;
+  std::span<vec_type const> in_tangents;
+  std::span<Power const> power;
+  std::span<T const> knots;
+  KnotIndex<T> index;
+  bool closed = false;
+  Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
+  Extrapolation after = Extrapolation::clamp;
+
+  [[nodiscard]] std::size_t segment_count() const noexcept {
+    return knots.empty() ? 0 : knots.size() - 1;
+  }
+  // The point segment j ends at.
+  [[nodiscard]] std::size_t next(std::size_t j) const noexcept {
+    return j + 1 == points.size() ? 0 : j + 1;
+  }
+  // Knot j, without reading it on the knots 0, 1, 2, ...: one cache miss
+  // fewer for a random parameter on a long uniform curve.
+  [[nodiscard]] T knot(std::size_t j) const noexcept { return index.unit() ? T(j) : knots[j]; }
+};
+
+template <scalar T>
+[[nodiscard]] constexpr T quiet_nan() noexcept {
+  return std::numeric_limits<T>::quiet_NaN();
+}
+
+// Segment j's Hermite controls on its unit parameter, p0, m0, p1, m1: the
+// tangents times the knot interval (the chain rule). j is clamped to the
+// last segment; there must be one.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::array<glm::vec<L, T, Q>, 4> controls(HermiteView<L, T, Q> const& v,
+                                                        std::size_t j) noexcept {
+  j = detail::smaller(j, v.knots.size() - 2);
+  std::size_t const next = v.next(j);
+  T const h = v.knots[j + 1] - v.knots[j];
+  return {v.points[j], h * v.tangents[j], v.points[next], h * v.in_tangents[next]};
+}
+
+// Segment j's a1..a3, of interval h: read back in the in-cache layout, made
+// by the same arithmetic (hermite_to_power) in the compact one, so both
+// layouts give the same values.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::array<glm::vec<L, T, Q>, 3> upper_power(HermiteView<L, T, Q> const& v,
+                                                           std::size_t j, T h) noexcept {
+  if (!v.power.empty()) {
+    return v.power[j];
+  }
+  std::size_t const next = v.next(j);
+  PowerSegment<L, T, Q> const a =
+      hermite_to_power(v.points[j], h * v.tangents[j], v.points[next], h * v.in_tangents[next]);
+  return {a[1], a[2], a[3]};
+}
+
+// Segment j's value at parameter x (already in the domain): the unit
+// derivative divided by h^Order, the chain rule. Power form is exact at
+// t = 0; t = 1 only happens at t_max, where the end point is returned as
+// given so that the curve passes exactly through it. The third derivative
+// does not depend on x, so NaN is passed on by hand. On the knots 0, 1, 2,
+// ... the interval is 1 and divides nothing.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> evaluate_in(HermiteView<L, T, Q> const& v, std::size_t j,
+                                            T x) noexcept {
+  bool const unit = v.index.unit();
+  T const k0 = v.knot(j);
+  T const k1 = v.knot(j + 1);
+  T const h = k1 - k0;
+  if constexpr (Order == 0) {
+    if (x == k1) [[unlikely]] {
+      return v.points[v.next(j)];
+    }
+  }
+  if constexpr (Order == 3) {
+    if (std::isnan(x)) [[unlikely]] {
+      return glm::vec<L, T, Q>(quiet_nan<T>());
+    }
+  }
+  T const t = unit ? x - k0 : (x - k0) / h;
+  glm::vec<L, T, Q> const value = evaluate_power<Order>(v.points[j], upper_power(v, j, h), t);
+  if constexpr (Order == 0) {
+    return value;
+  } else {
+    return unit ? value : chain_rule<Order>(value, h);
+  }
+}
+
+// p + s d, where a zero component of d stays p's even when s is infinite.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> along_tangent(glm::vec<L, T, Q> const& p,
+                                              glm::vec<L, T, Q> const& d, T s) noexcept {
+  glm::vec<L, T, Q> out = p;
+  for (glm::length_t c = 0; c < L; ++c) {
+    if (d[c] != T(0)) {
+      out[c] += s * d[c];
+    }
+  }
+  return out;
+}
+
+// The cycling modes: x = a + k P + r with r in [0, P), read at a + r
+// (cycle, cycle_offset, and oscillate on even laps) or at b - r
+// (oscillate on odd laps, where odd derivatives change sign).
+// An infinite x has no lap and gives NaN.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> repeated(HermiteView<L, T, Q> const& v, T x,
+                                         Extrapolation mode) noexcept {
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  T const offset = x - lo;
+  if (!std::isfinite(offset)) {
+    return glm::vec<L, T, Q>(quiet_nan<T>());
+  }
+  auto const [laps, r] = whole_laps(offset, hi - lo);
+  bool const backwards = mode == Extrapolation::oscillate && std::fmod(laps, T(2)) != T(0);
+  T const at = backwards ? hi - r : detail::smaller(lo + r, hi);
+  glm::vec<L, T, Q> value = evaluate_in<Order>(v, v.index.find(v.knots, at), at);
+  if (backwards && Order % 2 == 1) {
+    value = -value;
+  }
+  if constexpr (Order == 0) {
+    if (mode == Extrapolation::cycle_offset) {
+      value += laps * (v.points[v.points.size() - 1] - v.points[0]);
+    }
+  }
+  return value;
+}
+
+// The value at x outside [t_min, t_max] (or NaN): a loop wraps, an open
+// curve follows its extrapolation on that side. Out of line: the rare path.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] [[gnu::noinline]] glm::vec<L, T, Q> outside(HermiteView<L, T, Q> const& v,
+                                                          T x) noexcept {
+  using vec_type = glm::vec<L, T, Q>;
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  if (std::isnan(x)) {
+    return vec_type(quiet_nan<T>());
+  }
+  if (v.closed) {
+    T const w = outside_domain(x, lo, hi, true);
+    return evaluate_in<Order>(v, v.index.find(v.knots, w), w);
+  }
+  bool const low = x < lo;
+  T const end = low ? lo : hi;
+  std::size_t const end_segment = low ? 0 : v.segment_count() - 1;
+  switch (low ? v.before : v.after) {
+    case Extrapolation::linear:
+      if constexpr (Order == 0) {
+        return along_tangent(evaluate_in<0>(v, end_segment, end),
+                             evaluate_in<1>(v, end_segment, end), x - end);
+      } else if constexpr (Order == 1) {
+        return evaluate_in<1>(v, end_segment, end);
+      } else {
+        return vec_type(T(0));
+      }
+    case Extrapolation::cycle:
+    case Extrapolation::cycle_offset:
+    case Extrapolation::oscillate:
+      return repeated<Order>(v, x, low ? v.before : v.after);
+    case Extrapolation::clamp:
+    default:
+      if constexpr (Order == 0) {
+        return v.points[low ? 0 : v.points.size() - 1];
+      } else {
+        return vec_type(T(0));
+      }
+  }
+}
+
+// The Order-th derivative at any x: one lookup inside the domain.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> derivative(HermiteView<L, T, Q> const& v, T x) noexcept {
+  if (v.knots.empty()) {
+    return glm::vec<L, T, Q>(quiet_nan<T>());
+  }
+  if (x >= v.knots.front() && x <= v.knots.back()) [[likely]] {
+    return evaluate_in<Order>(v, v.index.find(v.knots, x), x);
+  }
+  return outside<Order>(v, x);
+}
+
+// Position and derivatives 1 to 3 at x from one lookup.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::array<glm::vec<L, T, Q>, 4> derivatives(HermiteView<L, T, Q> const& v,
+                                                           T x) noexcept {
+  if (v.knots.empty() || std::isnan(x)) {
+    glm::vec<L, T, Q> const nan(quiet_nan<T>());
+    return {nan, nan, nan, nan};
+  }
+  if (!(x >= v.knots.front() && x <= v.knots.back())) [[unlikely]] {
+    return {outside<0>(v, x), outside<1>(v, x), outside<2>(v, x), outside<3>(v, x)};
+  }
+  std::size_t const j = v.index.find(v.knots, x);
+  return {evaluate_in<0>(v, j, x), evaluate_in<1>(v, j, x), evaluate_in<2>(v, j, x),
+          evaluate_in<3>(v, j, x)};
+}
+
+}  // namespace detail
+CRSPLINE_NAMESPACE_END
