@@ -13,7 +13,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -177,25 +179,34 @@ void glm_catmull_rom_random(benchmark::State& state) {
 
 // ---- Floors: the bytes evaluation reads, and nothing done with them --------
 
-// Arrays laid out as a curve of n points holds what evaluation reads: the
-// points and each segment's three power coefficients a1..a3 (48 bytes a
-// segment for vec3 float), with huge pages as the curve asks for them.
+// Arrays laid out as a curve of n points holds what evaluation reads, with
+// huge pages as the curve asks for them: in the in-cache layout the points
+// and each segment's three power coefficients a1..a3 (48 bytes a segment for
+// vec3 float), in the compact one (from detail::compact_from_points points)
+// the points and the tangents (24 bytes).
 template <typename V>
 struct EvaluationBytes {
+  bool compact;
   std::vector<V> points;
-  std::vector<std::array<V, 3>> upper;
+  std::vector<V> rest;  // a1..a3 of each segment, or the tangents
 
-  explicit EvaluationBytes(std::size_t n) : points(make_points<V>(n)), upper(n) {
+  explicit EvaluationBytes(std::size_t n)
+      : compact(crspline::detail::layout_for(n) == crspline::detail::Layout::compact),
+        points(make_points<V>(n)),
+        rest(compact ? n : 3 * n) {
     crspline::detail::advise_huge_pages(points.data(), points.size() * sizeof(V));
-    crspline::detail::advise_huge_pages(upper.data(), upper.size() * sizeof(upper[0]));
-    for (std::size_t j = 0; j < n; ++j) {
-      upper[j] = {points[j], -points[j], points[j]};
+    crspline::detail::advise_huge_pages(rest.data(), rest.size() * sizeof(V));
+    for (std::size_t j = 0; j < rest.size(); ++j) {
+      rest[j] = j % 2 == 0 ? points[j % n] : -points[j % n];
     }
   }
 
   // Segment j's bytes, summed.
   [[nodiscard]] V read(std::size_t j) const noexcept {
-    return points[j] + upper[j][0] + upper[j][1] + upper[j][2];
+    if (compact) {
+      return points[j] + points[j + 1] + rest[j] + rest[j + 1];
+    }
+    return points[j] + rest[3 * j] + rest[3 * j + 1] + rest[3 * j + 2];
   }
 };
 
@@ -241,7 +252,7 @@ void sample_read_floor(benchmark::State& state) {
   std::vector<V> out(kSamples);
   for (auto _ : state) {
     Word x = xor_words(&bytes.points[0][0], bytes.points.size() * L);
-    x ^= xor_words(&bytes.upper[0][0][0], bytes.upper.size() * 3 * L);
+    x ^= xor_words(&bytes.rest[0][0], bytes.rest.size() * L);
     benchmark::DoNotOptimize(x);
     store_lerps(out);
     benchmark::DoNotOptimize(out.data());
@@ -353,6 +364,48 @@ void crspline_single_point(benchmark::State& state, typename V::value_type alpha
   finish(state, kSamples);
 }
 
+// ---- The two layouts, and the scattered pipeline's prefetch distances -------
+// (vec3 float only: they choose detail::compact_from_points and the distances)
+
+// Random single positions on one curve held in the given layout.
+void layout_single_random(benchmark::State& state, crspline::detail::Layout layout, float alpha) {
+  auto const base = make_curve<glm::vec3>(static_cast<std::size_t>(state.range(0)), alpha);
+  auto const curve = crspline::detail::with_layout(base.to_hermite(), layout);
+  auto const xs = random_parameters<float>(curve.t_min(), curve.t_max(), false);
+  std::vector<glm::vec3> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = curve.position(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
+// A curve's evaluation view, which a derived class may see.
+struct Exposed : crspline::HermiteCurve<3, float> {
+  explicit Exposed(crspline::HermiteCurve<3, float> curve)
+      : crspline::HermiteCurve<3, float>(std::move(curve)) {}
+  [[nodiscard]] auto const& view() { return this->core().view(); }
+};
+
+// The scattered pipeline alone, with the given distances (in parameters).
+template <std::size_t BucketAhead, std::size_t SegmentAhead>
+void scattered_distances(benchmark::State& state, float alpha) {
+  Exposed curve(make_curve<glm::vec3>(static_cast<std::size_t>(state.range(0)), alpha).to_hermite());
+  auto const xs = random_parameters<float>(curve.t_min(), curve.t_max(), false);
+  std::vector<glm::vec3> out(kSamples);
+  auto const& view = curve.view();
+  for (auto _ : state) {
+    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead>(
+        view, xs.data(), 0, kSamples, kSamples, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 template <typename V>
 void pchip_sample(benchmark::State& state) {
   auto const curve = make_pchip<V>(static_cast<std::size_t>(state.range(0)));
@@ -379,6 +432,43 @@ void pchip_single_point_random(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   finish(state, kSamples);
+}
+
+void register_layouts() {
+  using crspline::detail::Layout;
+  auto const sizes = [](benchmark::internal::Benchmark* b) {
+    for (std::int64_t n : {1024, 4096, 8192, 16384, 32768, 65536, 262144, 1048576}) {
+      b->Arg(n);
+    }
+    b->Unit(benchmark::kMillisecond);
+  };
+  for (auto const& [name, layout] :
+       {std::pair{"in_cache", Layout::in_cache}, std::pair{"compact", Layout::compact}}) {
+    for (auto const& [kind, alpha] : {std::pair{"uniform", 0.0F}, std::pair{"centripetal", 0.5F}}) {
+      sizes(benchmark::RegisterBenchmark(
+          (std::string("layout_single_random_") + kind + "/" + name).c_str(),
+          [layout = layout, alpha = alpha](benchmark::State& s) {
+            layout_single_random(s, layout, alpha);
+          }));
+    }
+  }
+  auto const distances = [](benchmark::internal::Benchmark* b) {
+    b->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
+  };
+#define CRSPLINE_DISTANCES(B, S)                                                                \
+  distances(benchmark::RegisterBenchmark("scattered_centripetal/bucket" #B "_segment" #S,      \
+                                         [](benchmark::State& s) {                            \
+                                           scattered_distances<B, S>(s, 0.5F);                \
+                                         }));                                                 \
+  distances(benchmark::RegisterBenchmark("scattered_uniform/bucket" #B "_segment" #S,          \
+                                         [](benchmark::State& s) { scattered_distances<B, S>(s, 0.0F); }))
+  CRSPLINE_DISTANCES(0, 0);  // nothing asked for ahead of its use
+  CRSPLINE_DISTANCES(16, 8);
+  CRSPLINE_DISTANCES(32, 16);
+  CRSPLINE_DISTANCES(64, 16);
+  CRSPLINE_DISTANCES(64, 32);
+  CRSPLINE_DISTANCES(128, 64);
+#undef CRSPLINE_DISTANCES
 }
 
 template <typename V>
@@ -425,6 +515,9 @@ void register_all(char const* name) {
       ("evaluate_sorted_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_evaluate<V>(s, T(0.5), true); }));
   sizes(benchmark::RegisterBenchmark(
+      ("evaluate_random_uniform" + suffix).c_str(),
+      [](benchmark::State& s) { crspline_evaluate<V>(s, T(0), false); }));
+  sizes(benchmark::RegisterBenchmark(
       ("evaluate_random_centripetal" + suffix).c_str(),
       [](benchmark::State& s) { crspline_evaluate<V>(s, T(0.5), false); }));
   sizes(benchmark::RegisterBenchmark(
@@ -445,6 +538,7 @@ void register_all(char const* name) {
 
 int main(int argc, char** argv) {
   register_all<glm::vec3>("vec3");
+  register_layouts();
   register_all<glm::dvec3>("dvec3");
   register_all<glm::vec2>("vec2");
   register_all<glm::vec4>("vec4");

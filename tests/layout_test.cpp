@@ -189,6 +189,24 @@ TEST_CASE("Curves take the compact layout from compact_from_points points on, wi
     INFO("n " << n);
     CHECK((layout_of(curve) == Layout::compact) == (n >= limit));
     check_all_orders(curve, rng, 4000);
+    // Scattered batches on a curve this large go through the prefetching
+    // pipeline: parameters outside the domain and NaN among them give what
+    // single calls give.
+    std::vector<float> xs;
+    std::uniform_real_distribution<float> wide(curve.t_min() - 50.0F, curve.t_max() + 50.0F);
+    for (int i = 0; i < 3000; ++i) {
+      xs.push_back(i % 97 == 0 ? NAN : wide(rng));
+    }
+    std::vector<glm::vec3> batch(xs.size());
+    curve.evaluate(xs, batch);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      glm::vec3 const single = curve.position(xs[i]);
+      bool const same = crspline::test::is_nan(single) ? crspline::test::is_nan(batch[i])
+                                                        : single == batch[i];
+      differ += same ? 0 : 1;
+    }
+    CHECK(differ == 0);
     // The other layout of the same curve agrees with it to the batch bound.
     HermiteCurve<3, float> const other = crspline::detail::with_layout(
         curve, n >= limit ? Layout::in_cache : Layout::compact);

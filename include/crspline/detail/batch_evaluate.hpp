@@ -7,10 +7,12 @@
 ///   average, one sample at a time from a cursor instead).
 /// - `evaluate`, block by block of 64 parameters: a block in order inside the domain streams
 ///   (each run inside one segment through the kernel, the cursor carried on); any other block
-///   is scattered, and a software pipeline keeps many lookups in flight: the bucket of the
-///   parameter `bucket_ahead` places on is prefetched, the segment of the one
-///   `segment_ahead` places on is found and its data prefetched, and the value of the current
-///   one is computed from data already asked for.
+///   is scattered. Scattered parameters on a curve in the caches (fewer than
+///   `pipeline_from_points` points) are evaluated one by one, as single calls; on a larger
+///   curve a software pipeline keeps many lookups in flight: the bucket of the parameter
+///   `bucket_ahead` places on is prefetched, the data of the segment the one `segment_ahead`
+///   places on can fall in is prefetched, and the value of the current one is computed from
+///   data already asked for.
 #pragma once
 
 #include <array>
@@ -29,10 +31,13 @@
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
-// The prefetch distances of the scattered pipeline, in parameters (chosen by
-// measurement: bench/README.md, "Batch prefetch distances").
+// The prefetch distances of the scattered pipeline, in parameters, and the
+// size from which scattered parameters go through it (below, the curve is in
+// the caches, and the pipeline's extra work costs more than it hides): chosen
+// by measurement (bench/README.md, "The core").
 inline constexpr std::size_t bucket_ahead = 32;
-inline constexpr std::size_t segment_ahead = 8;  // a power of two: the ring's size
+inline constexpr std::size_t segment_ahead = 16;
+inline constexpr std::size_t pipeline_from_points = 16384;
 inline constexpr std::size_t sorted_block = 64;
 
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
@@ -48,19 +53,20 @@ void with_power(HermiteView<L, T, Q> const& v, std::size_t j, F&& f) noexcept {
 }
 
 // Asks for the lines segment j's value reads: its point and the next, and
-// either its power coefficients or both tangents, and its knots.
+// either its power coefficients or both tangents, and its knots. Inlined,
+// as prefetch is (batch_kernels.hpp), or GCC drops it.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-void prefetch_segment(HermiteView<L, T, Q> const& v, std::size_t j) noexcept {
-  auto const both_ends = [](auto const* first) {
-    prefetch(first);
-    prefetch(reinterpret_cast<char const*>(first + 2) - 1);
-  };
-  both_ends(&v.points[j]);
+CRSPLINE_DETAIL_INLINE void prefetch_segment(HermiteView<L, T, Q> const& v,
+                                             std::size_t j) noexcept {
+  // The first and the last byte of each: a record may straddle two lines.
+  prefetch(&v.points[j]);
+  prefetch(reinterpret_cast<char const*>(&v.points[j] + 2) - 1);
   if (!v.power.empty()) {
     prefetch(&v.power[j]);
     prefetch(reinterpret_cast<char const*>(&v.power[j] + 1) - 1);
   } else {
-    both_ends(&v.tangents[j]);
+    prefetch(&v.tangents[j]);
+    prefetch(reinterpret_cast<char const*>(&v.tangents[j] + 2) - 1);
   }
   if (!v.index.unit()) {
     prefetch(&v.knots[j]);
@@ -246,44 +252,36 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
   j = j_end;
 }
 
-// Parameters begin..end-1, in any order, through the prefetching pipeline;
-// xs has n parameters (the pipeline looks ahead up to n).
-template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+// Parameters begin..end-1, in any order, through the prefetching pipeline,
+// whose three stages never wait on one another: the bucket of parameter
+// i + BucketAhead is asked for; from the bucket of i + SegmentAhead (asked
+// for earlier), the data of the first segment it can fall in; and the value
+// at i is computed from data asked for earlier, the lookup included. xs has
+// n parameters (the pipeline looks ahead up to n). The distances are
+// template parameters only so that the benchmarks can measure others.
+template <int Order, std::size_t BucketAhead = bucket_ahead, std::size_t SegmentAhead = segment_ahead,
+          glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
-  constexpr auto outside_domain = std::numeric_limits<std::size_t>::max();
-  static_assert((segment_ahead & (segment_ahead - 1)) == 0);
+  static_assert(BucketAhead >= SegmentAhead);
   T const lo = v.knots.front();
   T const hi = v.knots.back();
   bool const buckets = !v.index.unit();
-  // The segment of parameter i, its data asked for; outside_domain elsewhere.
-  auto const locate = [&](std::size_t i) {
-    T const x = xs[i];
-    if (!(x >= lo && x <= hi)) [[unlikely]] {
-      return outside_domain;
-    }
-    std::size_t const s = v.index.find(v.knots, x);
-    prefetch_segment(v, s);
-    return s;
-  };
-  if (buckets) {
-    for (std::size_t i = begin; i < detail::smaller(begin + bucket_ahead, n); ++i) {
-      prefetch(v.index.bucket_address(xs[i]));
-    }
-  }
-  std::array<std::size_t, segment_ahead> ring{};
-  for (std::size_t i = begin; i < detail::smaller(begin + segment_ahead, end); ++i) {
-    ring[i % segment_ahead] = locate(i);
+  // Written out in the loop, not as lambdas: GCC 12 drops a call whose only
+  // effect is a prefetch (batch_kernels.hpp).
+  std::size_t const warm = detail::smaller(begin + BucketAhead, n);
+  for (std::size_t i = begin; buckets && i < warm; ++i) {
+    prefetch(v.index.bucket_address(detail::clamp(xs[i], lo, hi)));
   }
   for (std::size_t i = begin; i < end; ++i) {
-    if (buckets && i + bucket_ahead < n) {
-      prefetch(v.index.bucket_address(xs[i + bucket_ahead]));
+    if (buckets && i + BucketAhead < n) {
+      prefetch(v.index.bucket_address(detail::clamp(xs[i + BucketAhead], lo, hi)));
     }
-    std::size_t const s = ring[i % segment_ahead];
-    if (i + segment_ahead < end) {
-      ring[i % segment_ahead] = locate(i + segment_ahead);
+    if (i + SegmentAhead < n) {
+      T const ahead = detail::clamp(xs[i + SegmentAhead], lo, hi);
+      prefetch_segment(v, v.index.first_candidate(ahead));
     }
-    out[i] = s != outside_domain ? evaluate_in<Order>(v, s, xs[i]) : outside<Order>(v, xs[i]);
+    out[i] = derivative<Order>(v, xs[i]);
   }
 }
 
@@ -320,7 +318,13 @@ void evaluate(HermiteView<L, T, Q> const& v, std::span<T const> xs,
     while (e < n && !streams(e)) {
       e = detail::smaller(e + sorted_block, n);
     }
-    evaluate_scattered<Order>(v, x, i, e, n, out.data());
+    if (v.points.size() >= pipeline_from_points) {
+      evaluate_scattered<Order>(v, x, i, e, n, out.data());
+    } else {
+      for (; i < e; ++i) {
+        out[i] = derivative<Order>(v, x[i]);
+      }
+    }
     i = e;
   }
 }

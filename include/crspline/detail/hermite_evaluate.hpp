@@ -75,7 +75,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // by the same arithmetic (hermite_to_power) in the compact one, so both
 // layouts give the same values.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] std::array<glm::vec<L, T, Q>, 3> upper_power(HermiteView<L, T, Q> const& v,
+[[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<glm::vec<L, T, Q>, 3> upper_power(HermiteView<L, T, Q> const& v,
                                                            std::size_t j, T h) noexcept {
   if (!v.power.empty()) {
     return v.power[j];
@@ -93,8 +93,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // does not depend on x, so NaN is passed on by hand. On the knots 0, 1, 2,
 // ... the interval is 1 and divides nothing.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] glm::vec<L, T, Q> evaluate_in(HermiteView<L, T, Q> const& v, std::size_t j,
-                                            T x) noexcept {
+[[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> evaluate_in(HermiteView<L, T, Q> const& v,
+                                                                   std::size_t j, T x) noexcept {
   bool const unit = v.index.unit();
   T const k0 = v.knot(j);
   T const k1 = v.knot(j + 1);
@@ -203,11 +203,20 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 
 // The Order-th derivative at any x: one lookup inside the domain.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] glm::vec<L, T, Q> derivative(HermiteView<L, T, Q> const& v, T x) noexcept {
+[[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> derivative(HermiteView<L, T, Q> const& v,
+                                                                  T x) noexcept {
   if (v.knots.empty()) {
     return glm::vec<L, T, Q>(quiet_nan<T>());
   }
   if (x >= v.knots.front() && x <= v.knots.back()) [[likely]] {
+    if (v.power.empty() && !v.index.unit()) {
+      // The compact lookup reads a knot before it knows the segment: the
+      // segment's points and tangents are asked for meanwhile, from the
+      // first segment the bucket allows (the answer's, or the line before).
+      std::size_t const guess = v.index.first_candidate(x);
+      __builtin_prefetch(&v.points[guess + 1]);
+      __builtin_prefetch(&v.tangents[guess + 1]);
+    }
     return evaluate_in<Order>(v, v.index.find(v.knots, x), x);
   }
   return outside<Order>(v, x);

@@ -32,10 +32,12 @@ namespace detail {
 // coefficients (hermite_to_power), made at build or at evaluation.
 enum class Layout : std::uint8_t { in_cache, compact };
 
-// Curves with more points than this take the compact layout. Chosen by
-// measurement (bench/README.md, "Layouts"): where random single positions
-// on the compact layout overtake those on the in-cache one.
-inline constexpr std::size_t compact_from_points = 16384;
+// Curves of this many points and more take the compact layout. Chosen by
+// measurement (bench/README.md, "The core"): on the machines measured, the
+// in-cache layout is as fast or faster at every size for single calls, and
+// the compact one as fast for batches past the caches, so the threshold is
+// the size from which a curve holds at most 32 bytes a point.
+inline constexpr std::size_t compact_from_points = 65536;
 
 [[nodiscard]] constexpr Layout layout_for(std::size_t points) noexcept {
   return points >= compact_from_points ? Layout::compact : Layout::in_cache;

@@ -90,3 +90,12 @@
 #else
 #  define CRSPLINE_DETAIL_NEON 0
 #endif
+
+// The hot path of every query (the lookup, the segment's value), inlined into
+// its caller: left to itself GCC 12 called it out of line once the two
+// layouts' paths were in it, which halved the speed of single positions.
+#if defined(__GNUC__) || defined(__clang__)
+#  define CRSPLINE_DETAIL_INLINE [[gnu::always_inline]] inline
+#else
+#  define CRSPLINE_DETAIL_INLINE inline
+#endif

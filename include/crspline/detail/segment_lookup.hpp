@@ -298,21 +298,30 @@ class KnotIndex {
     return starts_.empty() ? buckets_.size() : starts_.size();
   }
 
-  // The bucket x falls in, for prefetching ahead of find (null on the knots
-  // 0, 1, 2, ..., where find reads no memory).
-  [[nodiscard]] void const* bucket_address(T x) const noexcept {
+  // For prefetching ahead of find, for x in [k0, kn]: the bucket x falls in
+  // (null on the knots 0, 1, 2, ..., where find reads no memory), and, read
+  // from that bucket, the first segment x can be in (find's answer is it or
+  // one of the next few: their data lies on the same or the next lines).
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE void const* bucket_address(T x) const noexcept {
     if (unit_segments_ != 0) {
       return nullptr;
     }
-    T const u = (x - lo_) * scale_;
-    std::size_t const b = u >= T(0) ? bucket_index(u) : 0;
+    std::size_t const b = bucket_at(x);
     return starts_.empty() ? static_cast<void const*>(&buckets_[b])
                            : static_cast<void const*>(&starts_[b]);
+  }
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE std::size_t first_candidate(T x) const noexcept {
+    if (unit_segments_ != 0) {
+      return x >= T(0) && x < T(unit_segments_) ? static_cast<std::size_t>(x) : 0;
+    }
+    std::size_t const b = bucket_at(x);
+    return starts_.empty() ? buckets_[b].first : starts_[b];
   }
 
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
   // one at kn), the first for NaN.
-  [[nodiscard]] std::size_t find(std::span<T const> knots, T x) const noexcept {
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE std::size_t find(std::span<T const> knots,
+                                                        T x) const noexcept {
     if (unit_segments_ != 0) {
       if (!(x >= T(0))) {
         return 0;
@@ -353,6 +362,11 @@ class KnotIndex {
     auto const from = knots.begin() + static_cast<std::ptrdiff_t>(first) + 1;
     auto const to = from + static_cast<std::ptrdiff_t>(held);
     return first + static_cast<std::size_t>(detail::upper_bound(from, to, x) - from);
+  }
+
+  [[nodiscard]] std::size_t bucket_at(T x) const noexcept {
+    T const u = (x - lo_) * scale_;
+    return u >= T(0) ? bucket_index(u) : 0;
   }
 
   [[nodiscard]] std::size_t bucket_index(T u) const noexcept {
