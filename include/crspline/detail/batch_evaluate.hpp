@@ -43,7 +43,7 @@ inline constexpr std::size_t sorted_block = 64;
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
 // copy made from the Hermite data in the compact one.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename F>
-void with_power(HermiteView<L, T, Q> const& v, std::size_t j, F&& f) noexcept {
+CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_t j, F&& f) noexcept {
   if (!v.power.empty()) {
     f(v.power[j]);
   } else {
@@ -134,7 +134,8 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
 
 // out.size() values evenly spaced over [t_min, t_max], the last exactly at t_max.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void sample(HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q>> out) noexcept {
+void sample(HermiteView<L, T, Q> const& view, std::span<glm::vec<L, T, Q>> out) noexcept {
+  HermiteView<L, T, Q> const v = view;  // as in evaluate: no alias of the stores
   std::size_t const n = out.size();
   if (n == 0) {
     return;
@@ -155,8 +156,9 @@ void sample(HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q>> out) noe
 // the samples inside [t_min, t_max) segment by segment, as `sample` does,
 // the others (and every sample of a descending or non-finite range) one by one.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void sample(HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q>> out, T x0,
+void sample(HermiteView<L, T, Q> const& view, std::span<glm::vec<L, T, Q>> out, T x0,
             T x1) noexcept {
+  HermiteView<L, T, Q> const v = view;  // as in evaluate: no alias of the stores
   std::size_t const n = out.size();
   if (n == 0) {
     return;
@@ -288,8 +290,11 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
 // The values at xs: block by block of sorted_block parameters, a block in
 // order inside the domain streamed from the cursor, the others scattered.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void evaluate(HermiteView<L, T, Q> const& v, std::span<T const> xs,
+void evaluate(HermiteView<L, T, Q> const& view, std::span<T const> xs,
               std::span<glm::vec<L, T, Q>> out) noexcept {
+  // A local copy: the stores to out could alias the view's own scalars (its
+  // lookup's origin and scale), which would be reloaded after every value.
+  HermiteView<L, T, Q> const v = view;
   if (v.knots.empty()) {
     detail::fill(out.begin(), out.end(), glm::vec<L, T, Q>(quiet_nan<T>()));
     return;

@@ -73,8 +73,8 @@ inline constexpr std::size_t chunk_samples = 32 / sizeof(T);
 // The end of a run begin..stop-1 rounded up to whole chunks, where that stays
 // within `limit`: the samples past stop belong to later runs, which
 // overwrite them, and a run of a few samples then takes one or two vector
-// iterations instead of a scalar remainder (a quarter less time for
-// segments of 15 samples in a timing loop).
+// iterations instead of a scalar remainder, whose per-sample cost is the
+// vector loop's several times over.
 template <scalar T>
 [[nodiscard]] constexpr std::size_t whole_chunks(std::size_t begin, std::size_t stop,
                                                  std::size_t limit) noexcept {
@@ -403,9 +403,10 @@ template <scalar T>
 }
 
 // The same for caller-given parameters xs[0 .. count-1], all inside
-// [k0, k1): the run of a sorted batch that falls in one segment. (Rounded
-// up to whole chunks like evaluate_segment's, it measured no faster, and it
-// would compute on the caller's parameters past the run, whatever they are.)
+// [k0, k1): the run of a sorted batch that falls in one segment. Exactly
+// count values: the parameters past the run are the caller's and may lie
+// anywhere (evaluate_sorted_block rounds its runs up to whole chunks itself,
+// where the parameters past a run are its own block's).
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_run(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>, 3> const& upper, T k0,
                   T k1, T const* xs, std::size_t count, glm::vec<L, T, Q>* out) noexcept {

@@ -88,19 +88,28 @@ class HermiteStorage {
   // write.
   explicit HermiteStorage(Shape const& shape, std::size_t room = 0) : shape_(shape) {
     room_ = detail::larger(room, shape.points);
+    // Sections on max_align_t, or, in a block that builds stream to memory,
+    // on cache lines, so that streaming stores write whole lines.
     std::array<std::size_t, section_count> offset{};
-    std::size_t total = 0;
-    for_each_section([&]<Section S>() {
-      if (present(S)) {
-        offset[index(S)] = total;
-        total += rounded(room_for(S) * sizeof(element<S>));
-      }
-    });
-    // The block starts on a cache line, and so does every section (rounded):
-    // streaming stores then write whole lines.
-    block_ = ByteBlock(total + line - least);
+    auto const lay_out = [&](std::size_t align) {
+      std::size_t total = 0;
+      for_each_section([&]<Section S>() {
+        if (present(S)) {
+          offset[index(S)] = total;
+          total += (room_for(S) * sizeof(element<S>) + align - 1) / align * align;
+        }
+      });
+      return total;
+    };
+    std::size_t align = least;
+    std::size_t total = lay_out(align);
+    if (total >= stream_bytes) {
+      align = line;
+      total = lay_out(align);
+    }
+    block_ = ByteBlock(total + align - least);
     std::byte* const base =
-        block_.get() + (line - reinterpret_cast<std::uintptr_t>(block_.get()) % line) % line;
+        block_.get() + (align - reinterpret_cast<std::uintptr_t>(block_.get()) % align) % align;
     advise_huge_pages(base, total);
     for_each_section([&]<Section S>() {
       if (present(S)) {
@@ -175,12 +184,9 @@ class HermiteStorage {
  private:
   static constexpr std::size_t line = 64;
   static constexpr std::size_t least = alignof(std::max_align_t);
-  static_assert(alignof(vec_type) <= line && alignof(Bucket) <= line);
+  static_assert(alignof(vec_type) <= least && alignof(Bucket) <= least && line % least == 0);
 
   static constexpr std::size_t index(Section s) noexcept { return static_cast<std::size_t>(s); }
-  static constexpr std::size_t rounded(std::size_t bytes) noexcept {
-    return (bytes + line - 1) / line * line;
-  }
 
   template <typename F>
   static void for_each_section(F&& f) {

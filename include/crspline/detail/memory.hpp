@@ -92,7 +92,8 @@ using Buffer = std::vector<T, Allocator<T>>;
 // back (the segments' coefficients and the points' copy where the segments
 // take this much, the lookup's grid where it does) are streamed to
 // memory (stream_copy): past the caches, stores that read each line first
-// cost twice the traffic; below, the block is better left in the caches.
+// move each line twice (in, then out); below, the block is better left in
+// the caches.
 inline constexpr std::size_t stream_bytes = std::size_t(4) << 20;
 
 // Copies `bytes` bytes from src to dst, the whole 64-byte lines of dst with

@@ -92,8 +92,9 @@
 #endif
 
 // The hot path of every query (the lookup, the segment's value), inlined into
-// its caller: left to itself GCC 12 called it out of line once the two
-// layouts' paths were in it, which halved the speed of single positions.
+// its caller: left to itself GCC 12 calls it out of line once both layouts'
+// paths are in it, and a call per query costs as much as the query in the
+// caches.
 #if defined(__GNUC__) || defined(__clang__)
 #  define CRSPLINE_DETAIL_INLINE [[gnu::always_inline]] inline
 #else

@@ -46,9 +46,10 @@ void axis_range(std::array<T, 4> const& p, T& low, T& high) noexcept {
 // (the convex hull property): exact on every axis along which the segment
 // is monotone, wider where it turns back, and found with no roots. It is
 // widened by the rounding of the control points and of evaluated positions,
-// and kept finite. Written component by component: with GLM 0.9.9's
-// glm::min, glm::max and glm::abs it ran several times slower in a timing
-// loop where only SSE2 is enabled.
+// and kept finite. Written component by component: GLM 0.9.9's glm::min,
+// glm::max and glm::abs go through its generic function-per-component
+// machinery, which the compiler does not fold into min/max instructions
+// where only SSE2 is enabled.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void hull_box(PowerSegment<L, T, Q> const& a, glm::vec<L, T, Q>& lo,
               glm::vec<L, T, Q>& hi) noexcept {

@@ -117,10 +117,10 @@ class KnotIndex {
   // bucket empty; each interior knot that falls in the block counted in its
   // bucket, from the last to the first so that the smallest one stays as the
   // bucket's knot; the counts summed into each bucket's first segment. (One
-  // pass that walks buckets and knots together mispredicts wherever the
-  // knots are uneven: twice the time on centripetal knots. The three passes
-  // over the whole grid, one after the other, cost three times as much on a
-  // million knots, whose grid outgrows the caches.)
+  // pass that walks buckets and knots together branches on the data and
+  // mispredicts wherever the knots are uneven; three passes over the whole
+  // grid, one after the other, read it from memory three times once it
+  // outgrows the caches.)
   KnotIndex(std::span<T const> knots, std::span<Bucket> buckets,
             bool known_integers = false) noexcept
       : buckets_(buckets) {
@@ -153,8 +153,8 @@ class KnotIndex {
       // bucket_of never decreases with i, so this block's knots follow on,
       // and a search finds where they end: galloping from the first, then
       // a binary search, so that it reads only knots near this block's (a
-      // binary search over all the knots left missed the cache at each of
-      // its steps on a million knots, and took a third of the grid's time).
+      // binary search over all the knots left misses the cache at each of
+      // its steps on a large curve).
       std::size_t const from = next;
       auto const in_block = [&](T k) { return bucket_of(k) < b1; };
       std::size_t low = from;  // knots before `low` are in the block
