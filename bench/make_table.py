@@ -3,6 +3,7 @@
 
     python3 bench/make_table.py bench/results/latest.json
     python3 bench/make_table.py --construction bench/results/construction.json
+    python3 bench/make_table.py --core bench/results/latest.json bench/results/construction.json
 
 Uses the median of the repetitions of every benchmark and divides it by the
 store-only kernel, by GLM's per-segment loop and by Boost.Math's catmull_rom
@@ -18,7 +19,7 @@ from collections import defaultdict
 ORDER = ["store_only", "sample_read_floor", "random_read_floor", "plain_loop", "glm_catmull_rom", "glm_catmull_rom_random",
          "boost_sequential", "boost_random",
          "sample_uniform", "sample_centripetal", "sample_derivative_uniform",
-         "evaluate_sorted_centripetal", "evaluate_random_centripetal",
+         "evaluate_sorted_centripetal", "evaluate_random_uniform", "evaluate_random_centripetal",
          "single_point_uniform", "single_point_random_uniform", "single_point_random_centripetal"]
 VECTORS = ["vec3", "dvec3", "vec2", "dvec2", "vec4", "dvec4"]
 
@@ -30,7 +31,11 @@ def load(path):
     for b in data["benchmarks"]:
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        kind, vector, n = b.get("run_name", b["name"]).split("/")
+        parts = b.get("run_name", b["name"]).split("/")
+        kind, vector, n = parts if len(parts) == 3 else (parts[0], "", "0")
+        if vector not in VECTORS:  # the layout and prefetch-distance families: --core
+            vector = "core"
+            kind = parts[0] + "/" + parts[1]
         table[vector][kind][int(n)] = b["items_per_second"]
     return data.get("context", {}), table
 
@@ -208,9 +213,94 @@ def print_construction(path):
         print()
 
 
+def construction_rates(path):
+    with open(path) as f:
+        data = json.load(f)
+    rate = defaultdict(dict)
+    heap = defaultdict(dict)
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        kind, n = b.get("run_name", b["name"]).split("/")
+        rate[kind][int(n)] = b["items_per_second"]
+        heap[kind][int(n)] = b.get("heap_bytes_per_segment", 0)
+    return rate, heap
+
+
+def print_core(results, construction):
+    """The targets of the core issue (#22), vec3 float, from one evaluation run and one
+    construction run, and the two layouts and the prefetch distances beside them."""
+    _, table = load(results)
+    rows = table["vec3"]
+    rate, heap = construction_rates(construction)
+    glm = rows["glm_catmull_rom_random"]
+
+    def line(label, value, goal, met):
+        print(f"| {label} | {value} | {goal} | {'met' if met else '**not met**'} |")
+
+    print("| target (vec3 float) | measured | goal | |")
+    print("| --- | ---: | ---: | --- |")
+    for n in sorted(rate.get("crspline_build", {})):
+        per_point = heap["crspline_build"][n] * (n - 1) / n
+        goal = 32 if n >= 65536 else 80
+        line(f"bytes held per control point, centripetal, N = {n:,}", f"{per_point:.1f}",
+             f"≤ {goal}", per_point <= goal)
+    for kind, goals in [("evaluate_random_uniform", {65536: 1.0, 1048576: 2.0}),
+                        ("evaluate_random_centripetal", {65536: 0.8, 1048576: 1.2})]:
+        for n, goal in goals.items():
+            r = rows[kind][n] / glm[n]
+            line(f"`{kind}` ÷ GLM's random loop, N = {n:,}", f"{r:.2f}", f"≥ {goal}", r >= goal)
+    for batch, single in [("evaluate_random_uniform", "single_point_random_uniform"),
+                          ("evaluate_random_centripetal", "single_point_random_centripetal")]:
+        for n in sorted(rows[batch]):
+            r = rows[batch][n] / rows[single][n]
+            line(f"`{batch}` ÷ a loop of `position`, N = {n:,}", f"{r:.2f}", "≥ 1.0", r >= 1.0)
+    for kind, goal in [("single_point_random_uniform", 0.8), ("single_point_random_centripetal", 0.5)]:
+        for n in sorted(rows[kind]):
+            r = rows[kind][n] / glm[n]
+            g = 1.2 if kind.endswith("uniform") and n <= 1024 else goal
+            line(f"`{kind}` ÷ GLM's random loop, N = {n:,}", f"{r:.2f}", f"≥ {g}", r >= g)
+    for kind in ["sample_uniform", "sample_centripetal"]:
+        for n in sorted(rows[kind]):
+            r = rows[kind][n] / rows["sample_read_floor"][n]
+            line(f"`{kind}` ÷ its layout's read floor, N = {n:,}", f"{r:.2f}", "≥ 0.67",
+                 r >= 1 / 1.5)
+    if "boost_build" in rate:
+        for n in sorted(rate["boost_build"]):
+            r = rate["crspline_build"][n] / rate["boost_build"][n]
+            line(f"`crspline_build` ÷ Boost.Math's constructor, N = {n:,}", f"{r:.2f}", "≥ 0.5",
+                 r >= 0.5)
+        sizes = sorted(rate["crspline_build"])
+        growth = rate["crspline_build"][sizes[0]] / rate["crspline_build"][sizes[-1]]
+        line(f"build cost per point, N = {sizes[-1]:,} ÷ N = {sizes[0]:,}", f"{growth:.2f}x",
+             "≤ 1.5x", growth <= 1.5)
+    print()
+    core = table.get("core", {})
+    layouts = sorted(k for k in core if k.startswith("layout_single"))
+    if layouts:
+        sizes = sorted(next(iter(core[layouts[0]].values())) and core[layouts[0]])
+        print("| random `position`, M/s | " + " | ".join(f"{n:,}" for n in sizes) + " |")
+        print("| --- |" + " ---: |" * len(sizes))
+        for k in layouts:
+            print(f"| {k.replace('layout_single_random_', '')} | " +
+                  " | ".join(f"{core[k][n] / 1e6:,.1f}" for n in sizes) + " |")
+        print()
+    distances = sorted(k for k in core if k.startswith("scattered"))
+    if distances:
+        sizes = sorted(core[distances[0]])
+        print("| scattered pipeline, M/s | " + " | ".join(f"{n:,}" for n in sizes) + " |")
+        print("| --- |" + " ---: |" * len(sizes))
+        for k in distances:
+            print(f"| {k} | " + " | ".join(f"{core[k][n] / 1e6:,.1f}" for n in sizes) + " |")
+        print()
+
+
 def main():
     if sys.argv[1] == "--construction":
         print_construction(sys.argv[2])
+        return
+    if sys.argv[1] == "--core":
+        print_core(sys.argv[2], sys.argv[3])
         return
     context, table = load(sys.argv[1])
     print(f"Machine: {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "

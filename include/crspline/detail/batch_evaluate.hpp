@@ -47,7 +47,8 @@ CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_
   if (!v.power.empty()) {
     f(v.power[j]);
   } else {
-    std::array<glm::vec<L, T, Q>, 3> const upper = upper_power(v, j, v.knots[j + 1] - v.knots[j]);
+    std::array<glm::vec<L, T, Q>, 3> upper;
+    write_upper_power(v, j, v.knots[j + 1] - v.knots[j], upper);
     f(upper);
   }
 }
@@ -304,9 +305,12 @@ void evaluate(HermiteView<L, T, Q> const& view, std::span<T const> xs,
   T const lo = v.knots.front();
   T const hi = v.knots.back();
   std::size_t j = 0;  // the cursor: the segment of the last sorted block's last parameter
+  // Three steps checked first turn most scattered blocks away before the
+  // whole count of in_order.
   auto const streams = [&](std::size_t i) {
     return i + sorted_block <= n && x[i] >= lo && x[i + sorted_block - 1] < hi &&
-           in_order(x + i);
+           x[i] <= x[i + 1] && x[i + sorted_block / 2 - 1] <= x[i + sorted_block / 2] &&
+           x[i + sorted_block - 2] <= x[i + sorted_block - 1] && in_order(x + i);
   };
   std::size_t i = 0;
   while (i < n) {

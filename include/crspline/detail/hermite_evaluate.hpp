@@ -86,6 +86,26 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return {a[1], a[2], a[3]};
 }
 
+// The same coefficients written axis by axis into `upper`, each value stored
+// as it is made: for the batch kernels, which load them from memory, and whose
+// wide loads wait on the narrow stores of a copy made from whole vectors
+// (store forwarding fails). For single values the whole-vector form above
+// stays in registers.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std::size_t j, T h,
+                                              std::array<glm::vec<L, T, Q>, 3>& upper) noexcept {
+  using axis = glm::vec<1, T, Q>;
+  std::size_t const next = v.next(j);
+  for (glm::length_t c = 0; c < L; ++c) {
+    PowerSegment<1, T, Q> const a =
+        hermite_to_power(axis(v.points[j][c]), axis(h * v.tangents[j][c]), axis(v.points[next][c]),
+                         axis(h * v.in_tangents[next][c]));
+    for (std::size_t k = 0; k < 3; ++k) {
+      upper[k][c] = a[k + 1].x;
+    }
+  }
+}
+
 // Segment j's value at parameter x (already in the domain): the unit
 // derivative divided by h^Order, the chain rule. Power form is exact at
 // t = 0; t = 1 only happens at t_max, where the end point is returned as

@@ -94,9 +94,12 @@ class KnotIndex {
   }
 
   // How many entries the compact form (one first segment a bucket, no knot
-  // copy: 4 bytes a segment) uses: one bucket per segment and the sentinel.
+  // copy: 4 bytes a segment) uses: a bucket per segment and the sentinel, less
+  // 128 buckets on a large curve, whose 512 bytes pay for the alignment of its
+  // storage's sections, so that a curve of vec3 float holds at most 32 bytes a
+  // point (a bucket then holds a knot or two more in 8,000).
   [[nodiscard]] static constexpr std::size_t start_count(std::size_t segments) noexcept {
-    return segments + 1;
+    return segments >= 16384 ? segments - 127 : segments + 1;
   }
 
   KnotIndex() = default;
@@ -200,8 +203,9 @@ class KnotIndex {
       unit_segments_ = segments;
       return;
     }
+    std::size_t const count = starts_.size() - 1;
     lo_ = knots.front();
-    scale_ = T(segments) / (knots.back() - knots.front());
+    scale_ = T(count) / (knots.back() - knots.front());
     std::size_t b = 0;
     for (std::size_t i = 1; i < segments; ++i) {
       std::size_t const at = bucket_of(knots[i]);
@@ -209,7 +213,7 @@ class KnotIndex {
         starts_[b] = static_cast<std::uint32_t>(i - 1);
       }
     }
-    for (; b <= segments; ++b) {
+    for (; b <= count; ++b) {
       starts_[b] = static_cast<std::uint32_t>(segments - 1);
     }
   }
