@@ -27,6 +27,7 @@ target_sources(
             include/crspline/config.hpp
             include/crspline/crspline.hpp
             include/crspline/cubic_spline.hpp
+            include/crspline/cursor.hpp
             include/crspline/error.hpp
             include/crspline/frames.hpp
             include/crspline/hermite_curve.hpp

@@ -434,6 +434,27 @@ void pchip_single_point_random(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// Forward playback: kSamples frames from t_min to t_max in order, each by
+// position(x, cursor) or by position(x): what a player calls every frame.
+void playback_forward(benchmark::State& state, bool with_cursor) {
+  auto const curve = make_curve<glm::vec3>(static_cast<std::size_t>(state.range(0)), 0.5F);
+  std::vector<float> xs(kSamples);
+  float const step = (curve.t_max() - curve.t_min()) / float(kSamples - 1);
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    xs[i] = curve.t_min() + float(i) * step;
+  }
+  std::vector<glm::vec3> out(kSamples);
+  for (auto _ : state) {
+    crspline::Cursor cursor;
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      out[i] = with_cursor ? curve.position(xs[i], cursor) : curve.position(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 void register_layouts() {
   using crspline::detail::Layout;
   auto const sizes = [](benchmark::internal::Benchmark* b) {
@@ -451,6 +472,16 @@ void register_layouts() {
             layout_single_random(s, layout, alpha);
           }));
     }
+  }
+  for (bool with_cursor : {true, false}) {
+    benchmark::RegisterBenchmark(
+        with_cursor ? "playback_forward/cursor" : "playback_forward/lookup",
+        [with_cursor](benchmark::State& s) { playback_forward(s, with_cursor); })
+        ->Arg(16)
+        ->Arg(1024)
+        ->Arg(65536)
+        ->Arg(1048576)
+        ->Unit(benchmark::kMillisecond);
   }
   auto const distances = [](benchmark::internal::Benchmark* b) {
     b->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);

@@ -285,6 +285,17 @@ def print_core(results, construction):
             print(f"| {k.replace('layout_single_random_', '')} | " +
                   " | ".join(f"{core[k][n] / 1e6:,.1f}" for n in sizes) + " |")
         print()
+    if "playback_forward/cursor" in core:
+        sizes = sorted(core["playback_forward/cursor"])
+        print("| forward playback, centripetal | " + " | ".join(f"{n:,}" for n in sizes) + " |")
+        print("| --- |" + " ---: |" * len(sizes))
+        for k in ["playback_forward/cursor", "playback_forward/lookup"]:
+            print(f"| {k.split('/')[1]}, M/s | " +
+                  " | ".join(f"{core[k][n] / 1e6:,.1f}" for n in sizes) + " |")
+        print("| cursor ÷ lookup | " + " | ".join(
+            f"{core['playback_forward/cursor'][n] / core['playback_forward/lookup'][n]:.2f}"
+            for n in sizes) + " |")
+        print()
     distances = sorted(k for k in core if k.startswith("scattered"))
     if distances:
         sizes = sorted(core[distances[0]])

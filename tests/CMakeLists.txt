@@ -38,6 +38,7 @@ add_executable(
   flatten_test.cpp
   geometry_test.cpp
   curve_errors_test.cpp
+  cursor_test.cpp
   hermite_segment_test.cpp
   frames_test.cpp
   measured_test.cpp

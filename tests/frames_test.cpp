@@ -166,3 +166,63 @@ TEST_CASE("Frame functions give NaN for NaN and on a moved-from curve", "[frames
   crspline::rotation_minimizing_frames(empty, frames);
   CHECK(std::isnan(frames[0].normal.x));
 }
+
+// Double reflection is linear in the carried normal, so frames started from
+// another normal are the default frames turned by one constant angle about
+// the tangent (a loop's seam correction is the same turn for both): the
+// upright frames checked against that, and their start against its definition.
+TEST_CASE("Frames started upright carry the up vector made perpendicular to the tangent",
+          "[frames]") {
+  std::vector<glm::dvec3> const rail{{0, 0, 0}, {4, 1, 1}, {8, 3, -2}, {12, 2, -6}, {16, 0, -8}};
+  glm::dvec3 const up(0, 1, 0);
+  for (bool closed : {false, true}) {
+    Curve const curve(rail, {.alpha = 0.5, .closed = closed});
+    std::vector<Frame<double>> frames(200);
+    std::vector<Frame<double>> upright(200);
+    crspline::rotation_minimizing_frames(curve, std::span<Frame<double>>(frames));
+    crspline::rotation_minimizing_frames(curve, std::span<Frame<double>>(upright), up);
+    glm::dvec3 const t = frames[0].tangent;
+    glm::dvec3 const want = glm::normalize(up - glm::dot(up, t) * t);
+    INFO("closed " << closed);
+    CHECK(near(upright[0].normal, want, 1e-12));
+    // The start is as close to up as a normal can be.
+    CHECK(std::abs(glm::dot(upright[0].normal, up) - glm::length(up - glm::dot(up, t) * t)) <
+          1e-12);
+    double const angle = std::atan2(glm::dot(glm::cross(frames[0].normal, want), t),
+                                    glm::dot(frames[0].normal, want));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      Frame<double> const& f = frames[i];
+      glm::dvec3 const turned = std::cos(angle) * f.normal + std::sin(angle) * f.binormal;
+      INFO("frame " << i);
+      CHECK(near(upright[i].tangent, f.tangent, 1e-12));
+      CHECK(near(upright[i].normal, turned, 1e-9));
+      CHECK(near(upright[i].binormal, glm::cross(f.tangent, turned), 1e-9));
+    }
+    // The same at given parameters.
+    std::vector<double> xs;
+    for (int i = 0; i <= 50; ++i) {
+      xs.push_back(curve.t_min() + (curve.t_max() - curve.t_min()) * i / 50.0);
+    }
+    std::vector<Frame<double>> at(xs.size());
+    crspline::rotation_minimizing_frames(curve, std::span<double const>(xs),
+                                         std::span<Frame<double>>(at), up);
+    CHECK(near(at[0].normal, want, 1e-12));
+  }
+}
+
+TEST_CASE("An up vector along the tangent, zero or NaN starts as documented", "[frames]") {
+  Curve const line(std::vector<glm::dvec3>{{0, 0, 0}, {1, 2, 0}, {2, 3, 1}, {3, 3, 3}});
+  std::vector<Frame<double>> frenet(10);
+  std::vector<Frame<double>> along(10);
+  std::vector<Frame<double>> zero(10);
+  std::vector<Frame<double>> nan(10);
+  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(frenet));
+  glm::dvec3 const t = frenet[0].tangent;
+  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(along), 3.0 * t);
+  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(zero), glm::dvec3(0));
+  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(nan), glm::dvec3(NAN));
+  CHECK(near(along[9].normal, frenet[9].normal, 0.0));
+  CHECK(near(zero[9].normal, frenet[9].normal, 0.0));
+  CHECK(crspline::test::is_nan(nan[0].normal));
+  CHECK(crspline::test::is_nan(nan[9].normal));
+}

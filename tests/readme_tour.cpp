@@ -134,7 +134,9 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
              near(sampler.position(1.6f), corner.position(1.6f), 1e-6f),                         \
          "from_gltf: the same curve");                                                           \
   expect(near(as_hermite.position(1.3f), crspline::CatmullRomCurve(keys).position(1.3f), 1e-6f), \
-         "to_hermite: the same values");
+         "to_hermite: the same values");                                                         \
+  expect(frame_position == sampler.position(0.5f) && cursor.segment == 0,                        \
+         "a cursor: the same value, and left on its segment");
 
 // Orientation.
 #define CRSPLINE_README_CHECK_4                                                                  \
@@ -153,6 +155,13 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
   }                                                                                              \
   for (glm::quat const& b : bank) {                                                              \
     expect(std::fabs(glm::length(b) - 1.0f) < 1e-5f, "path_orientation gives unit quaternions"); \
+  }                                                                                              \
+  {                                                                                              \
+    glm::vec3 const z(0, 0, 1);                                                                  \
+    glm::vec3 const t = glm::normalize(path.derivative(0.0f));                                   \
+    expect(std::fabs(glm::dot(camera[0] * glm::vec3(0, 1, 0), z) -                              \
+                     glm::length(z - glm::dot(z, t) * t)) < 1e-5f,                              \
+           "upright: the first up is world up made perpendicular to the tangent");               \
   }
 
 int main() {

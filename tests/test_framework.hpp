@@ -68,6 +68,17 @@ bool near(glm::vec<L, T, Q> const& a, glm::vec<L, T, Q> const& b, T tol) {
   return max_abs_diff(a, b) <= tol;
 }
 
+// The same value in every component: equal, or NaN in both.
+template <glm::length_t L, typename T, glm::qualifier Q>
+bool same_bits(glm::vec<L, T, Q> const& a, glm::vec<L, T, Q> const& b) {
+  for (glm::length_t i = 0; i < L; ++i) {
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 template <glm::length_t L, typename T, glm::qualifier Q>
 bool is_nan(glm::vec<L, T, Q> const& a) {
   for (glm::length_t i = 0; i < L; ++i) {

@@ -7,6 +7,7 @@
 #include "concepts.hpp"           // IWYU pragma: export
 #include "config.hpp"             // IWYU pragma: export
 #include "cubic_spline.hpp"       // IWYU pragma: export
+#include "cursor.hpp"             // IWYU pragma: export
 #include "error.hpp"              // IWYU pragma: export
 #include "frames.hpp"             // IWYU pragma: export
 #include "hermite_curve.hpp"      // IWYU pragma: export

@@ -122,14 +122,38 @@ void for_each_step(C const& c, At const& x_at, std::size_t count, Step const& st
 // Rotation-minimizing frames at the parameters x_at(i) into out[i], by
 // double reflection. Returns the distance travelled (the polyline through
 // the steps).
+// The first frame's normal from an up vector: `up` made perpendicular to
+// the tangent, or the Frenet normal where up is parallel to the tangent (or
+// zero): its perpendicular part is then below sqrt(eps) of its length, and
+// its direction rounding noise. NaN in up gives NaN.
+template <scalar T, glm::qualifier Q>
+[[nodiscard]] Frame<T, Q> upright(Frame<T, Q> const& frenet, glm::vec<3, T, Q> const& up) noexcept {
+  using V = glm::vec<3, T, Q>;
+  if (!all_finite(up)) {
+    V const nan(std::numeric_limits<T>::quiet_NaN());
+    return {nan, nan, nan};
+  }
+  V const& t = frenet.tangent;
+  V const perpendicular = up - glm::dot(up, t) * t;
+  T const length = robust_length(perpendicular);
+  if (!(length > std::sqrt(std::numeric_limits<T>::epsilon()) * robust_length(up))) {
+    return frenet;
+  }
+  V const normal = perpendicular / length;
+  return {t, normal, glm::cross(t, normal)};
+}
+
 template <curve3 C, typename At, glm::qualifier Q>
 typename C::value_type walk_frames(C const& c, At const& x_at,
-                                   std::span<Frame<typename C::value_type, Q>> out) noexcept {
+                                   std::span<Frame<typename C::value_type, Q>> out,
+                                   typename C::vec_type const* up = nullptr) noexcept {
   using V = typename C::vec_type;
   using T = typename C::value_type;
   std::array<V, 4> const d0 = jet(c, x_at(0));
-  auto const first = frenet_from_jet<C>(d0);
-  out[0] = {first.tangent, first.normal, first.binormal};
+  auto const frenet = frenet_from_jet<C>(d0);
+  Frame<T, Q> const start{frenet.tangent, frenet.normal, frenet.binormal};
+  Frame<T, Q> const first = up != nullptr ? upright(start, *up) : start;
+  out[0] = first;
   V x_prev = d0[0];
   V t_prev = first.tangent;
   V r = first.normal;
@@ -181,6 +205,56 @@ void spread_seam_twist(C const& c, At const& x_at, typename C::value_type total,
         f.normal = normal;
         f.binormal = glm::cross(f.tangent, normal);
       });
+}
+
+// True (and every frame NaN) when up is given and not finite: the double
+// reflections would otherwise recover a normal from the NaN start.
+template <typename V, typename F>
+[[nodiscard]] bool nan_up(V const* up, std::span<F> out) noexcept {
+  if (up == nullptr || all_finite(*up)) {
+    return false;
+  }
+  V const nan(std::numeric_limits<typename V::value_type>::quiet_NaN());
+  for (F& f : out) {
+    f = {nan, nan, nan};
+  }
+  return true;
+}
+
+// The evenly spaced frames of rotation_minimizing_frames(c, out[, up]).
+template <curve3 C>
+void evenly_spaced_frames(C const& c, std::span<frame_type<C>> out,
+                          typename C::vec_type const* up) noexcept {
+  using T = typename C::value_type;
+  std::size_t const n = out.size();
+  if (n == 0 || nan_up(up, out)) {
+    return;
+  }
+  T const lo = c.t_min();
+  T const hi = c.t_max();
+  T const dx = (hi - lo) / T(n > 1 ? n - 1 : 1);
+  auto const x_at = [&](std::size_t i) { return i + 1 == n && n > 1 ? hi : lo + T(i) * dx; };
+  T const total = walk_frames(c, x_at, out, up);
+  if (closed_curve(c) && n > 1) {
+    spread_seam_twist(c, x_at, total, out);
+  }
+}
+
+// The frames at the caller's parameters of rotation_minimizing_frames(c, xs, out[, up]).
+template <curve3 C>
+void frames_at(C const& c, std::span<typename C::value_type const> xs,
+               std::span<frame_type<C>> out, typename C::vec_type const* up) {
+  if (xs.size() != out.size()) {
+    raise_size_mismatch("rotation_minimizing_frames", xs.size(), out.size());
+  }
+  if (xs.empty() || nan_up(up, out)) {
+    return;
+  }
+  auto const x_at = [&](std::size_t i) { return xs[i]; };
+  auto const total = walk_frames(c, x_at, out, up);
+  if (closed_curve(c) && xs.size() > 1 && xs.front() == c.t_min() && xs.back() == c.t_max()) {
+    spread_seam_twist(c, x_at, total, out);
+  }
 }
 
 }  // namespace detail
@@ -258,19 +332,19 @@ template <curve3 C>
 /// @tparam C a `curve` in three dimensions
 template <curve3 C>
 void rotation_minimizing_frames(C const& c, std::span<frame_type<C>> out) noexcept {
-  using T = typename C::value_type;
-  std::size_t const n = out.size();
-  if (n == 0) {
-    return;
-  }
-  T const lo = c.t_min();
-  T const hi = c.t_max();
-  T const dx = (hi - lo) / T(n > 1 ? n - 1 : 1);
-  auto const x_at = [&](std::size_t i) { return i + 1 == n && n > 1 ? hi : lo + T(i) * dx; };
-  T const total = detail::walk_frames(c, x_at, out);
-  if (detail::closed_curve(c) && n > 1) {
-    detail::spread_seam_twist(c, x_at, total, out);
-  }
+  detail::evenly_spaced_frames(c, out, nullptr);
+}
+
+/// @brief `rotation_minimizing_frames(c, out)` starting upright: the first
+/// normal is `up` made perpendicular to the start tangent (the Frenet normal
+/// where `up` is parallel to it, or zero), and the frames carry it along, as
+/// a camera on a rail keeps its up. On a loop the seam's twist is spread as
+/// without `up`. NaN in `up` gives NaN frames. Allocation-free.
+/// @tparam C a `curve` in three dimensions
+template <curve3 C>
+void rotation_minimizing_frames(C const& c, std::span<frame_type<C>> out,
+                                typename C::vec_type const& up) noexcept {
+  detail::evenly_spaced_frames(c, out, &up);
 }
 
 /// @brief Rotation-minimizing frames of a 3D curve at the caller's parameters
@@ -287,18 +361,19 @@ void rotation_minimizing_frames(C const& c, std::span<frame_type<C>> out) noexce
 template <curve3 C>
 void rotation_minimizing_frames(C const& c, std::span<typename C::value_type const> xs,
                                 std::span<frame_type<C>> out) {
-  if (xs.size() != out.size()) {
-    detail::raise_size_mismatch("rotation_minimizing_frames", xs.size(), out.size());
-  }
-  if (xs.empty()) {
-    return;
-  }
-  auto const x_at = [&](std::size_t i) { return xs[i]; };
-  auto const total = detail::walk_frames(c, x_at, out);
-  if (detail::closed_curve(c) && xs.size() > 1 && xs.front() == c.t_min() &&
-      xs.back() == c.t_max()) {
-    detail::spread_seam_twist(c, x_at, total, out);
-  }
+  detail::frames_at(c, xs, out, nullptr);
+}
+
+/// @brief `rotation_minimizing_frames(c, xs, out)` starting upright: the
+/// first normal is `up` made perpendicular to the tangent at xs[0] (the
+/// Frenet normal where `up` is parallel to it, or zero), and the frames carry
+/// it along. NaN in `up` gives NaN frames. Allocation-free.
+/// @tparam C a `curve` in three dimensions
+/// @throws std::invalid_argument if xs and out differ in size, before writing anything
+template <curve3 C>
+void rotation_minimizing_frames(C const& c, std::span<typename C::value_type const> xs,
+                                std::span<frame_type<C>> out, typename C::vec_type const& up) {
+  detail::frames_at(c, xs, out, &up);
 }
 
 CRSPLINE_NAMESPACE_END

@@ -14,6 +14,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "cursor.hpp"
 #include "detail/algorithm.hpp"
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
@@ -266,6 +267,20 @@ class HermiteCurve {
   requires derivative_order<Order>
   [[nodiscard]] vec_type derivative(T x) const noexcept {
     return detail::derivative<Order>(core_.view(), x);
+  }
+
+  /// @brief `position(x)` from a cursor: O(1) when x falls in the cursor's
+  /// segment or a neighbouring one (playback), the lookup otherwise; the same
+  /// values as without the cursor, which is left on x's segment.
+  [[nodiscard]] vec_type position(T x, Cursor& cursor) const noexcept {
+    return detail::derivative<0>(core_.view(), x, cursor.segment);
+  }
+
+  /// @brief `derivative<Order>(x)` from a cursor, as `position(x, cursor)`.
+  template <int Order = 1>
+  requires derivative_order<Order>
+  [[nodiscard]] vec_type derivative(T x, Cursor& cursor) const noexcept {
+    return detail::derivative<Order>(core_.view(), x, cursor.segment);
   }
 
   /// @brief The position and the derivatives of orders 1 to 3 at x, from one

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include <glm/ext/quaternion_trigonometric.hpp>
@@ -57,6 +58,34 @@ void frame_orientations(std::span<Frame<T, Q> const> frames, std::span<T const> 
   }
 }
 
+namespace detail {
+
+template <typename C>
+using orientation_t =
+    glm::qua<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>;
+
+// path_orientation's overloads: the frames (upright where up is given), then
+// their orientations, turned by roll where one is given.
+template <curve3 C, typename Roll>
+void oriented_frames(C const& path, std::span<typename C::value_type const> xs,
+                     std::span<orientation_t<C>> out, Roll const* roll,
+                     typename C::vec_type const* up) {
+  if (xs.size() != out.size()) {
+    raise_size_mismatch("path_orientation", xs.size(), out.size());
+  }
+  Buffer<frame_type<C>> frames(xs.size());
+  frames_at(path, xs, std::span<frame_type<C>>(frames), up);
+  if constexpr (!std::is_same_v<Roll, std::nullptr_t>) {
+    frame_orientations(std::span<frame_type<C> const>(frames), xs, *roll, out);
+  } else {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = frame_orientation(frames[i]);
+    }
+  }
+}
+
+}  // namespace detail
+
 /// @brief The orientation of a 3D position curve at sorted parameters xs:
 /// its rotation-minimizing frames (closing without a seam on a loop sampled
 /// from t_min() to t_max()) as quaternions, turned by roll(xs[i]) about the
@@ -66,34 +95,37 @@ void frame_orientations(std::span<Frame<T, Q> const> frames, std::span<T const> 
 /// storage and `frame_orientations` do the same without allocating.
 /// @throws std::invalid_argument if xs and out differ in size, before writing anything
 template <curve3 C, curve Roll>
-void path_orientation(
-    C const& path, std::span<typename C::value_type const> xs,
-    std::span<glm::qua<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>>
-        out,
-    Roll const& roll) {
-  if (xs.size() != out.size()) {
-    detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
-  }
-  detail::Buffer<frame_type<C>> frames(xs.size());
-  rotation_minimizing_frames(path, xs, std::span<frame_type<C>>(frames));
-  frame_orientations(std::span<frame_type<C> const>(frames), xs, roll, out);
+void path_orientation(C const& path, std::span<typename C::value_type const> xs,
+                      std::span<detail::orientation_t<C>> out, Roll const& roll) {
+  detail::oriented_frames(path, xs, out, &roll, nullptr);
+}
+
+/// @brief `path_orientation(path, xs, out, roll)` starting upright: the first
+/// frame's normal (the orientation's +Y) is `up` made perpendicular to the
+/// start tangent, as `rotation_minimizing_frames(c, xs, out, up)` makes it;
+/// the roll turns on top of it.
+/// @throws std::invalid_argument if xs and out differ in size, before writing anything
+template <curve3 C, curve Roll>
+void path_orientation(C const& path, std::span<typename C::value_type const> xs,
+                      std::span<detail::orientation_t<C>> out, Roll const& roll,
+                      typename C::vec_type const& up) {
+  detail::oriented_frames(path, xs, out, &roll, &up);
 }
 
 /// @brief `path_orientation` without a roll: the rotation-minimizing frames as quaternions.
 /// @throws std::invalid_argument if xs and out differ in size, before writing anything
 template <curve3 C>
-void path_orientation(
-    C const& path, std::span<typename C::value_type const> xs,
-    std::span<glm::qua<typename C::value_type, detail::vec_traits<typename C::vec_type>::qualifier>>
-        out) {
-  if (xs.size() != out.size()) {
-    detail::raise_size_mismatch("path_orientation", xs.size(), out.size());
-  }
-  detail::Buffer<frame_type<C>> frames(xs.size());
-  rotation_minimizing_frames(path, xs, std::span<frame_type<C>>(frames));
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = frame_orientation(frames[i]);
-  }
+void path_orientation(C const& path, std::span<typename C::value_type const> xs,
+                      std::span<detail::orientation_t<C>> out) {
+  detail::oriented_frames(path, xs, out, static_cast<std::nullptr_t const*>(nullptr), nullptr);
+}
+
+/// @brief `path_orientation` without a roll, starting upright (see the roll overload).
+/// @throws std::invalid_argument if xs and out differ in size, before writing anything
+template <curve3 C>
+void path_orientation(C const& path, std::span<typename C::value_type const> xs,
+                      std::span<detail::orientation_t<C>> out, typename C::vec_type const& up) {
+  detail::oriented_frames(path, xs, out, static_cast<std::nullptr_t const*>(nullptr), &up);
 }
 
 CRSPLINE_NAMESPACE_END

@@ -20,6 +20,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "cursor.hpp"
 #include "detail/algorithm.hpp"
 #include "detail/dual.hpp"
 #include "detail/memory.hpp"
@@ -163,10 +164,23 @@ class RotationCurve {
   /// @brief The orientation at x: a unit quaternion, key j exactly at knot j
   /// (at the end of a loop, key 0 or its negative: the same rotation).
   [[nodiscard]] quat_type orientation(T x) const noexcept {
+    std::size_t at = 0;
+    return orientation_near(x, at, false);
+  }
+
+  /// @brief `orientation(x)` from a cursor: O(1) when x falls in the cursor's
+  /// segment or a neighbouring one (playback), the lookup otherwise; the same
+  /// value as without the cursor, which is left on x's segment.
+  [[nodiscard]] quat_type orientation(T x, Cursor& cursor) const noexcept {
+    return orientation_near(x, cursor.segment, true);
+  }
+
+ private:
+  [[nodiscard]] quat_type orientation_near(T x, std::size_t& at, bool near) const noexcept {
     if (knots_.empty() || std::isnan(x)) {
       return quat_type(nan(), nan(), nan(), nan());
     }
-    auto const [j, t] = locate(x);
+    auto const [j, t] = locate(x, near ? &at : nullptr);
     if (t == T(1)) {
       return to_glm(segments_[j].end);
     }
@@ -174,6 +188,8 @@ class RotationCurve {
     return to_glm(q);
   }
 
+
+ public:
   /// @brief The world-frame angular velocity omega at x, defined by dq/dx =
   /// omega q / 2: radians per unit of the parameter about its direction.
   [[nodiscard]] vec3_type angular_velocity(T x) const noexcept {
@@ -279,9 +295,12 @@ class RotationCurve {
     T t;
   };
 
-  [[nodiscard]] Location locate(T x) const noexcept {
+  // The segment and unit parameter of x (from the cursor's segment `near`, if given).
+  [[nodiscard]] Location locate(T x, std::size_t* near = nullptr) const noexcept {
     T const inside = detail::into_domain(x, knots_.front(), knots_.back(), options_.closed);
-    std::size_t const j = index_.find(knots_, inside);
+    std::span<T const> const k(knots_);
+    std::size_t const j =
+        near != nullptr ? detail::find_near(k, index_, inside, *near) : index_.find(k, inside);
     T const t = inside == knots_[j + 1] ? T(1) : (inside - knots_[j]) / (knots_[j + 1] - knots_[j]);
     return {j, t};
   }

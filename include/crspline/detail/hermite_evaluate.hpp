@@ -242,6 +242,20 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
   return outside<Order>(v, x);
 }
 
+// The same from a cursor's segment (find_near): the same values.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> derivative(HermiteView<L, T, Q> const& v,
+                                                                  T x,
+                                                                  std::size_t& at) noexcept {
+  if (v.knots.empty()) {
+    return glm::vec<L, T, Q>(quiet_nan<T>());
+  }
+  if (x >= v.knots.front() && x <= v.knots.back()) [[likely]] {
+    return evaluate_in<Order>(v, find_near(v.knots, v.index, x, at), x);
+  }
+  return outside<Order>(v, x);
+}
+
 // Position and derivatives 1 to 3 at x from one lookup.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::array<glm::vec<L, T, Q>, 4> derivatives(HermiteView<L, T, Q> const& v,

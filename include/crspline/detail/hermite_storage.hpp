@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <new>
 #include <span>
-#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -69,16 +68,20 @@ class HermiteStorage {
   using Bucket = typename KnotIndex<T>::Bucket;
 
  private:
-  // The table: each section's element type and what it has one element per.
-  using Elements = std::tuple<vec_type, vec_type, vec_type, Power, T, Bucket, std::uint32_t>;
+  // The table: what each section has one element per, and (element) its
+  // element type.
   static constexpr std::array<Per, section_count> per{Per::point,   Per::point, Per::point,
                                                       Per::segment, Per::knot,  Per::grid_bucket,
                                                       Per::start_bucket};
-  static_assert(std::tuple_size_v<Elements> == section_count);
 
  public:
   template <Section S>
-  using element = std::tuple_element_t<static_cast<std::size_t>(S), Elements>;
+  using element = std::conditional_t<
+      S == Section::power, Power,
+      std::conditional_t<
+          S == Section::knots, T,
+          std::conditional_t<S == Section::grid, Bucket,
+                             std::conditional_t<S == Section::starts, std::uint32_t, vec_type>>>>;
 
   HermiteStorage() = default;
   ~HermiteStorage() = default;

@@ -395,5 +395,25 @@ class KnotIndex {
   std::size_t unit_segments_ = 0;  // segments on the knots 0, 1, 2, ...; 0 for the buckets
 };
 
+// The segment of x in [knots.front(), knots.back()] as index.find gives it,
+// from `at`, the segment of a query before: that one or a neighbour, told by
+// its knots, or else the lookup. `at` becomes the answer.
+template <scalar T>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE std::size_t find_near(std::span<T const> knots,
+                                                          KnotIndex<T> const& index, T x,
+                                                          std::size_t& at) noexcept {
+  std::size_t const last = knots.size() - 2;
+  std::size_t j = detail::smaller(at, last);
+  if (x >= knots[j]) {
+    if (!(j == last || x < knots[j + 1])) {
+      j = j + 1 == last || x < knots[j + 2] ? j + 1 : index.find(knots, x);
+    }
+  } else {
+    j = j > 0 && x >= knots[j - 1] ? j - 1 : index.find(knots, x);
+  }
+  at = j;
+  return j;
+}
+
 }  // namespace detail
 CRSPLINE_NAMESPACE_END
