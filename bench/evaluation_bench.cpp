@@ -340,6 +340,21 @@ void crspline_evaluate(benchmark::State& state, typename V::value_type alpha, bo
   finish(state, kSamples);
 }
 
+// One position() call per parameter of xs, into out: the loop every
+// single-point benchmark times.
+template <typename Curve, typename T, typename V>
+void position_loop(benchmark::State& state, Curve const& curve, std::vector<T> const& xs,
+                   std::vector<V>& out) {
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      out[i] = curve.position(xs[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, xs.size());
+}
+
 // One position() call per sample: the single-point path, lookup included.
 template <typename V>
 void crspline_single_point(benchmark::State& state, typename V::value_type alpha, bool random) {
@@ -354,14 +369,7 @@ void crspline_single_point(benchmark::State& state, typename V::value_type alpha
     }
   }
   std::vector<V> out(kSamples);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      out[i] = curve.position(xs[i]);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state, kSamples);
+  position_loop(state, curve, xs, out);
 }
 
 // ---- The two layouts, and the scattered pipeline's prefetch distances -------
@@ -373,14 +381,7 @@ void layout_single_random(benchmark::State& state, crspline::detail::Layout layo
   auto const curve = crspline::detail::with_layout(base.to_hermite(), layout);
   auto const xs = random_parameters<float>(curve.t_min(), curve.t_max(), false);
   std::vector<glm::vec3> out(kSamples);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      out[i] = curve.position(xs[i]);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state, kSamples);
+  position_loop(state, curve, xs, out);
 }
 
 // A curve's evaluation view, which a derived class may see.
@@ -393,13 +394,14 @@ struct Exposed : crspline::HermiteCurve<3, float> {
 // The scattered pipeline alone, with the given distances (in parameters).
 template <std::size_t BucketAhead, std::size_t SegmentAhead>
 void scattered_distances(benchmark::State& state, float alpha) {
-  Exposed curve(make_curve<glm::vec3>(static_cast<std::size_t>(state.range(0)), alpha).to_hermite());
+  Exposed curve(
+      make_curve<glm::vec3>(static_cast<std::size_t>(state.range(0)), alpha).to_hermite());
   auto const xs = random_parameters<float>(curve.t_min(), curve.t_max(), false);
   std::vector<glm::vec3> out(kSamples);
   auto const& view = curve.view();
   for (auto _ : state) {
-    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead>(
-        view, xs.data(), 0, kSamples, kSamples, out.data());
+    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead>(view, xs.data(), 0, kSamples,
+                                                                       kSamples, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -424,14 +426,7 @@ void pchip_single_point_random(benchmark::State& state) {
   auto const curve = make_pchip<V>(static_cast<std::size_t>(state.range(0)));
   auto const xs = random_parameters<T>(curve.t_min(), curve.t_max(), false);
   std::vector<V> out(kSamples);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      out[i] = curve.position(xs[i]);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state, kSamples);
+  position_loop(state, curve, xs, out);
 }
 
 // Forward playback: kSamples frames from t_min to t_max in order, each by
@@ -486,13 +481,13 @@ void register_layouts() {
   auto const distances = [](benchmark::internal::Benchmark* b) {
     b->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
   };
-#define CRSPLINE_DISTANCES(B, S)                                                                \
-  distances(benchmark::RegisterBenchmark("scattered_centripetal/bucket" #B "_segment" #S,      \
-                                         [](benchmark::State& s) {                            \
-                                           scattered_distances<B, S>(s, 0.5F);                \
-                                         }));                                                 \
-  distances(benchmark::RegisterBenchmark("scattered_uniform/bucket" #B "_segment" #S,          \
-                                         [](benchmark::State& s) { scattered_distances<B, S>(s, 0.0F); }))
+#define CRSPLINE_DISTANCES(B, S)                                         \
+  distances(benchmark::RegisterBenchmark(                                \
+      "scattered_centripetal/bucket" #B "_segment" #S,                   \
+      [](benchmark::State& s) { scattered_distances<B, S>(s, 0.5F); })); \
+  distances(benchmark::RegisterBenchmark(                                \
+      "scattered_uniform/bucket" #B "_segment" #S,                       \
+      [](benchmark::State& s) { scattered_distances<B, S>(s, 0.0F); }))
   CRSPLINE_DISTANCES(0, 0);  // nothing asked for ahead of its use
   CRSPLINE_DISTANCES(16, 8);
   CRSPLINE_DISTANCES(32, 16);

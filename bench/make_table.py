@@ -156,16 +156,7 @@ def print_scale_targets(table):
 def print_construction(path):
     """crspline_construction_bench: build rates beside Boost.Math's, heap per segment, and
     how the cost per point grows from the smallest N to the largest."""
-    with open(path) as f:
-        data = json.load(f)
-    rate = defaultdict(dict)
-    heap = defaultdict(dict)
-    for b in data["benchmarks"]:
-        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
-            continue
-        kind, n = b.get("run_name", b["name"]).split("/")
-        rate[kind][int(n)] = b["items_per_second"]
-        heap[kind][int(n)] = b.get("heap_bytes_per_segment", 0)
+    rate, heap = construction_rates(path)
     for suffix, kinds in [("", ["fresh_memory", "store_floor", "boost_build", "crspline_build",
                                 "measured_build"]),
                           ("_double", ["boost_build", "crspline_build", "measured_build"])]:

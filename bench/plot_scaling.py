@@ -25,7 +25,8 @@ BATCH = [
     ("sample_uniform", "sample, uniform knots", "#1f77b4"),
     ("sample_centripetal", "sample, centripetal", "#d62728"),
     ("evaluate_sorted_centripetal", "evaluate, sorted", "#2ca02c"),
-    ("evaluate_random_centripetal", "evaluate, random", "#9467bd"),
+    ("evaluate_random_uniform", "evaluate, random, uniform", "#ff7f0e"),
+    ("evaluate_random_centripetal", "evaluate, random, centripetal", "#9467bd"),
 ]
 SINGLE = [
     ("single_point_uniform", "position, in order, uniform", "#1f77b4"),
@@ -138,7 +139,8 @@ def main():
            'a call)</text>',
            f'<text x="{LEFTS[0]}" y="50" font-size="12" fill="#444">Medians of '
            f'{context.get("num_cpus", "?")}-CPU run {context.get("date", "")[:10]}; '
-           'crspline in colour, baselines of the same run in grey. Higher is faster.</text>']
+           'crspline in colour, baselines of the same run in grey. Higher is faster. '
+           'Curves of 65,536 points and more hold the compact layout.</text>']
     panel(out, LEFTS[0], sizes, rates, BATCH, BATCH_BASE, "Batch calls: sample and evaluate")
     panel(out, LEFTS[1], sizes, rates, SINGLE, SINGLE_BASE, "One call per point: position")
     out.append("</svg>")

@@ -70,15 +70,7 @@ glm::vec<L, T> hermite_reference(CatmullRomCurve<L, T> const& curve, T x) {
   while (j + 1 < segments && x >= k[j + 1]) {
     ++j;
   }
-  T const h = k[j + 1] - k[j];
-  glm::vec<L, T> const d = crspline::test::seed_hermite<Order>(
-      curve.points()[j], h * curve.out_tangents()[j], curve.points()[(j + 1) % n],
-      h * curve.in_tangents()[(j + 1) % n], (x - k[j]) / h);
-  T scale(1);
-  for (int i = 0; i < Order; ++i) {
-    scale /= h;
-  }
-  return scale * d;
+  return crspline::test::hermite_on_segment<Order>(curve, j, x);
 }
 
 // Batch results (power form) and the reference (Hermite form) agree to a few

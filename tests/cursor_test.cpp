@@ -13,8 +13,8 @@
 #include "test_framework.hpp"
 
 using crspline::CatmullRomCurve;
-using crspline::CurveOptions;
 using crspline::Cursor;
+using crspline::CurveOptions;
 using crspline::HermiteCurve;
 
 namespace {
@@ -72,8 +72,8 @@ void check_curve(Curve const& curve, std::mt19937& rng) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("position and derivatives from a cursor equal the calls without one",
-                   "[cursor]", float, double) {
+TEMPLATE_TEST_CASE("position and derivatives from a cursor equal the calls without one", "[cursor]",
+                   float, double) {
   using T = TestType;
   std::mt19937 rng(91);
   for (std::size_t n : {std::size_t(2), std::size_t(3), std::size_t(50), std::size_t(400)}) {
@@ -86,7 +86,8 @@ TEMPLATE_TEST_CASE("position and derivatives from a cursor equal the calls witho
         CatmullRomCurve<3, T> const curve(p, CurveOptions<T>{.alpha = alpha, .closed = closed});
         INFO("n " << n << " closed " << closed << " alpha " << alpha);
         check_curve(curve, rng);
-        for (auto layout : {crspline::detail::Layout::in_cache, crspline::detail::Layout::compact}) {
+        for (auto layout :
+             {crspline::detail::Layout::in_cache, crspline::detail::Layout::compact}) {
           check_curve(crspline::detail::with_layout(curve.to_hermite(), layout), rng);
         }
       }
@@ -128,8 +129,8 @@ TEST_CASE("orientation from a cursor equals orientation without one", "[cursor]"
     for (float x : xs) {
       glm::quat const a = curve.orientation(x, cursor);
       glm::quat const b = curve.orientation(x);
-      bool const same = crspline::test::same_bits(glm::vec4(a.x, a.y, a.z, a.w),
-                                                  glm::vec4(b.x, b.y, b.z, b.w));
+      bool const same =
+          crspline::test::same_bits(glm::vec4(a.x, a.y, a.z, a.w), glm::vec4(b.x, b.y, b.z, b.w));
       differ += same ? 0 : 1;
     }
     INFO("closed " << closed);

@@ -43,20 +43,11 @@ Layout layout_of(HermiteCurve<L, T> const& curve) {
 template <int Order, glm::length_t L, typename T>
 glm::vec<L, T> reference(HermiteCurve<L, T> const& curve, T x) {
   std::span<T const> const k = curve.knots();
-  std::size_t const n = curve.points().size();
   std::size_t const segments = k.size() - 1;
   auto const above = std::upper_bound(k.begin(), k.end(), x);
   std::size_t const j =
       std::min<std::size_t>(static_cast<std::size_t>(above - k.begin()), segments) - 1;
-  T const h = k[j + 1] - k[j];
-  glm::vec<L, T> const d = crspline::test::seed_hermite<Order>(
-      curve.points()[j], h * curve.out_tangents()[j], curve.points()[(j + 1) % n],
-      h * curve.in_tangents()[(j + 1) % n], (x - k[j]) / h);
-  T scale(1);
-  for (int i = 0; i < Order; ++i) {
-    scale /= h;
-  }
-  return scale * d;
+  return crspline::test::hermite_on_segment<Order>(curve, j, x);
 }
 
 // docs/accuracy.md's batch bound, 128 eps S / h^Order, S the segment's
@@ -140,8 +131,8 @@ std::vector<HermiteCurve<3, T>> every_kind(std::mt19937& rng, std::size_t n) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("Both layouts evaluate every kind of curve to the Hermite reference",
-                   "[layout]", float, double) {
+TEMPLATE_TEST_CASE("Both layouts evaluate every kind of curve to the Hermite reference", "[layout]",
+                   float, double) {
   using T = TestType;
   std::mt19937 rng(81);
   for (std::size_t n : {std::size_t(3), std::size_t(40), std::size_t(700)}) {
@@ -167,7 +158,8 @@ TEMPLATE_TEST_CASE("Both layouts evaluate every kind of curve to the Hermite ref
         CHECK(samples.front() == curve.points().front());
         CHECK(samples.back() == (curve.closed() ? curve.points().front() : curve.points().back()));
         for (std::size_t i = 1; i + 1 < samples.size(); ++i) {
-          T const x = curve.t_min() + T(i) * ((curve.t_max() - curve.t_min()) / T(samples.size() - 1));
+          T const x =
+              curve.t_min() + T(i) * ((curve.t_max() - curve.t_min()) / T(samples.size() - 1));
           // x0 + i step rounded once or twice: up to the next order's slope times an ulp.
           T const slack = T(1e3) * std::numeric_limits<T>::epsilon() *
                           crspline::test::max_abs(reference<1>(relaid, x)) * (std::abs(x) + T(1));
@@ -202,14 +194,14 @@ TEST_CASE("Curves take the compact layout from compact_from_points points on, wi
     std::size_t differ = 0;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       glm::vec3 const single = curve.position(xs[i]);
-      bool const same = crspline::test::is_nan(single) ? crspline::test::is_nan(batch[i])
-                                                        : single == batch[i];
+      bool const same =
+          crspline::test::is_nan(single) ? crspline::test::is_nan(batch[i]) : single == batch[i];
       differ += same ? 0 : 1;
     }
     CHECK(differ == 0);
     // The other layout of the same curve agrees with it to the batch bound.
-    HermiteCurve<3, float> const other = crspline::detail::with_layout(
-        curve, n >= limit ? Layout::in_cache : Layout::compact);
+    HermiteCurve<3, float> const other =
+        crspline::detail::with_layout(curve, n >= limit ? Layout::in_cache : Layout::compact);
     std::uniform_real_distribution<float> u(curve.t_min(), curve.t_max());
     for (int i = 0; i < 4000; ++i) {
       float const x = u(rng);

@@ -159,8 +159,8 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
   {                                                                                              \
     glm::vec3 const z(0, 0, 1);                                                                  \
     glm::vec3 const t = glm::normalize(path.derivative(0.0f));                                   \
-    expect(std::fabs(glm::dot(camera[0] * glm::vec3(0, 1, 0), z) -                              \
-                     glm::length(z - glm::dot(z, t) * t)) < 1e-5f,                              \
+    expect(std::fabs(glm::dot(camera[0] * glm::vec3(0, 1, 0), z) -                               \
+                     glm::length(z - glm::dot(z, t) * t)) < 1e-5f,                               \
            "upright: the first up is world up made perpendicular to the tangent");               \
   }
 

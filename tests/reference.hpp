@@ -30,6 +30,25 @@ V seed_hermite(V const& p0, V const& m0, V const& p1, V const& m1, T t) {
   }
 }
 
+// The Order-th derivative at x of segment j of a curve's Hermite data (its
+// points, the tangents leaving and arriving at each point, its knots), by the
+// seed's basis on the unit parameter and the chain rule: what every curve
+// kind evaluates, restated without its power form or its lookup.
+template <int Order, typename Curve, typename T>
+auto hermite_on_segment(Curve const& curve, std::size_t j, T x) {
+  auto const k = curve.knots();
+  std::size_t const n = curve.points().size();
+  T const h = k[j + 1] - k[j];
+  auto const d = seed_hermite<Order>(curve.points()[j], h * curve.out_tangents()[j],
+                                     curve.points()[(j + 1) % n],
+                                     h * curve.in_tangents()[(j + 1) % n], (x - k[j]) / h);
+  T scale(1);
+  for (int i = 0; i < Order; ++i) {
+    scale /= h;
+  }
+  return scale * d;
+}
+
 // Uniform cardinal spline in its four-point matrix form, with tension s
 // (= kappa): the segment between b and c at local u in [0, 1].
 template <typename V, typename T>

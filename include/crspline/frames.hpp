@@ -242,8 +242,8 @@ void evenly_spaced_frames(C const& c, std::span<frame_type<C>> out,
 
 // The frames at the caller's parameters of rotation_minimizing_frames(c, xs, out[, up]).
 template <curve3 C>
-void frames_at(C const& c, std::span<typename C::value_type const> xs,
-               std::span<frame_type<C>> out, typename C::vec_type const* up) {
+void frames_at(C const& c, std::span<typename C::value_type const> xs, std::span<frame_type<C>> out,
+               typename C::vec_type const* up) {
   if (xs.size() != out.size()) {
     raise_size_mismatch("rotation_minimizing_frames", xs.size(), out.size());
   }

@@ -16,12 +16,12 @@
 #include "config.hpp"
 #include "cursor.hpp"
 #include "detail/algorithm.hpp"
+#include "detail/batch_evaluate.hpp"
 #include "detail/flatten.hpp"
 #include "detail/glm_vectors.hpp"
-#include "detail/memory.hpp"
-#include "detail/batch_evaluate.hpp"
 #include "detail/hermite_build.hpp"
 #include "detail/hermite_evaluate.hpp"
+#include "detail/memory.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/validation.hpp"
 #include "error.hpp"
@@ -191,7 +191,9 @@ class HermiteCurve {
 
   /// @brief The derivative arriving at each point: `tangents()` itself unless
   /// the curve has broken tangents.
-  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept { return core_.in_tangents(); }
+  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept {
+    return core_.in_tangents();
+  }
 
   /// @brief True for a loop.
   [[nodiscard]] bool closed() const noexcept { return core_.closed(); }
@@ -242,9 +244,7 @@ class HermiteCurve {
   /// Segment j covers [x(j), x(j+1)); t_max() belongs to the last segment; NaN
   /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
   /// binary search inside a bucket only where knots cluster.
-  [[nodiscard]] std::size_t find_segment(T x) const noexcept {
-    return core_.find_segment(x);
-  }
+  [[nodiscard]] std::size_t find_segment(T x) const noexcept { return core_.find_segment(x); }
 
   /// @brief The position at curve parameter x.
   ///
@@ -297,9 +297,7 @@ class HermiteCurve {
   /// @tparam Order 0 for positions (the default), 1 to 3 for derivatives
   template <int Order = 0>
   requires derivative_order<Order>
-  void sample(std::span<vec_type> out) const noexcept {
-    detail::sample<Order>(core_.view(), out);
-  }
+  void sample(std::span<vec_type> out) const noexcept { detail::sample<Order>(core_.view(), out); }
 
   /// @brief Writes out.size() values at parameters evenly spaced from x0 to
   /// x1, both included (one value: at x0), through the extrapolation rules
@@ -508,8 +506,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Rule>
 // layout, which the point count would otherwise choose: for tests and
 // benchmarks that compare the two layouts at one size.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] HermiteCurve<L, T, Q> with_layout(HermiteCurve<L, T, Q> const& curve,
-                                                Layout layout) {
+[[nodiscard]] HermiteCurve<L, T, Q> with_layout(HermiteCurve<L, T, Q> const& curve, Layout layout) {
   std::span<glm::vec<L, T, Q> const> const in = curve.in_tangents();
   std::span<glm::vec<L, T, Q> const> const out = curve.out_tangents();
   bool const broken = in.data() != out.data();

@@ -164,30 +164,34 @@ class RotationCurve {
   /// @brief The orientation at x: a unit quaternion, key j exactly at knot j
   /// (at the end of a loop, key 0 or its negative: the same rotation).
   [[nodiscard]] quat_type orientation(T x) const noexcept {
-    std::size_t at = 0;
-    return orientation_near(x, at, false);
+    if (knots_.empty() || std::isnan(x)) {
+      return quat_type(nan(), nan(), nan(), nan());
+    }
+    return orientation_at(locate(x));
   }
 
   /// @brief `orientation(x)` from a cursor: O(1) when x falls in the cursor's
   /// segment or a neighbouring one (playback), the lookup otherwise; the same
   /// value as without the cursor, which is left on x's segment.
   [[nodiscard]] quat_type orientation(T x, Cursor& cursor) const noexcept {
-    return orientation_near(x, cursor.segment, true);
-  }
-
- private:
-  [[nodiscard]] quat_type orientation_near(T x, std::size_t& at, bool near) const noexcept {
     if (knots_.empty() || std::isnan(x)) {
       return quat_type(nan(), nan(), nan(), nan());
     }
-    auto const [j, t] = locate(x, near ? &at : nullptr);
-    if (t == T(1)) {
-      return to_glm(segments_[j].end);
-    }
-    detail::Quat<T> const q = squad<T>(segments_[j], t);
-    return to_glm(q);
+    return orientation_at(locate(x, cursor.segment));
   }
 
+ private:
+  struct Location {
+    std::size_t j;
+    T t;
+  };
+
+  [[nodiscard]] quat_type orientation_at(Location const& at) const noexcept {
+    if (at.t == T(1)) {
+      return to_glm(segments_[at.j].end);
+    }
+    return to_glm(squad<T>(segments_[at.j], at.t));
+  }
 
  public:
   /// @brief The world-frame angular velocity omega at x, defined by dq/dx =
@@ -290,17 +294,16 @@ class RotationCurve {
     return t_min() + T(i) * ((t_max() - t_min()) / T(n - 1));
   }
 
-  struct Location {
-    std::size_t j;
-    T t;
-  };
-
-  // The segment and unit parameter of x (from the cursor's segment `near`, if given).
-  [[nodiscard]] Location locate(T x, std::size_t* near = nullptr) const noexcept {
+  // The segment and unit parameter of x, by the lookup or from a cursor's segment.
+  [[nodiscard]] Location locate(T x) const noexcept {
     T const inside = detail::into_domain(x, knots_.front(), knots_.back(), options_.closed);
-    std::span<T const> const k(knots_);
-    std::size_t const j =
-        near != nullptr ? detail::find_near(k, index_, inside, *near) : index_.find(k, inside);
+    return located(inside, index_.find(std::span<T const>(knots_), inside));
+  }
+  [[nodiscard]] Location locate(T x, std::size_t& near) const noexcept {
+    T const inside = detail::into_domain(x, knots_.front(), knots_.back(), options_.closed);
+    return located(inside, detail::find_near(std::span<T const>(knots_), index_, inside, near));
+  }
+  [[nodiscard]] Location located(T inside, std::size_t j) const noexcept {
     T const t = inside == knots_[j + 1] ? T(1) : (inside - knots_[j]) / (knots_[j + 1] - knots_[j]);
     return {j, t};
   }

@@ -43,7 +43,8 @@ inline constexpr std::size_t sorted_block = 64;
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
 // copy made from the Hermite data in the compact one.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename F>
-CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_t j, F&& f) noexcept {
+CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_t j,
+                                       F&& f) noexcept {
   if (!v.power.empty()) {
     f(v.power[j]);
   } else {
@@ -97,14 +98,14 @@ void each_in_order(HermiteView<L, T, Q> const& v, At&& x_at, std::size_t count,
 // or, where the segments hold fewer than four samples on average, each
 // sample on its own (a segment's set-up then costs more than its samples).
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin,
-                   std::size_t end, std::size_t j, glm::vec<L, T, Q>* out) noexcept {
+void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, std::size_t end,
+                   std::size_t j, glm::vec<L, T, Q>* out) noexcept {
   std::span<T const> const k = v.knots;
   auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
   std::size_t const last = v.segment_count() - 1;
   if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
-    each_in_order<Order>(v, [&](std::size_t i) { return at(begin + i); }, end - begin,
-                         out + begin, j);
+    each_in_order<Order>(
+        v, [&](std::size_t i) { return at(begin + i); }, end - begin, out + begin, j);
     return;
   }
   for (; j <= last && begin < end; ++j) {
@@ -142,8 +143,8 @@ void sample(HermiteView<L, T, Q> const& view, std::span<glm::vec<L, T, Q>> out) 
     return;
   }
   if (v.knots.empty() || n == 1) {
-    out[0] = v.knots.empty() ? glm::vec<L, T, Q>(quiet_nan<T>())
-                             : derivative<Order>(v, v.knots.front());
+    out[0] =
+        v.knots.empty() ? glm::vec<L, T, Q>(quiet_nan<T>()) : derivative<Order>(v, v.knots.front());
     detail::fill(out.begin() + 1, out.end(), glm::vec<L, T, Q>(quiet_nan<T>()));
     return;
   }
@@ -229,7 +230,8 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
   std::span<T const> const k = v.knots;
   std::size_t const j_end = v.index.find(k, xs[sorted_block - 1]);
   if (j_end - j > sorted_block / 4) {
-    each_in_order<Order>(v, [xs](std::size_t b) { return xs[b]; }, sorted_block, out, j);
+    each_in_order<Order>(
+        v, [xs](std::size_t b) { return xs[b]; }, sorted_block, out, j);
     return;
   }
   std::size_t s = 0;
@@ -262,8 +264,8 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
 // at i is computed from data asked for earlier, the lookup included. xs has
 // n parameters (the pipeline looks ahead up to n). The distances are
 // template parameters only so that the benchmarks can measure others.
-template <int Order, std::size_t BucketAhead = bucket_ahead, std::size_t SegmentAhead = segment_ahead,
-          glm::length_t L, scalar T, glm::qualifier Q>
+template <int Order, std::size_t BucketAhead = bucket_ahead,
+          std::size_t SegmentAhead = segment_ahead, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   static_assert(BucketAhead >= SegmentAhead);

@@ -33,9 +33,9 @@ namespace detail {
 // `from` (the caller's, which the core's are copied from) and the knots,
 // reading only neighbours, and cannot fail: the core runs it block by block.
 template <typename Rule, glm::length_t L, typename T, glm::qualifier Q>
-concept local_tangent_rule =
-    std::invocable<Rule&, TangentSlots<L, T, Q> const&, std::span<glm::vec<L, T, Q> const>,
-                   std::size_t, std::size_t>;
+concept local_tangent_rule = std::invocable < Rule&,
+        TangentSlots<L, T, Q>
+const&, std::span<glm::vec<L, T, Q> const>, std::size_t, std::size_t > ;
 
 // A global rule writes every tangent at once from the core's points and
 // knots (a tridiagonal solve, the caller's list), and may refuse.
@@ -112,7 +112,8 @@ struct Fit {
 // (stream_fence) after the last. In the compact layout only the points.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 void write_block(PiecewiseHermite<L, T, Q>& core, std::span<glm::vec<L, T, Q> const> from,
-                 std::size_t first, std::size_t last, std::size_t copy_first, bool stream) noexcept {
+                 std::size_t first, std::size_t last, std::size_t copy_first,
+                 bool stream) noexcept {
   using Power = typename PiecewiseHermite<L, T, Q>::Power;
   std::span<glm::vec<L, T, Q>> const points = core.writable_points();
   std::span<Power> const power = core.writable_power();

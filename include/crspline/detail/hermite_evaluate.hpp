@@ -75,8 +75,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // by the same arithmetic (hermite_to_power) in the compact one, so both
 // layouts give the same values.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<glm::vec<L, T, Q>, 3> upper_power(HermiteView<L, T, Q> const& v,
-                                                           std::size_t j, T h) noexcept {
+[[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<glm::vec<L, T, Q>, 3> upper_power(
+    HermiteView<L, T, Q> const& v, std::size_t j, T h) noexcept {
   if (!v.power.empty()) {
     return v.power[j];
   }
@@ -245,8 +245,7 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 // The same from a cursor's segment (find_near): the same values.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> derivative(HermiteView<L, T, Q> const& v,
-                                                                  T x,
-                                                                  std::size_t& at) noexcept {
+                                                                  T x, std::size_t& at) noexcept {
   if (v.knots.empty()) {
     return glm::vec<L, T, Q>(quiet_nan<T>());
   }

@@ -70,9 +70,9 @@ class HermiteStorage {
  private:
   // The table: what each section has one element per, and (element) its
   // element type.
-  static constexpr std::array<Per, section_count> per{Per::point,   Per::point, Per::point,
-                                                      Per::segment, Per::knot,  Per::grid_bucket,
-                                                      Per::start_bucket};
+  static constexpr std::array<Per, section_count> per{
+      Per::point, Per::point,       Per::point,       Per::segment,
+      Per::knot,  Per::grid_bucket, Per::start_bucket};
 
  public:
   template <Section S>
@@ -96,7 +96,8 @@ class HermiteStorage {
     std::array<std::size_t, section_count> offset{};
     auto const lay_out = [&](std::size_t align) {
       std::size_t total = 0;
-      for_each_section([&]<Section S>() {
+      for_each_section([&](auto section) {
+        constexpr Section S = decltype(section)::value;
         if (present(S)) {
           offset[index(S)] = total;
           total += (room_for(S) * sizeof(element<S>) + align - 1) / align * align;
@@ -114,7 +115,8 @@ class HermiteStorage {
     std::byte* const base =
         block_.get() + (align - reinterpret_cast<std::uintptr_t>(block_.get()) % align) % align;
     advise_huge_pages(base, total);
-    for_each_section([&]<Section S>() {
+    for_each_section([&](auto section) {
+      constexpr Section S = decltype(section)::value;
       if (present(S)) {
         at_[index(S)] = start_lifetimes<element<S>>(base + offset[index(S)], room_for(S));
       }
@@ -191,11 +193,14 @@ class HermiteStorage {
 
   static constexpr std::size_t index(Section s) noexcept { return static_cast<std::size_t>(s); }
 
+  // Calls f(std::integral_constant<Section, S>{}) for every section S, in order.
   template <typename F>
   static void for_each_section(F&& f) {
-    [&]<std::size_t... S>(std::index_sequence<S...>) {
-      (f.template operator()<static_cast<Section>(S)>(), ...);
-    }(std::make_index_sequence<section_count>());
+    for_each_section(f, std::make_index_sequence<section_count>());
+  }
+  template <typename F, std::size_t... S>
+  static void for_each_section(F& f, std::index_sequence<S...> /*sections*/) {
+    (f(std::integral_constant<Section, static_cast<Section>(S)>{}), ...);
   }
 
   [[nodiscard]] bool present(Section s) const noexcept {
@@ -249,7 +254,8 @@ class HermiteStorage {
   // Every section `from` and `to` both hold, element by element, as far as
   // `from` has elements (`to` has room for them).
   static void copy_sections(HermiteStorage const& from, HermiteStorage& to) noexcept {
-    for_each_section([&]<Section S>() {
+    for_each_section([&](auto section) {
+      constexpr Section S = decltype(section)::value;
       std::span<element<S> const> const in = from.get<S>();
       if (to.present(S)) {
         detail::copy(in.begin(), in.end(), static_cast<element<S>*>(to.at_[index(S)]));
@@ -263,7 +269,8 @@ class HermiteStorage {
     Shape const before = shape_;
     shape_.points = open ? before.points + 1 : before.points - 1;
     shape_.segments = open ? before.segments + 1 : before.segments - 1;
-    for_each_section([&]<Section S>() {
+    for_each_section([&](auto section) {
+      constexpr Section S = decltype(section)::value;
       constexpr Per p = per[index(S)];
       if (!present(S) || p == Per::grid_bucket || p == Per::start_bucket) {
         return;

@@ -53,8 +53,7 @@ class PiecewiseHermite {
   PiecewiseHermite() = default;
 
   // Room for a curve of `shape` (and `room` points), values unwritten.
-  PiecewiseHermite(Shape const& shape, bool closed, std::size_t room = 0)
-      : storage_(shape, room) {
+  PiecewiseHermite(Shape const& shape, bool closed, std::size_t room = 0) : storage_(shape, room) {
     view_.closed = closed;
     bind();
   }
@@ -91,9 +90,7 @@ class PiecewiseHermite {
 
   [[nodiscard]] std::span<vec_type const> points() const noexcept { return view_.points; }
   [[nodiscard]] std::span<vec_type const> tangents() const noexcept { return view_.tangents; }
-  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept {
-    return view_.in_tangents;
-  }
+  [[nodiscard]] std::span<vec_type const> in_tangents() const noexcept { return view_.in_tangents; }
   [[nodiscard]] std::span<T const> knots() const noexcept { return view_.knots; }
   [[nodiscard]] bool closed() const noexcept { return view_.closed; }
   [[nodiscard]] bool broken() const noexcept { return storage_.shape().broken; }
@@ -189,7 +186,8 @@ class PiecewiseHermite {
   // the caller knows the knots are 0, 1, 2, ...).
   void reindex(bool known_integers = false) noexcept {
     if (layout() == Layout::in_cache) {
-      view_.index = KnotIndex<T>(view_.knots, storage_.template get<Section::grid>(), known_integers);
+      view_.index =
+          KnotIndex<T>(view_.knots, storage_.template get<Section::grid>(), known_integers);
     } else {
       view_.index =
           KnotIndex<T>(view_.knots, storage_.template get<Section::starts>(), known_integers);
@@ -223,8 +221,7 @@ class PiecewiseHermite {
   void bind() noexcept {
     view_.points = storage_.template get<Section::points>();
     view_.tangents = storage_.template get<Section::tangents>();
-    view_.in_tangents =
-        broken() ? storage_.template get<Section::in_tangents>() : view_.tangents;
+    view_.in_tangents = broken() ? storage_.template get<Section::in_tangents>() : view_.tangents;
     view_.power = storage_.template get<Section::power>();
     view_.knots = storage_.template get<Section::knots>();
     view_.index.rebind(storage_.template get<Section::grid>().data(),

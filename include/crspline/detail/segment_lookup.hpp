@@ -388,8 +388,8 @@ class KnotIndex {
     return bucket_index((knot - lo_) * scale_);
   }
 
-  std::span<Bucket> buckets_;          // the grid form's
-  std::span<std::uint32_t> starts_;    // the compact form's
+  std::span<Bucket> buckets_;        // the grid form's
+  std::span<std::uint32_t> starts_;  // the compact form's
   T lo_ = T(0);
   T scale_ = T(0);
   std::size_t unit_segments_ = 0;  // segments on the knots 0, 1, 2, ...; 0 for the buckets
@@ -400,8 +400,8 @@ class KnotIndex {
 // its knots, or else the lookup. `at` becomes the answer.
 template <scalar T>
 [[nodiscard]] CRSPLINE_DETAIL_INLINE std::size_t find_near(std::span<T const> knots,
-                                                          KnotIndex<T> const& index, T x,
-                                                          std::size_t& at) noexcept {
+                                                           KnotIndex<T> const& index, T x,
+                                                           std::size_t& at) noexcept {
   std::size_t const last = knots.size() - 2;
   std::size_t j = detail::smaller(at, last);
   if (x >= knots[j]) {
