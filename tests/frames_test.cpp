@@ -220,7 +220,8 @@ TEST_CASE("An up vector along the tangent, zero or NaN starts as documented", "[
   glm::dvec3 const t = frenet[0].tangent;
   crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(along), 3.0 * t);
   crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(zero), glm::dvec3(0));
-  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(nan), glm::dvec3(NAN));
+  crspline::rotation_minimizing_frames(line, std::span<Frame<double>>(nan),
+                                       glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
   CHECK(near(along[9].normal, frenet[9].normal, 0.0));
   CHECK(near(zero[9].normal, frenet[9].normal, 0.0));
   CHECK(crspline::test::is_nan(nan[0].normal));

@@ -234,7 +234,8 @@ TEST_CASE("Edits of a compact curve equal a fresh build, and a refused edit chan
     }
     // A refused edit (a NaN point) leaves every value as it was.
     auto const before = curve.position(curve.knots()[i] + 0.25);
-    CHECK_THROWS_AS(curve.set_point(i, glm::dvec3(NAN)), crspline::InvalidCurveError);
+    CHECK_THROWS_AS(curve.set_point(i, glm::dvec3(std::numeric_limits<double>::quiet_NaN())),
+                    crspline::InvalidCurveError);
     CHECK(curve.position(curve.knots()[i] + 0.25) == before);
     CatmullRomCurve<3, double> const fresh(points, options);
     std::uniform_real_distribution<double> u(fresh.t_min(), fresh.t_max());

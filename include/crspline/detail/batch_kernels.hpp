@@ -11,6 +11,7 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 #include "algorithm.hpp"
+#include "memory.hpp"
 #include "power_form.hpp"
 
 #if CRSPLINE_DETAIL_AVX2_FMA
@@ -19,16 +20,6 @@
 
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
-
-// Asks for the cache line holding p ahead of its use (a hint: nothing where
-// the compiler has no such builtin). Always inlined, and so must be every
-// function that only prefetches: GCC 12 takes a function whose one effect is
-// a prefetch for one without effects, and drops the calls to it.
-CRSPLINE_DETAIL_INLINE void prefetch([[maybe_unused]] void const* p) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p);
-#endif
-}
 
 // One segment prepared for many samples: the derivative factors and the
 // chain rule folded into per-component coefficients, so each sample is one

@@ -14,6 +14,7 @@
 #include "../options.hpp"
 #include "algorithm.hpp"
 #include "glm_vectors.hpp"
+#include "memory.hpp"
 #include "power_form.hpp"
 #include "segment_lookup.hpp"
 
@@ -234,8 +235,8 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
       // segment's points and tangents are asked for meanwhile, from the
       // first segment the bucket allows (the answer's, or the line before).
       std::size_t const guess = v.index.first_candidate(x);
-      __builtin_prefetch(&v.points[guess + 1]);
-      __builtin_prefetch(&v.tangents[guess + 1]);
+      prefetch(v.points.data() + guess);
+      prefetch(v.tangents.data() + guess);
     }
     return evaluate_in<Order>(v, v.index.find(v.knots, x), x);
   }

@@ -23,6 +23,16 @@
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
+// Asks for the cache line holding p ahead of its use (a hint: nothing where
+// the compiler has no such builtin). Always inlined, and so must be every
+// function that only prefetches: GCC 12 takes a function whose one effect is
+// a prefetch for one without effects, and drops the calls to it.
+CRSPLINE_DETAIL_INLINE void prefetch([[maybe_unused]] void const* p) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#endif
+}
+
 // An owned block of uninitialized bytes (new std::byte[]), move-only: what a
 // curve's storage is carved from, without all of <memory> for a unique_ptr.
 class ByteBlock {
