@@ -230,6 +230,38 @@ void random_read_floor(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// The same reads with each parameter's bytes asked for 16 parameters ahead
+// (the scattered pipeline's segment distance): what a batch that keeps
+// lookups in flight can reach on uniform knots, the lookup itself aside.
+template <typename V>
+void random_read_floor_prefetched(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const n = static_cast<std::size_t>(state.range(0));
+  EvaluationBytes<V> const bytes(n);
+  auto const xs = random_parameters<T>(T(0), T(n - 1), false);
+  std::vector<V> out(kSamples);
+  constexpr std::size_t ahead = 16;
+  auto const segment = [&](std::size_t i) {
+    return std::min(static_cast<std::size_t>(xs[i]), n - 2);
+  };
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      if (i + ahead < kSamples) {
+        std::size_t const j = segment(i + ahead);
+        __builtin_prefetch(&bytes.points[j]);
+        __builtin_prefetch(&bytes.points[j + 1]);
+        std::size_t const r = bytes.compact ? j : 3 * j;
+        __builtin_prefetch(&bytes.rest[r]);
+        __builtin_prefetch(&bytes.rest[r + (bytes.compact ? 1 : 2)]);
+      }
+      out[i] = bytes.read(segment(i));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 // The least memory traffic of sample on a curve of n points: every
 // segment's point and coefficients read once, as fast as a vectorized pass
 // reads them (their words xor-ed together: integer work, which the compiler
@@ -508,6 +540,8 @@ void register_all(char const* name) {
       ->Arg(0)
       ->Unit(benchmark::kMillisecond);
   sizes(benchmark::RegisterBenchmark(("random_read_floor" + suffix).c_str(), random_read_floor<V>));
+  sizes(benchmark::RegisterBenchmark(("random_read_floor_prefetched" + suffix).c_str(),
+                                     random_read_floor_prefetched<V>));
   sizes(benchmark::RegisterBenchmark(("sample_read_floor" + suffix).c_str(), sample_read_floor<V>));
   sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));
