@@ -211,48 +211,33 @@ struct EvaluationBytes {
 };
 
 // What a random position on a uniform curve reads, whatever it does with it:
-// its segment's point and coefficients, at the parameters of
+// its segment's point and coefficients (or tangents), at the parameters of
 // glm_catmull_rom_random (which reads four neighbouring points instead).
-template <typename V>
+// With Ahead > 0 each parameter's bytes are asked for Ahead parameters
+// before they are read (16: the scattered pipeline's segment distance): what
+// a batch that keeps lookups in flight can reach on uniform knots, the
+// lookup itself aside.
+template <typename V, std::size_t Ahead = 0>
 void random_read_floor(benchmark::State& state) {
   using T = typename V::value_type;
   auto const n = static_cast<std::size_t>(state.range(0));
   EvaluationBytes<V> const bytes(n);
   auto const xs = random_parameters<T>(T(0), T(n - 1), false);
   std::vector<V> out(kSamples);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      out[i] = bytes.read(std::min(static_cast<std::size_t>(xs[i]), n - 2));
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state, kSamples);
-}
-
-// The same reads with each parameter's bytes asked for 16 parameters ahead
-// (the scattered pipeline's segment distance): what a batch that keeps
-// lookups in flight can reach on uniform knots, the lookup itself aside.
-template <typename V>
-void random_read_floor_prefetched(benchmark::State& state) {
-  using T = typename V::value_type;
-  auto const n = static_cast<std::size_t>(state.range(0));
-  EvaluationBytes<V> const bytes(n);
-  auto const xs = random_parameters<T>(T(0), T(n - 1), false);
-  std::vector<V> out(kSamples);
-  constexpr std::size_t ahead = 16;
   auto const segment = [&](std::size_t i) {
     return std::min(static_cast<std::size_t>(xs[i]), n - 2);
   };
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      if (i + ahead < kSamples) {
-        std::size_t const j = segment(i + ahead);
-        __builtin_prefetch(&bytes.points[j]);
-        __builtin_prefetch(&bytes.points[j + 1]);
-        std::size_t const r = bytes.compact ? j : 3 * j;
-        __builtin_prefetch(&bytes.rest[r]);
-        __builtin_prefetch(&bytes.rest[r + (bytes.compact ? 1 : 2)]);
+      if constexpr (Ahead > 0) {
+        if (i + Ahead < kSamples) {
+          std::size_t const j = segment(i + Ahead);
+          __builtin_prefetch(&bytes.points[j]);
+          __builtin_prefetch(&bytes.points[j + 1]);
+          std::size_t const r = bytes.compact ? j : 3 * j;
+          __builtin_prefetch(&bytes.rest[r]);
+          __builtin_prefetch(&bytes.rest[r + (bytes.compact ? 1 : 2)]);
+        }
       }
       out[i] = bytes.read(segment(i));
     }
@@ -541,7 +526,7 @@ void register_all(char const* name) {
       ->Unit(benchmark::kMillisecond);
   sizes(benchmark::RegisterBenchmark(("random_read_floor" + suffix).c_str(), random_read_floor<V>));
   sizes(benchmark::RegisterBenchmark(("random_read_floor_prefetched" + suffix).c_str(),
-                                     random_read_floor_prefetched<V>));
+                                     random_read_floor<V, 16>));
   sizes(benchmark::RegisterBenchmark(("sample_read_floor" + suffix).c_str(), sample_read_floor<V>));
   sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));

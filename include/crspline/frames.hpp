@@ -125,14 +125,10 @@ void for_each_step(C const& c, At const& x_at, std::size_t count, Step const& st
 // The first frame's normal from an up vector: `up` made perpendicular to
 // the tangent, or the Frenet normal where up is parallel to the tangent (or
 // zero): its perpendicular part is then below sqrt(eps) of its length, and
-// its direction rounding noise. NaN in up gives NaN.
+// its direction rounding noise. A non-finite up never gets here (nan_up).
 template <scalar T, glm::qualifier Q>
 [[nodiscard]] Frame<T, Q> upright(Frame<T, Q> const& frenet, glm::vec<3, T, Q> const& up) noexcept {
   using V = glm::vec<3, T, Q>;
-  if (!all_finite(up)) {
-    V const nan(std::numeric_limits<T>::quiet_NaN());
-    return {nan, nan, nan};
-  }
   V const& t = frenet.tangent;
   V const perpendicular = up - glm::dot(up, t) * t;
   T const length = robust_length(perpendicular);

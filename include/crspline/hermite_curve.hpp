@@ -388,8 +388,7 @@ class HermiteCurve {
                                                        std::span<vec_type const> points,
                                                        std::span<vec_type const> in_tangents,
                                                        std::span<vec_type const> out_tangents,
-                                                       core_type& out,
-                                                       std::optional<detail::Layout> layout = {}) {
+                                                       core_type& out) {
     bool const closed = knots.size() == points.size() + 1;
     bool const broken =
         in_tangents.data() != out_tangents.data() || in_tangents.size() != out_tangents.size();
@@ -409,8 +408,7 @@ class HermiteCurve {
     };
     return detail::from_source(
         detail::build_piecewise(points, closed, broken,
-                                detail::given_knots(knots, points.size(), closed), rule, out,
-                                layout),
+                                detail::given_knots(knots, points.size(), closed), rule, out),
         "crspline::HermiteCurve");
   }
 

@@ -56,7 +56,7 @@ CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_
 
 // Asks for the lines segment j's value reads: its point and the next, and
 // either its power coefficients or both tangents, and its knots. Inlined,
-// as prefetch is (batch_kernels.hpp), or GCC drops it.
+// as prefetch is (memory.hpp), or GCC drops it.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void prefetch_segment(HermiteView<L, T, Q> const& v,
                                              std::size_t j) noexcept {
@@ -78,7 +78,9 @@ CRSPLINE_DETAIL_INLINE void prefetch_segment(HermiteView<L, T, Q> const& v,
 // The values at x_at(0 .. count-1), which do not decrease, lie in
 // [t_min, t_max) and start in segment j (left on the last one's segment),
 // each on its own: a cursor steps along the knots, and jumps through the
-// lookup past segments without a parameter.
+// lookup past segments without a parameter. find_near's forward half only:
+// the parameters do not decrease, so its test of the cursor's own knot would
+// only add work to every sample of this hot loop.
 template <int Order, glm::length_t L, scalar T, glm::qualifier Q, typename At>
 void each_in_order(HermiteView<L, T, Q> const& v, At&& x_at, std::size_t count,
                    glm::vec<L, T, Q>* out, std::size_t& j) noexcept {
@@ -317,9 +319,7 @@ void evaluate(HermiteView<L, T, Q> const& view, std::span<T const> xs,
   std::size_t i = 0;
   while (i < n) {
     if (streams(i)) {
-      if (!(x[i] >= v.knots[j] && x[i] < v.knots[j + 1])) {
-        j = v.index.find(v.knots, x[i]);
-      }
+      static_cast<void>(find_near(v.knots, v.index, x[i], j));
       evaluate_sorted_block<Order>(v, x + i, out.data() + i, j);
       i += sorted_block;
       continue;
