@@ -44,6 +44,7 @@ add_executable(
   measured_test.cpp
   measured_edit_test.cpp
   hermite_curve_test.cpp
+  interpolation_test.cpp
   layout_test.cpp
   rotation_curve_test.cpp
   scipy_reference_test.cpp

@@ -32,8 +32,8 @@ enum class ErrorCode {
   tangent_count_mismatch,        ///< explicit tangents: not one per point
   tangent_not_finite,            ///< a tangent (an out-tangent, when broken) is NaN or infinite
   in_tangent_not_finite,         ///< broken tangents: an in-tangent is NaN or infinite
-  value_count_mismatch,          ///< `from_gltf`: not three values (in-tangent, value, out-tangent)
-                                 ///< per key
+  value_count_mismatch,          ///< `from_gltf`: not the values the sampler needs per key (value:
+                                 ///< 1 for STEP and LINEAR, 3 for CUBICSPLINE)
   end_derivative_not_finite,     ///< `cubic_spline`: a given end derivative is NaN or infinite
   tcb_count_mismatch,            ///< `kochanek_bartels`: not one Tcb per point
   tcb_out_of_range,              ///< `kochanek_bartels`: a tension, continuity or bias outside
@@ -51,6 +51,11 @@ enum class ErrorCode {
                                  ///< (count 1), or a points-only curve with one (count 0)
   insert_knot_out_of_order,      ///< `insert_point`: the new knot (value) is not strictly between
                                  ///< the knots of the points it goes between (lower, upper)
+  mode_count_mismatch,           ///< per-key interpolation: not one `Interpolation` per key
+  mode_not_valid,                ///< key index has an `Interpolation` value (value) that is none
+                                 ///< of constant, linear, cubic
+  channel_count_not_valid,       ///< `Channels`: no channels, or values not a whole number of
+                                 ///< rows of count channels
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -159,9 +164,31 @@ struct CurveError {
                       index, axes[count < 4 ? count : 0], value);
         break;
       case ErrorCode::value_count_mismatch:
+        // value: the values per key, where it is not glTF CUBICSPLINE's three.
+        if (value == 0 || value == 3) {
+          std::snprintf(buffer, sizeof buffer,
+                        "%sexpected %zu values (in-tangent, value, out-tangent for each key), got "
+                        "%zu",
+                        prefix, index, count);
+        } else {
+          std::snprintf(buffer, sizeof buffer, "%sexpected %zu values (%g for each key), got %zu",
+                        prefix, index, value, count);
+        }
+        break;
+      case ErrorCode::mode_count_mismatch:
         std::snprintf(buffer, sizeof buffer,
-                      "%sexpected %zu values (in-tangent, value, out-tangent for each key), got "
-                      "%zu",
+                      "%sexpected %zu interpolation modes (one per key), got %zu", prefix, index,
+                      count);
+        break;
+      case ErrorCode::mode_not_valid:
+        std::snprintf(buffer, sizeof buffer,
+                      "%skey %zu: interpolation mode %g is not constant, linear or cubic", prefix,
+                      index, value);
+        break;
+      case ErrorCode::channel_count_not_valid:
+        std::snprintf(buffer, sizeof buffer,
+                      "%s%zu values do not make whole keys of %zu channels (need at least one "
+                      "channel)",
                       prefix, index, count);
         break;
       case ErrorCode::end_derivative_not_finite:

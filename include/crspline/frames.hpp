@@ -158,7 +158,10 @@ typename C::value_type walk_frames(C const& c, At const& x_at,
       c, x_at, out.size(),
       [&](T x) {
         std::array<V, 4> const d = jet(c, x);
-        V const t = unit_tangent(d[1], d[2], d[3]);
+        V t = unit_tangent(d[1], d[2], d[3]);
+        if (!(glm::dot(t, t) > T(0))) {
+          t = t_prev;  // a held (constant) segment: the frame holds too
+        }
         r = double_reflection(x_prev, t_prev, r, d[0], t);
         distance += robust_length(d[0] - x_prev);
         x_prev = d[0];

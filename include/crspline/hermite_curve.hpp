@@ -89,6 +89,47 @@ class HermiteCurve {
                std::span<vec_type const> in_tangents, std::span<vec_type const> out_tangents)
       : core_(build_or_raise(knots, points, in_tangents, out_tangents)) {}
 
+  /// @brief A curve with one interpolation mode per key: key j's mode shapes
+  /// the segment from key j to key j + 1 (see `Interpolation`).
+  ///
+  /// A `cubic` segment is the Hermite segment of `out_tangents[j]` and
+  /// `in_tangents[j + 1]`; a `linear` one joins the keys at constant slope
+  /// and a `constant` one holds key j until knot j + 1, where the curve jumps
+  /// to key j + 1 (right-continuous). The tangents of a segment that is not
+  /// cubic are not used: `out_tangents()` and `in_tangents()` report the
+  /// segment's own (the slope, or zero). The last key's mode of an open curve
+  /// is checked but shapes nothing. At t_max() the curve is at the last key.
+  /// @pre as for the broken-tangent constructor, with one valid mode per key
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  HermiteCurve(std::span<T const> knots, std::span<vec_type const> points,
+               std::span<vec_type const> in_tangents, std::span<vec_type const> out_tangents,
+               std::span<Interpolation const> modes)
+      : core_(build_moded_or_raise(knots, points, in_tangents, out_tangents, modes)) {}
+
+  /// @brief Non-throwing construction of a curve with one interpolation mode per key.
+  /// @param knots the knots, as for the throwing constructor
+  /// @param points the points, as for the throwing constructor
+  /// @param in_tangents the derivatives arriving at each point
+  /// @param out_tangents the derivatives leaving each point
+  /// @param modes one `Interpolation` per key
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<HermiteCurve> try_create(
+      std::span<T const> knots, std::span<vec_type const> points,
+      std::span<vec_type const> in_tangents, std::span<vec_type const> out_tangents,
+      std::span<Interpolation const> modes, CurveError* error = nullptr) {
+    core_type core;
+    if (auto e =
+            detail::from_source(build_moded(knots, points, in_tangents, out_tangents, modes, core),
+                                "crspline::HermiteCurve")) {
+      if (error != nullptr) {
+        *error = *e;
+      }
+      return std::nullopt;
+    }
+    return HermiteCurve(std::move(core));
+  }
+
   /// @brief Adopts the evaluation data a tangent rule built (`cubic_spline`,
   /// `pchip`, ...): not needed in user code. An empty core gives a curve that
   /// evaluates to NaN, like a moved-from one.
@@ -136,20 +177,39 @@ class HermiteCurve {
   /// value k with tangent td * out-tangent k to value k + 1 with tangent
   /// td * in-tangent k + 1. Outside [times.front(), times.back()] it holds the
   /// end values (glTF leaves that to the engine; clamping is the common choice).
-  /// @pre at least 2 keys; times finite and strictly increasing; values.size()
+  /// One key is a constant (see the three-argument form).
+  /// @pre at least 1 key; times finite and strictly increasing; values.size()
   ///   == 3 * times.size(), all finite
   /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
   [[nodiscard]] static HermiteCurve from_gltf(std::span<T const> times,
                                               std::span<vec_type const> values) {
+    return from_gltf(times, values, Interpolation::cubic);
+  }
+
+  /// @brief A glTF 2.0 sampler of any interpolation: `constant` for STEP,
+  /// `linear` for LINEAR (one value per key), `cubic` for CUBICSPLINE (three
+  /// per key: in-tangent, value, out-tangent), read in place from the accessors.
+  ///
+  /// STEP holds key k over [times[k], times[k + 1]); LINEAR is (1 - u) v_k +
+  /// u v_(k+1); CUBICSPLINE as the two-argument form. Outside the key range
+  /// the end values hold. A single key (a static channel) gives a curve that
+  /// is that value everywhere, on the knots times[0] and times[0] + 1 (a
+  /// curve needs a segment: t_max() is one past the key).
+  /// @pre at least 1 key; times finite and strictly increasing; the values
+  ///   the mode needs per key, all finite
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the index
+  [[nodiscard]] static HermiteCurve from_gltf(std::span<T const> times,
+                                              std::span<vec_type const> values,
+                                              Interpolation mode) {
     CurveError error;
-    std::optional<HermiteCurve> curve = try_from_gltf(times, values, &error);
+    std::optional<HermiteCurve> curve = try_from_gltf(times, values, mode, &error);
     if (!curve) {
       detail::raise(error);
     }
     return std::move(*curve);
   }
 
-  /// @brief Non-throwing `from_gltf`.
+  /// @brief Non-throwing CUBICSPLINE `from_gltf`.
   /// @param times the sampler's input accessor (key times)
   /// @param values the sampler's output accessor: in-tangent, value, out-tangent per key
   /// @param error if not null, receives the error when construction is refused
@@ -157,8 +217,22 @@ class HermiteCurve {
   [[nodiscard]] static std::optional<HermiteCurve> try_from_gltf(std::span<T const> times,
                                                                  std::span<vec_type const> values,
                                                                  CurveError* error = nullptr) {
+    return try_from_gltf(times, values, Interpolation::cubic, error);
+  }
+
+  /// @brief Non-throwing `from_gltf` of any interpolation.
+  /// @param times the sampler's input accessor (key times)
+  /// @param values the sampler's output accessor
+  /// @param mode `constant` (STEP), `linear` (LINEAR) or `cubic` (CUBICSPLINE)
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the curve, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<HermiteCurve> try_from_gltf(std::span<T const> times,
+                                                                 std::span<vec_type const> values,
+                                                                 Interpolation mode,
+                                                                 CurveError* error = nullptr) {
     core_type core;
-    if (auto e = detail::from_source(build_gltf(times, values, core), "crspline::from_gltf")) {
+    if (auto e =
+            detail::from_source(build_gltf(times, values, mode, core), "crspline::from_gltf")) {
       if (error != nullptr) {
         *error = *e;
       }
@@ -197,6 +271,14 @@ class HermiteCurve {
 
   /// @brief True for a loop.
   [[nodiscard]] bool closed() const noexcept { return core_.closed(); }
+
+  /// @brief How segment j is interpolated: `Interpolation::cubic` unless the
+  /// curve was built with per-key modes.
+  /// @pre j < segment_count(); a larger j gives the last segment's mode
+  [[nodiscard]] Interpolation interpolation(std::size_t j) const noexcept {
+    std::span<Interpolation const> const modes = core_.modes();
+    return modes.empty() ? Interpolation::cubic : modes[detail::smaller(j, modes.size() - 1)];
+  }
 
   /// @brief What the curve does before t_min() (`Extrapolation::clamp` unless set).
   [[nodiscard]] Extrapolation before() const noexcept { return core_.before(); }
@@ -245,6 +327,17 @@ class HermiteCurve {
   /// gives segment 0. Expected O(1): a bucket grid over the knots, with a
   /// binary search inside a bucket only where knots cluster.
   [[nodiscard]] std::size_t find_segment(T x) const noexcept { return core_.find_segment(x); }
+
+  /// @brief `find_segment(x)` from a cursor: O(1) when x falls in the
+  /// cursor's segment or a neighbouring one, which the cursor is left on.
+  [[nodiscard]] std::size_t find_segment(T x, Cursor& cursor) const noexcept {
+    detail::HermiteView<L, T, Q> const& v = core_.view();
+    if (v.knots.empty()) {
+      return 0;
+    }
+    T const inside = detail::into_domain(x, v.knots.front(), v.knots.back(), v.closed);
+    return detail::find_near(v.knots, v.index, inside, cursor.segment);
+  }
 
   /// @brief The position at curve parameter x.
   ///
@@ -339,7 +432,9 @@ class HermiteCurve {
   /// than Wang's formula gives for uniform subdivision of each segment's
   /// Bezier, ceil(sqrt(3 M / (4 tolerance))) pieces with M its larger second
   /// difference (in practice far fewer), plus the first point. The curve's
-  /// points are vertices, exactly. Segments are capped at 2^24 pieces.
+  /// points are vertices, exactly. Segments are capped at 2^24 pieces. A
+  /// held (`constant`) segment is its key twice, and its jump to the next key
+  /// one line of the polyline.
   /// @throws std::invalid_argument if tolerance is not positive and finite
   [[nodiscard]] std::vector<vec_type> flatten(T tolerance) const {
     std::vector<vec_type> out;
@@ -362,6 +457,9 @@ class HermiteCurve {
     *out++ = core_.points()[0];
     for (std::size_t j = 0; j < segment_count(); ++j) {
       out = detail::flatten_segment(detail::controls(core_.view(), j), tolerance, std::move(out));
+      if (interpolation(j) == Interpolation::constant) {
+        *out++ = core_.points()[core_.view().next(j)];  // the step's jump, as one line
+      }
     }
     return out;
   }
@@ -412,17 +510,108 @@ class HermiteCurve {
         "crspline::HermiteCurve");
   }
 
-  // glTF's layout, read in place: a_k, v_k, b_k at 3k, 3k + 1, 3k + 2.
+  [[nodiscard]] static core_type build_moded_or_raise(std::span<T const> knots,
+                                                      std::span<vec_type const> points,
+                                                      std::span<vec_type const> in_tangents,
+                                                      std::span<vec_type const> out_tangents,
+                                                      std::span<Interpolation const> modes) {
+    core_type core;
+    if (auto e =
+            detail::from_source(build_moded(knots, points, in_tangents, out_tangents, modes, core),
+                                "crspline::HermiteCurve")) {
+      detail::raise(*e);
+    }
+    return core;
+  }
+
+  // Per-key modes: checked, stored per segment, and the tangents of the
+  // segments that are not cubic replaced by their own (slope or zero).
+  [[nodiscard]] static std::optional<CurveError> build_moded(std::span<T const> knots,
+                                                             std::span<vec_type const> points,
+                                                             std::span<vec_type const> in_tangents,
+                                                             std::span<vec_type const> out_tangents,
+                                                             std::span<Interpolation const> modes,
+                                                             core_type& out) {
+    bool const closed = knots.size() == points.size() + 1;
+    std::size_t const n = points.size();
+    if (modes.size() != n) {
+      return CurveError{ErrorCode::mode_count_mismatch, n, modes.size(), 0};
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      auto const raw = static_cast<unsigned>(modes[k]);
+      if (raw > static_cast<unsigned>(Interpolation::cubic)) {
+        return CurveError{ErrorCode::mode_not_valid, k, 0, static_cast<double>(raw)};
+      }
+    }
+    auto const rule = [&](detail::TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+      if (auto e = detail::check_tangents(out_tangents, n, ErrorCode::tangent_not_finite)) {
+        return e;
+      }
+      if (auto e = detail::check_tangents(in_tangents, n, ErrorCode::in_tangent_not_finite)) {
+        return e;
+      }
+      detail::copy(out_tangents.begin(), out_tangents.end(), slots.tangents.begin());
+      detail::copy(in_tangents.begin(), in_tangents.end(), slots.in_tangents.begin());
+      std::size_t const segments = slots.modes.size();
+      for (std::size_t j = 0; j < segments; ++j) {
+        slots.modes[j] = modes[j];
+        std::size_t const next = j + 1 == n ? 0 : j + 1;
+        if (modes[j] == Interpolation::cubic) {
+          continue;
+        }
+        vec_type slope(T(0));
+        if (modes[j] == Interpolation::linear) {
+          slope = (slots.points[next] - slots.points[j]) / (slots.knots[j + 1] - slots.knots[j]);
+        }
+        slots.tangents[j] = slope;
+        slots.in_tangents[next] = slope;
+      }
+      return std::nullopt;
+    };
+    return detail::build_piecewise(points, closed, true,
+                                   detail::given_knots(knots, points.size(), closed), rule, out,
+                                   std::nullopt, true);
+  }
+
+  // glTF's layouts, read in place: v_k at k (STEP, LINEAR), or a_k, v_k, b_k
+  // at 3k, 3k + 1, 3k + 2 (CUBICSPLINE). One key holds its value on one
+  // segment.
   [[nodiscard]] static std::optional<CurveError> build_gltf(std::span<T const> times,
                                                             std::span<vec_type const> values,
-                                                            core_type& out) {
+                                                            Interpolation mode, core_type& out) {
     std::size_t const keys = times.size();
-    if (values.size() != 3 * keys) {
-      return CurveError{ErrorCode::value_count_mismatch, 3 * keys, values.size(), 0};
+    auto const raw = static_cast<unsigned>(mode);
+    if (raw > static_cast<unsigned>(Interpolation::cubic)) {
+      return CurveError{ErrorCode::mode_not_valid, 0, 0, static_cast<double>(raw)};
+    }
+    std::size_t const per_key = mode == Interpolation::cubic ? 3 : 1;
+    if (values.size() != per_key * keys || keys == 0) {
+      return CurveError{ErrorCode::value_count_mismatch, per_key * keys, values.size(),
+                        static_cast<double>(per_key)};
+    }
+    std::size_t const value_at = mode == Interpolation::cubic ? 1 : 0;
+    if (keys == 1) {
+      if (auto e = detail::check_knots(times, 1, false)) {
+        return e;
+      }
+      T const once[2] = {times[0], times[0] + T(1)};
+      vec_type const point[2] = {values[value_at], values[value_at]};
+      vec_type const zero[2] = {vec_type(T(0)), vec_type(T(0))};
+      Interpolation const held[2] = {Interpolation::constant, Interpolation::constant};
+      return build_moded(once, point, zero, zero, held, out);
     }
     detail::Buffer<vec_type> points(keys);
     for (std::size_t k = 0; k < keys; ++k) {
-      points[k] = values[3 * k + 1];
+      points[k] = values[per_key * k + value_at];
+    }
+    if (mode != Interpolation::cubic) {
+      detail::Buffer<vec_type> zero(keys);
+      detail::fill(zero.begin(), zero.end(), vec_type(T(0)));
+      detail::Buffer<Interpolation> modes(keys);
+      detail::fill(modes.begin(), modes.end(), mode);
+      return build_moded(times, std::span<vec_type const>(points), std::span<vec_type const>(zero),
+                         std::span<vec_type const>(zero), std::span<Interpolation const>(modes),
+                         out);
     }
     auto const rule = [&](detail::TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
       for (std::size_t k = 0; k < keys; ++k) {
@@ -455,6 +644,14 @@ template <detail::contiguous_points K, detail::contiguous_points R, detail::cont
 HermiteCurve(K&&, R&&, D&&, E&&) -> HermiteCurve<detail::range_vec_traits<R>::length,
                                                  typename detail::range_vec_traits<R>::value_type,
                                                  detail::range_vec_traits<R>::qualifier>;
+
+/// @brief Deduces the curve type from knots, points, in- and out-tangents and modes.
+template <detail::contiguous_points K, detail::contiguous_points R, detail::contiguous_points D,
+          detail::contiguous_points E, detail::contiguous_points M>
+HermiteCurve(K&&, R&&, D&&, E&&, M&&)
+    -> HermiteCurve<detail::range_vec_traits<R>::length,
+                    typename detail::range_vec_traits<R>::value_type,
+                    detail::range_vec_traits<R>::qualifier>;
 
 namespace detail {
 
@@ -508,17 +705,24 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::span<glm::vec<L, T, Q> const> const in = curve.in_tangents();
   std::span<glm::vec<L, T, Q> const> const out = curve.out_tangents();
   bool const broken = in.data() != out.data();
+  bool moded = false;
+  for (std::size_t j = 0; j < curve.segment_count(); ++j) {
+    moded = moded || curve.interpolation(j) != Interpolation::cubic;
+  }
   auto const rule = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
     detail::copy(out.begin(), out.end(), slots.tangents.begin());
     if (broken) {
       detail::copy(in.begin(), in.end(), slots.in_tangents.begin());
+    }
+    for (std::size_t j = 0; j < slots.modes.size(); ++j) {
+      slots.modes[j] = curve.interpolation(j);
     }
     return std::nullopt;
   };
   PiecewiseHermite<L, T, Q> core;
   if (auto e = build_piecewise(curve.points(), curve.closed(), broken,
                                given_knots(curve.knots(), curve.points().size(), curve.closed()),
-                               rule, core, layout)) {
+                               rule, core, layout, moded)) {
     raise(*e);
   }
   core.set_extrapolation(curve.before(), curve.after());

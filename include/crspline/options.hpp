@@ -1,6 +1,6 @@
 /// @file
 /// @brief The choices a curve is built with: `CurveOptions` (Catmull-Rom), `SplineEnd`
-/// (cubic splines), `Tcb` (Kochanek-Bartels keys) and `Extrapolation`.
+/// (cubic splines), `Tcb` (Kochanek-Bartels keys), `Extrapolation` and `Interpolation`.
 #pragma once
 
 #include "concepts.hpp"
@@ -18,6 +18,18 @@ enum class Extrapolation {
   cycle,         ///< repeats the curve: p(x - k P), k laps away
   cycle_offset,  ///< repeats it, shifted each lap by p(b) - p(a): p(x - k P) + k (p(b) - p(a))
   oscillate,     ///< runs it back and forth: forwards on even laps, backwards on odd ones
+};
+
+/// @brief How a key shapes the segment from it to the next key: glTF's STEP,
+/// LINEAR and CUBICSPLINE, Unreal's constant, linear and cubic keys, USD's
+/// held, linear and curve.
+///
+/// On the segment from key j (parameter x_j) to key j + 1, with u = (x - x_j) / (x_(j+1) - x_j):
+enum class Interpolation : unsigned char {
+  constant,  ///< holds p_j until x_(j+1), where the curve jumps to p_(j+1) (right-continuous
+             ///< steps); every derivative is zero
+  linear,    ///< p_j + u (p_(j+1) - p_j), at constant slope (p_(j+1) - p_j) / (x_(j+1) - x_j)
+  cubic,     ///< the cubic Hermite segment of the keys' tangents
 };
 
 /// @brief How a `CatmullRomCurve` turns its points into a curve.

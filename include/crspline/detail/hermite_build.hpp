@@ -206,20 +206,22 @@ template <glm::length_t L, scalar T, glm::qualifier Q, typename Tangents>
 
 // The construction every curve kind shares: the points checked, laid out
 // with the knots (which make_knots writes, or refuses) and the tangents
-// (which the rule writes, or refuses), then the power form and the lookup,
-// in the layout for the point count unless the caller names one. Built into
-// a local, so a refusal leaves `out` as it was.
+// (which the rule writes, or refuses; with `moded`, each segment's
+// interpolation too), then the power form and the lookup, in the layout for
+// the point count unless the caller names one. Built into a local, so a
+// refusal leaves `out` as it was.
 template <glm::length_t L, scalar T, glm::qualifier Q, typename MakeKnots, typename Rule>
 requires local_tangent_rule<Rule, L, T, Q> || global_tangent_rule<Rule, L, T, Q>
 [[nodiscard]] std::optional<CurveError> build_piecewise(std::span<glm::vec<L, T, Q> const> points,
                                                         bool closed, bool broken,
                                                         MakeKnots&& make_knots, Rule&& rule,
                                                         PiecewiseHermite<L, T, Q>& out,
-                                                        std::optional<Layout> layout = {}) {
+                                                        std::optional<Layout> layout = {},
+                                                        bool moded = false) {
   using vec_type = glm::vec<L, T, Q>;
   std::size_t const n = points.size();
   auto const shape = [&] {
-    return Shape{n, closed ? n : n - 1, broken, layout.value_or(layout_for(n))};
+    return Shape{n, closed ? n : n - 1, broken, layout.value_or(layout_for(n)), moded};
   };
   if constexpr (local_tangent_rule<Rule, L, T, Q>) {
     // The points copied, the tangents and the segments made block by block,

@@ -27,7 +27,9 @@ namespace detail {
 // with respect to the curve parameter. `power` holds each segment's power
 // coefficients a1..a3 (a0 is its point) in the in-cache layout and is empty
 // in the compact one, where evaluation makes them from the Hermite data.
-// Empty spans (no knots) evaluate to NaN.
+// `modes` holds each segment's interpolation on a curve with per-key
+// interpolation and is empty otherwise (every segment cubic). Empty spans
+// (no knots) evaluate to NaN.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 struct HermiteView {
   using vec_type = glm::vec<L, T, Q>;
@@ -38,6 +40,7 @@ struct HermiteView {
   std::span<vec_type const> in_tangents;
   std::span<Power const> power;
   std::span<T const> knots;
+  std::span<Interpolation const> modes;
   KnotIndex<T> index;
   bool closed = false;
   Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
@@ -53,6 +56,9 @@ struct HermiteView {
   // Knot j, without reading it on the knots 0, 1, 2, ...: one cache miss
   // fewer for a random parameter on a long uniform curve.
   [[nodiscard]] T knot(std::size_t j) const noexcept { return index.unit() ? T(j) : knots[j]; }
+  [[nodiscard]] Interpolation mode(std::size_t j) const noexcept {
+    return modes.empty() ? Interpolation::cubic : modes[j];
+  }
 };
 
 template <scalar T>
@@ -61,15 +67,40 @@ template <scalar T>
 }
 
 // Segment j's Hermite controls on its unit parameter, p0, m0, p1, m1: the
-// tangents times the knot interval (the chain rule). j is clamped to the
-// last segment; there must be one.
+// tangents times the knot interval (the chain rule). A held segment is the
+// segment from p0 to p0 with zero tangents, a linear one has the chord as
+// both tangents. j is clamped to the last segment; there must be one.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] std::array<glm::vec<L, T, Q>, 4> controls(HermiteView<L, T, Q> const& v,
                                                         std::size_t j) noexcept {
   j = detail::smaller(j, v.knots.size() - 2);
   std::size_t const next = v.next(j);
-  T const h = v.knots[j + 1] - v.knots[j];
-  return {v.points[j], h * v.tangents[j], v.points[next], h * v.in_tangents[next]};
+  switch (v.mode(j)) {
+    case Interpolation::constant:
+      return {v.points[j], glm::vec<L, T, Q>(T(0)), v.points[j], glm::vec<L, T, Q>(T(0))};
+    case Interpolation::linear: {
+      glm::vec<L, T, Q> const chord = v.points[next] - v.points[j];
+      return {v.points[j], chord, v.points[next], chord};
+    }
+    case Interpolation::cubic:
+    default: {
+      T const h = v.knots[j + 1] - v.knots[j];
+      return {v.points[j], h * v.tangents[j], v.points[next], h * v.in_tangents[next]};
+    }
+  }
+}
+
+// The a1..a3 of a segment that is not cubic: zero (held), the chord and
+// zeros (linear), so that a linear segment is p0 + t (p1 - p0) exactly as
+// written.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::array<glm::vec<L, T, Q>, 3> moded_power(HermiteView<L, T, Q> const& v,
+                                                           std::size_t j) noexcept {
+  glm::vec<L, T, Q> const zero(T(0));
+  if (v.mode(j) == Interpolation::constant) {
+    return {zero, zero, zero};
+  }
+  return {v.points[v.next(j)] - v.points[j], zero, zero};
 }
 
 // Segment j's a1..a3, of interval h: read back in the in-cache layout, made
@@ -80,6 +111,9 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     HermiteView<L, T, Q> const& v, std::size_t j, T h) noexcept {
   if (!v.power.empty()) {
     return v.power[j];
+  }
+  if (v.mode(j) != Interpolation::cubic) [[unlikely]] {
+    return moded_power(v, j);
   }
   std::size_t const next = v.next(j);
   PowerSegment<L, T, Q> const a =
@@ -95,6 +129,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 template <glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std::size_t j, T h,
                                               std::array<glm::vec<L, T, Q>, 3>& upper) noexcept {
+  if (v.mode(j) != Interpolation::cubic) [[unlikely]] {
+    upper = moded_power(v, j);
+    return;
+  }
   using axis = glm::vec<1, T, Q>;
   std::size_t const next = v.next(j);
   for (glm::length_t c = 0; c < L; ++c) {

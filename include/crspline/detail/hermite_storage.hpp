@@ -14,6 +14,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "../options.hpp"
 #include "algorithm.hpp"
 #include "memory.hpp"
 #include "segment_lookup.hpp"
@@ -44,20 +45,32 @@ inline constexpr std::size_t compact_from_points = 65536;
 
 // The sections, in the order they are laid out. A section is present or not
 // (in_tangents only on a curve with broken tangents, power and grid only in
-// the in-cache layout, starts only in the compact one) and has one element
-// per point, segment, knot or lookup bucket.
-enum class Section : std::uint8_t { points, tangents, in_tangents, power, knots, grid, starts };
-inline constexpr std::size_t section_count = 7;
+// the in-cache layout, starts only in the compact one, modes only on a curve
+// with per-key interpolation) and has one element per point, segment, knot
+// or lookup bucket.
+enum class Section : std::uint8_t {
+  points,
+  tangents,
+  in_tangents,
+  power,
+  knots,
+  grid,
+  starts,
+  modes
+};
+inline constexpr std::size_t section_count = 8;
 
 enum class Per : std::uint8_t { point, segment, knot, grid_bucket, start_bucket };
 
 // What a storage holds: its point and segment counts (segments = points for
-// a loop, points - 1 open), whether the tangents are broken, and the layout.
+// a loop, points - 1 open), whether the tangents are broken, the layout, and
+// whether each segment has its own interpolation.
 struct Shape {
   std::size_t points = 0;
   std::size_t segments = 0;
   bool broken = false;
   Layout layout = Layout::in_cache;
+  bool moded = false;
 };
 
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -71,8 +84,8 @@ class HermiteStorage {
   // The table: what each section has one element per, and (element) its
   // element type.
   static constexpr std::array<Per, section_count> per{
-      Per::point, Per::point,       Per::point,       Per::segment,
-      Per::knot,  Per::grid_bucket, Per::start_bucket};
+      Per::point, Per::point,       Per::point,        Per::segment,
+      Per::knot,  Per::grid_bucket, Per::start_bucket, Per::segment};
 
  public:
   template <Section S>
@@ -81,7 +94,9 @@ class HermiteStorage {
       std::conditional_t<
           S == Section::knots, T,
           std::conditional_t<S == Section::grid, Bucket,
-                             std::conditional_t<S == Section::starts, std::uint32_t, vec_type>>>>;
+                             std::conditional_t<S == Section::starts, std::uint32_t,
+                                                std::conditional_t<S == Section::modes,
+                                                                   Interpolation, vec_type>>>>>;
 
   HermiteStorage() = default;
   ~HermiteStorage() = default;
@@ -212,6 +227,8 @@ class HermiteStorage {
         return shape_.layout == Layout::in_cache;
       case Section::starts:
         return shape_.layout == Layout::compact;
+      case Section::modes:
+        return shape_.moded;
       default:
         return true;
     }

@@ -25,14 +25,16 @@ namespace detail {
 
 // What a tangent rule reads and writes: the curve's points (a local rule
 // reads its own `from` instead, which the points are copied from block by
-// block) and knots, and the tangents leaving and arriving at each point
-// (in_tangents is tangents itself unless the curve has broken tangents).
+// block) and knots, the tangents leaving and arriving at each point
+// (in_tangents is tangents itself unless the curve has broken tangents), and
+// each segment's interpolation (empty unless the curve has per-key modes).
 template <glm::length_t L, scalar T, glm::qualifier Q>
 struct TangentSlots {
   std::span<glm::vec<L, T, Q> const> points;
   std::span<T const> knots;
   std::span<glm::vec<L, T, Q>> tangents;
   std::span<glm::vec<L, T, Q>> in_tangents;
+  std::span<Interpolation> modes;
 };
 
 // A piecewise cubic Hermite curve: its storage (hermite_storage.hpp), the
@@ -129,8 +131,10 @@ class PiecewiseHermite {
     return storage_.template get<Section::knots>();
   }
   [[nodiscard]] TangentSlots<L, T, Q> slots() noexcept {
-    return {view_.points, view_.knots, writable_tangents(), writable_in_tangents()};
+    return {view_.points, view_.knots, writable_tangents(), writable_in_tangents(),
+            storage_.template get<Section::modes>()};
   }
+  [[nodiscard]] std::span<Interpolation const> modes() const noexcept { return view_.modes; }
 
   void set_extrapolation(Extrapolation before, Extrapolation after) noexcept {
     view_.before = before;
@@ -143,6 +147,12 @@ class PiecewiseHermite {
   // packed the nine results into one register, stored it on the stack and
   // reloaded it in pieces (a store-forwarding stall per segment).
   void make_power(std::span<vec_type const> from, std::size_t j, Power& u) const noexcept {
+    if (view_.mode(j) != Interpolation::cubic) [[unlikely]] {
+      vec_type const zero(T(0));
+      bool const held = view_.mode(j) == Interpolation::constant;
+      u = {held ? zero : from[view_.next(j)] - from[j], zero, zero};
+      return;
+    }
     using axis = glm::vec<1, T, Q>;
     std::size_t const next = view_.next(j);
     T const h = view_.knots[j + 1] - view_.knots[j];
@@ -224,6 +234,7 @@ class PiecewiseHermite {
     view_.in_tangents = broken() ? storage_.template get<Section::in_tangents>() : view_.tangents;
     view_.power = storage_.template get<Section::power>();
     view_.knots = storage_.template get<Section::knots>();
+    view_.modes = storage_.template get<Section::modes>();
     view_.index.rebind(storage_.template get<Section::grid>().data(),
                        storage_.template get<Section::starts>().data());
   }
