@@ -23,6 +23,7 @@ target_sources(
             FILES
             include/crspline/akima.hpp
             include/crspline/catmull_rom_curve.hpp
+            include/crspline/channels.hpp
             include/crspline/concepts.hpp
             include/crspline/config.hpp
             include/crspline/crspline.hpp

@@ -33,6 +33,7 @@ add_executable(
   accuracy_test.cpp
   batch_test.cpp
   catmull_rom_curve_test.cpp
+  channels_test.cpp
   edit_test.cpp
   extrapolation_test.cpp
   flatten_test.cpp

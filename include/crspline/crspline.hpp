@@ -4,6 +4,7 @@
 
 #include "akima.hpp"              // IWYU pragma: export
 #include "catmull_rom_curve.hpp"  // IWYU pragma: export
+#include "channels.hpp"           // IWYU pragma: export
 #include "concepts.hpp"           // IWYU pragma: export
 #include "config.hpp"             // IWYU pragma: export
 #include "cubic_spline.hpp"       // IWYU pragma: export

@@ -56,6 +56,8 @@ enum class ErrorCode {
                                  ///< of constant, linear, cubic
   channel_count_not_valid,       ///< `Channels`: no channels, or values not a whole number of
                                  ///< rows of count channels
+  channel_value_not_finite,      ///< `Channels`: key index, channel count has a NaN or infinite
+                                 ///< value (lower 0), in-tangent (1) or out-tangent (2)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -184,6 +186,11 @@ struct CurveError {
         std::snprintf(buffer, sizeof buffer,
                       "%skey %zu: interpolation mode %g is not constant, linear or cubic", prefix,
                       index, value);
+        break;
+      case ErrorCode::channel_value_not_finite:
+        std::snprintf(buffer, sizeof buffer, "%skey %zu, channel %zu: the %s is not finite (%g)",
+                      prefix, index, count,
+                      lower == 1 ? "in-tangent" : (lower == 2 ? "out-tangent" : "value"), value);
         break;
       case ErrorCode::channel_count_not_valid:
         std::snprintf(buffer, sizeof buffer,
