@@ -39,6 +39,7 @@ target_sources(
             include/crspline/path_orientation.hpp
             include/crspline/pchip.hpp
             include/crspline/rotation_curve.hpp
+            include/crspline/rotation_sampler.hpp
             include/crspline/version.hpp
             include/crspline/detail/akima.hpp
             include/crspline/detail/algorithm.hpp

@@ -48,6 +48,7 @@ add_executable(
   interpolation_test.cpp
   layout_test.cpp
   rotation_curve_test.cpp
+  rotation_sampler_test.cpp
   scipy_reference_test.cpp
   tangent_rules_test.cpp)
 crspline_link_catch2(crspline_tests)

@@ -19,4 +19,5 @@
 #include "path_orientation.hpp"   // IWYU pragma: export
 #include "pchip.hpp"              // IWYU pragma: export
 #include "rotation_curve.hpp"     // IWYU pragma: export
+#include "rotation_sampler.hpp"   // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

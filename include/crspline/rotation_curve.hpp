@@ -29,6 +29,7 @@
 #include "detail/validation.hpp"
 #include "error.hpp"
 #include "options.hpp"
+#include "rotation_sampler.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
 
@@ -144,6 +145,31 @@ class RotationCurve {
                                                                CurveError* error = nullptr) {
     RotationCurve curve(options);
     return curve.adopt(curve.build(knots, keys, true), error);
+  }
+
+  /// @brief A glTF 2.0 rotation sampler, read in place: `xyzw` holds four
+  /// floats per key in glTF's order x, y, z, w (twelve for CUBICSPLINE:
+  /// in-tangent, value, out-tangent). STEP holds each key, LINEAR is slerp
+  /// the shorter way, CUBICSPLINE the specification's Hermite on the stored
+  /// components, normalized; see `RotationSampler`, the class it returns
+  /// (glTF's segments are not this curve's squad).
+  /// @throws InvalidCurveError (a std::invalid_argument) naming the rule and the key
+  [[nodiscard]] static RotationSampler<T, Q> from_gltf(std::span<T const> times,
+                                                       std::span<T const> xyzw,
+                                                       Interpolation mode) {
+    return RotationSampler<T, Q>::from_gltf(times, xyzw, mode);
+  }
+
+  /// @brief Non-throwing `from_gltf`.
+  /// @param times the sampler's input accessor
+  /// @param xyzw the sampler's output accessor, x, y, z, w per quaternion
+  /// @param mode `constant` (STEP), `linear` (LINEAR) or `cubic` (CUBICSPLINE)
+  /// @param error if not null, receives the error when construction is refused
+  /// @return the sampler, or an empty optional on invalid input
+  [[nodiscard]] static std::optional<RotationSampler<T, Q>> try_from_gltf(
+      std::span<T const> times, std::span<T const> xyzw, Interpolation mode,
+      CurveError* error = nullptr) {
+    return RotationSampler<T, Q>::try_from_gltf(times, xyzw, mode, error);
   }
 
   /// @brief The first knot.
