@@ -1,6 +1,7 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
-set(CRSPLINE_EXAMPLES animation_channels camera_rail keyframe_camera resample_points svg_curves)
+set(CRSPLINE_EXAMPLES animation_channels camera_rail clip_player keyframe_camera resample_points
+                      svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -40,6 +41,12 @@ crspline_example_test(animation_channels_gltf COMMAND $<TARGET_FILE:animation_ch
                       EXIT 0 EXPECT "^frame,time,x,y,z\n0,0.0000,0.00000,0.00000,0.00000\n1,0.0167,")
 crspline_example_test(animation_channels_bad_argument COMMAND $<TARGET_FILE:animation_channels>
                       --nope EXIT 2 EXPECT "unknown argument '--nope'")
+
+crspline_example_test(
+  clip_player COMMAND $<TARGET_FILE:clip_player> EXIT 0
+  EXPECT "^frame,time,n0_tx,[^\n]*,w0,w1\n0,0.0000,0.00000,0.00000,0.00000,0.00000,0.00000,0.00000,1.00000,1.00000,1.00000,1.00000,")
+crspline_example_test(clip_player_bad_argument COMMAND $<TARGET_FILE:clip_player> --nope EXIT 2
+                      EXPECT "unknown argument '--nope'")
 
 crspline_example_test(camera_rail COMMAND $<TARGET_FILE:camera_rail> EXIT 0
                       EXPECT "^time,x,y,z,rail_w,rail_x,rail_y,rail_z,look_w,look_x,look_y,look_z,look_speed\n0.0000,0.00000,0.00000,1.00000,")
