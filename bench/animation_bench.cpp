@@ -5,8 +5,11 @@
 // interpolators do per channel (std::upper_bound over the channel's own
 // times, then the Hermite basis by hand). At 60 fps playback (with cursors
 // where the API has them) and at random times. One item = one channel value.
+// And a clip of 100 vec3 (CUBICSPLINE) and 100 rotation (LINEAR: slerp)
+// channels played forward, with a cursor per channel and without.
 #include <crspline/channels.hpp>
 #include <crspline/hermite_curve.hpp>
+#include <crspline/rotation_sampler.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -146,7 +149,63 @@ void upper_bound_per_channel(benchmark::State& state, bool random) {
   finish(state, m);
 }
 
+// 100 translations and 100 rotations with keys at 30 per second, played
+// forward at 60 fps; one item = one channel value (a vec3 or a quaternion).
+void clip_forward(benchmark::State& state, bool cursor) {
+  constexpr std::size_t kTracks = 100;
+  auto const keys = static_cast<std::size_t>(state.range(0));
+  std::mt19937 rng(2);
+  std::normal_distribution<float> g;
+  std::vector<float> times(keys);
+  for (std::size_t k = 0; k < keys; ++k) {
+    times[k] = float(k) * kKeyStep;
+  }
+  std::vector<crspline::HermiteCurve<3>> moves;
+  std::vector<crspline::RotationSampler<float>> turns;
+  for (std::size_t c = 0; c < kTracks; ++c) {
+    std::vector<glm::vec3> values(3 * keys);
+    for (glm::vec3& v : values) {
+      v = {g(rng), g(rng), g(rng)};
+    }
+    moves.push_back(crspline::HermiteCurve<3>::from_gltf(times, values));
+    std::vector<float> xyzw(4 * keys);
+    for (float& v : xyzw) {
+      v = g(rng);
+    }
+    turns.push_back(
+        crspline::RotationSampler<float>::from_gltf(times, xyzw, crspline::Interpolation::linear));
+  }
+  auto const frames = static_cast<std::size_t>(times.back() * 60.0f);
+  std::vector<crspline::Cursor> cursors(2 * kTracks);
+  std::vector<glm::vec3> positions(kTracks);
+  std::vector<glm::quat> rotations(kTracks);
+  for (auto _ : state) {
+    std::fill(cursors.begin(), cursors.end(), crspline::Cursor{});
+    for (std::size_t f = 0; f < frames; ++f) {
+      float const t = float(f) / 60.0f;
+      for (std::size_t c = 0; c < kTracks; ++c) {
+        positions[c] = cursor ? moves[c].position(t, cursors[c]) : moves[c].position(t);
+        rotations[c] =
+            cursor ? turns[c].orientation(t, cursors[kTracks + c]) : turns[c].orientation(t);
+      }
+      benchmark::DoNotOptimize(positions.data());
+      benchmark::DoNotOptimize(rotations.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(frames * 2 * kTracks));
+}
+
 void register_all() {
+  for (bool cursor : {true, false}) {
+    benchmark::RegisterBenchmark(cursor ? "clip_forward/cursor" : "clip_forward/lookup",
+                                 [cursor](benchmark::State& s) { clip_forward(s, cursor); })
+        ->Arg(64)
+        ->Arg(1024)
+        ->Arg(4096)
+        ->Unit(benchmark::kMillisecond);
+  }
   auto const sizes = [](benchmark::internal::Benchmark* b) {
     b->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
   };

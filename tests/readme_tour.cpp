@@ -164,6 +164,16 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
            "upright: the first up is world up made perpendicular to the tangent");               \
   }
 
+// Animation clips.
+#define CRSPLINE_README_CHECK_5                                                                   \
+  expect(held == 0.0f && keyed.position(1.0f).x == 1.0f, "a held key steps at the next knot");    \
+  expect(std::fabs(ramp - 1.5f) < 1e-6f, "linear: a quarter of the way from 1 to 3");             \
+  expect(near(translation.position(0.25f), glm::vec3(0.5f, 0, 0), 1e-6f), "LINEAR translation");  \
+  expect(std::fabs(std::fabs(glm::dot(halfway, glm::angleAxis(1.5707963f, glm::vec3(0, 0, 1)))) - \
+                   1.0f) < 1e-5f,                                                                 \
+         "slerp halfway: a quarter turn about z");                                                \
+  expect(pose[0] == 1.0f && pose[1] == 0.0f, "STEP weights hold key 0");
+
 int main() {
   try {
 #include "readme_tour.inc"
