@@ -9,6 +9,13 @@ foreach(example IN LISTS CRSPLINE_EXAMPLES)
   crspline_target_warnings(${example})
 endforeach()
 
+# clip_player reads .glb and .gltf files when tinygltf is there; built-in data otherwise.
+find_package(TinyGLTF CONFIG QUIET)
+if(TinyGLTF_FOUND)
+  target_link_libraries(clip_player PRIVATE TinyGLTF::TinyGLTF)
+  target_compile_definitions(clip_player PRIVATE CRSPLINE_EXAMPLE_TINYGLTF=1)
+endif()
+
 if(NOT CRSPLINE_BUILD_TESTS)
   return()
 endif()
@@ -45,6 +52,13 @@ crspline_example_test(animation_channels_bad_argument COMMAND $<TARGET_FILE:anim
 crspline_example_test(
   clip_player COMMAND $<TARGET_FILE:clip_player> EXIT 0
   EXPECT "^frame,time,n0_tx,[^\n]*,w0,w1\n0,0.0000,0.00000,0.00000,0.00000,0.00000,0.00000,0.00000,1.00000,1.00000,1.00000,1.00000,")
+if(TinyGLTF_FOUND)
+  crspline_example_test(
+    clip_player_glb COMMAND $<TARGET_FILE:clip_player> ${data}/clip.glb EXIT 0
+    EXPECT "^frame,time,n0_tx,[^\n]*,w0,w1\n0,0.0000,0.00000,0.00000,0.00000,0.00000,0.00000,0.00000,1.00000,1.00000,1.00000,1.00000,")
+  crspline_example_test(clip_player_missing_file COMMAND $<TARGET_FILE:clip_player> nowhere.glb
+                        EXIT 1 EXPECT "clip_player: nowhere.glb")
+endif()
 crspline_example_test(clip_player_bad_argument COMMAND $<TARGET_FILE:clip_player> --nope EXIT 2
                       EXPECT "unknown argument '--nope'")
 

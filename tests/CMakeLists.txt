@@ -68,6 +68,23 @@ crspline_target_warnings(crspline_length_scan_tests)
 add_test(NAME length_scan_tests COMMAND crspline_length_scan_tests --order rand
                                         --warn NoAssertions)
 
+# A glTF clip against three.js playing the same file (fixtures made by
+# data/make_three_clip.mjs), when tinygltf is there to read it.
+find_package(TinyGLTF CONFIG QUIET)
+if(TinyGLTF_FOUND)
+  add_executable(crspline_three_clip_test three_clip_test.cpp)
+  crspline_link_catch2(crspline_three_clip_test)
+  target_link_libraries(crspline_three_clip_test PRIVATE crspline::crspline TinyGLTF::TinyGLTF)
+  target_include_directories(crspline_three_clip_test PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(
+    crspline_three_clip_test PRIVATE CRSPLINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                     CRSPLINE_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/testdata")
+  crspline_target_warnings(crspline_three_clip_test)
+  add_test(NAME three_clip_test COMMAND crspline_three_clip_test --warn NoAssertions)
+else()
+  message(STATUS "crspline: tinygltf not found, the three.js clip comparison is not built")
+endif()
+
 find_package(Threads REQUIRED)
 # The tests that start threads, in a program of their own: the tsan preset
 # builds and runs only this one.
