@@ -54,12 +54,16 @@ TEST_CASE("a glTF clip plays as three.js plays it, in every interpolation", "[gl
       glm::quat const q =
           node.rotation ? node.rotation->orientation(t, cursors[4 * n + 1]) : glm::quat(1, 0, 0, 0);
       glm::vec3 const s = node.scale ? node.scale->position(t, cursors[4 * n + 2]) : glm::vec3(1);
-      got.insert(got.end(), {p.x, p.y, p.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z});
+      for (float v : {p.x, p.y, p.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z}) {
+        got.push_back(static_cast<double>(v));
+      }
       if (node.weights) {
         node.weights->evaluate(t, weights, cursors[4 * n + 3]);
       }
     }
-    got.insert(got.end(), weights.begin(), weights.end());
+    for (float v : weights) {
+      got.push_back(static_cast<double>(v));
+    }
     std::vector<double> const& want = rows[f];
     REQUIRE(want.size() == got.size() + 1);  // and the time
     for (std::size_t c = 0; c < got.size(); ++c) {
