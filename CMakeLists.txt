@@ -40,6 +40,7 @@ target_sources(
             include/crspline/pchip.hpp
             include/crspline/rotation_curve.hpp
             include/crspline/rotation_sampler.hpp
+            include/crspline/timing.hpp
             include/crspline/version.hpp
             include/crspline/detail/akima.hpp
             include/crspline/detail/algorithm.hpp

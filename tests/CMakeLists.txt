@@ -85,6 +85,15 @@ else()
   message(STATUS "crspline: tinygltf not found, the three.js clip comparison is not built")
 endif()
 
+# TimedPath against its dense reference (200,000 steps a curve), optimized
+# in every preset as the length scan is.
+add_executable(crspline_timing_tests timing_test.cpp)
+crspline_link_catch2(crspline_timing_tests)
+target_link_libraries(crspline_timing_tests PRIVATE crspline::crspline)
+target_compile_options(crspline_timing_tests PRIVATE -O2)
+crspline_target_warnings(crspline_timing_tests)
+add_test(NAME timing_tests COMMAND crspline_timing_tests --order rand --warn NoAssertions)
+
 find_package(Threads REQUIRED)
 # The tests that start threads, in a program of their own: the tsan preset
 # builds and runs only this one.

@@ -20,4 +20,5 @@
 #include "pchip.hpp"              // IWYU pragma: export
 #include "rotation_curve.hpp"     // IWYU pragma: export
 #include "rotation_sampler.hpp"   // IWYU pragma: export
+#include "timing.hpp"             // IWYU pragma: export
 #include "version.hpp"            // IWYU pragma: export

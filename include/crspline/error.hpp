@@ -58,6 +58,16 @@ enum class ErrorCode {
                                  ///< rows of count channels
   channel_value_not_finite,      ///< `Channels`: key index, channel count has a NaN or infinite
                                  ///< value (lower 0), in-tangent (1) or out-tangent (2)
+  limit_not_valid,               ///< `TimedPath`: limit index (0 speed, 1 acceleration, 2
+                                 ///< deceleration, 3 lateral_acceleration, 4 jerk) is not
+                                 ///< positive (and finite, for the first three)
+  boundary_speed_not_valid,      ///< `TimedPath`: start (index 0) or end (1) speed negative or
+                                 ///< not finite
+  boundary_speed_too_high,       ///< `TimedPath`: start (0) or end (1) speed above upper, what
+                                 ///< count allows: 0 the speed limit, 1 the lateral limit at the
+                                 ///< path's curvature there, 2 braking or accelerating in time
+  path_too_short,                ///< `TimedPath`: the path's length (value) is zero
+  jerk_limit_not_supported,      ///< `TimedPath`: a finite jerk limit (not built yet)
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -97,6 +107,8 @@ struct CurveError {
                   "%s: ", source != nullptr ? source : "crspline::CatmullRomCurve");
     static constexpr char axes[] = "xyzw";
     static constexpr char const* tcb[] = {"tension", "continuity", "bias"};
+    static constexpr char const* limit_names[] = {"speed", "acceleration", "deceleration",
+                                                  "lateral_acceleration", "jerk"};
     switch (code) {
       case ErrorCode::too_few_points:
         std::snprintf(buffer, sizeof buffer, "%sneeds at least %zu points, got %zu", prefix, index,
@@ -186,6 +198,34 @@ struct CurveError {
         std::snprintf(buffer, sizeof buffer,
                       "%skey %zu: interpolation mode %g is not constant, linear or cubic", prefix,
                       index, value);
+        break;
+      case ErrorCode::limit_not_valid:
+        std::snprintf(buffer, sizeof buffer, "%slimits.%s = %g must be positive%s", prefix,
+                      limit_names[index < 5 ? index : 0], value,
+                      index < 3 ? " and finite" : " (infinity for no limit)");
+        break;
+      case ErrorCode::boundary_speed_not_valid:
+        std::snprintf(buffer, sizeof buffer, "%sboundary.%s = %g must be zero or more and finite",
+                      prefix, index == 0 ? "start_speed" : "end_speed", value);
+        break;
+      case ErrorCode::boundary_speed_too_high:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sboundary.%s = %g is %g above the %g that %s allows at that end", prefix,
+                      index == 0 ? "start_speed" : "end_speed", value, value - upper, upper,
+                      count == 0   ? "limits.speed"
+                      : count == 1 ? "limits.lateral_acceleration at the path's curvature"
+                      : index == 0 ? "braking within limits.deceleration before the path's "
+                                     "later limits"
+                                   : "accelerating within limits.acceleration from the start");
+        break;
+      case ErrorCode::path_too_short:
+        std::snprintf(buffer, sizeof buffer, "%sthe path's length is %g: nothing to move along",
+                      prefix, value);
+        break;
+      case ErrorCode::jerk_limit_not_supported:
+        std::snprintf(buffer, sizeof buffer,
+                      "%slimits.jerk = %g: jerk limits are not built yet; leave it infinite",
+                      prefix, value);
         break;
       case ErrorCode::channel_value_not_finite:
         std::snprintf(buffer, sizeof buffer, "%skey %zu, channel %zu: the %s is not finite (%g)",

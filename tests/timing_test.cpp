@@ -1,0 +1,231 @@
+// TimedPath (timing.hpp) against a dense forward-backward reference written
+// here: the speed cap sqrt(lateral / kappa) at every one of 200,000 equal
+// arc-length steps, an acceleration pass forward and a braking pass
+// backward, and the time of each step at constant acceleration. Then the
+// limits, sampled densely in time, and the queries against one another.
+#include <crspline/crspline.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "test_framework.hpp"
+
+using crspline::Boundary;
+using crspline::CatmullRomCurve;
+using crspline::Measured;
+using crspline::MotionLimits;
+using crspline::TimedPath;
+using Curve = CatmullRomCurve<3, double>;
+
+namespace {
+
+Curve random_curve(std::mt19937& rng, std::size_t n, bool closed) {
+  std::uniform_real_distribution<double> u(-5, 5);
+  std::vector<glm::dvec3> points(n);
+  for (glm::dvec3& p : points) {
+    p = {u(rng), u(rng), 0.3 * u(rng)};
+  }
+  return Curve(points, crspline::CurveOptions<double>{.alpha = 0.5, .closed = closed});
+}
+
+// The reference duration: 200,000 steps, caps at the steps' ends.
+double reference_duration(Measured<Curve> const& m, MotionLimits<double> const& l,
+                          Boundary<double> const& b) {
+  constexpr std::size_t steps = 200000;
+  double const total = m.length();
+  double const ds = total / steps;
+  std::vector<double> w(steps + 1);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    double const kappa = crspline::curvature(m, m.parameter_at_length(ds * double(k)));
+    double const lateral =
+        kappa > 0 ? l.lateral_acceleration / kappa : std::numeric_limits<double>::infinity();
+    w[k] = std::min(l.speed * l.speed, lateral);
+  }
+  bool const periodic = b.periodic;
+  if (periodic) {
+    w[0] = w[steps] = std::min(w[0], w[steps]);
+    // Twice round in each direction settles every node.
+    for (int lap = 0; lap < 2; ++lap) {
+      for (std::size_t k = 0; k < steps; ++k) {
+        w[k + 1] = std::min(w[k + 1], w[k] + 2 * l.acceleration * ds);
+      }
+      w[0] = std::min(w[0], w[steps]);
+    }
+    for (int lap = 0; lap < 2; ++lap) {
+      for (std::size_t k = steps; k-- > 0;) {
+        w[k] = std::min(w[k], w[k + 1] + 2 * l.deceleration * ds);
+      }
+      w[steps] = std::min(w[steps], w[0]);
+    }
+  } else {
+    w[0] = b.start_speed * b.start_speed;
+    w[steps] = b.end_speed * b.end_speed;
+    for (std::size_t k = 0; k < steps; ++k) {
+      w[k + 1] = std::min(w[k + 1], w[k] + 2 * l.acceleration * ds);
+    }
+    for (std::size_t k = steps; k-- > 0;) {
+      w[k] = std::min(w[k], w[k + 1] + 2 * l.deceleration * ds);
+    }
+  }
+  double time = 0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    time += 2 * ds / (std::sqrt(w[k]) + std::sqrt(w[k + 1]));
+  }
+  return time;
+}
+
+void check_limits_and_queries(TimedPath<Curve> const& path, MotionLimits<double> const& l) {
+  Measured<Curve> const& m = path.measured();
+  double const T = path.duration();
+  double last = -1;
+  constexpr int samples = 20000;
+  double worst_lateral = 0;
+  for (int i = 0; i <= samples; ++i) {
+    double const t = T * i / samples;
+    auto const st = path.state(t);
+    INFO("t = " << t << " s = " << st.distance << " v = " << st.speed);
+    REQUIRE(std::isfinite(st.speed));
+    CHECK(st.speed <= l.speed * (1 + 1e-3));
+    CHECK(st.acceleration <= l.acceleration * (1 + 1e-3));
+    CHECK(st.acceleration >= -l.deceleration * (1 + 1e-3));
+    double const kappa = crspline::curvature(m, st.parameter);
+    worst_lateral = std::max(worst_lateral, st.speed * st.speed * kappa / l.lateral_acceleration);
+    CHECK(st.distance >= last);
+    last = st.distance;
+    CHECK(crspline::test::near(st.position, m.position(st.parameter), 1e-12));
+    // The queries agree: time from distance, speed from distance, d s / d t.
+    if (st.speed > 1e-3) {  // where the motion stops, time is ill-conditioned in s
+      CHECK(std::fabs(path.time_at_distance(st.distance) - t) <= 1e-9 * (1 + T));
+    }
+    CHECK(std::fabs(path.speed_at_distance(st.distance) - st.speed) <= 1e-6 * (1 + l.speed));
+    if (i > 0 && i < samples) {
+      double const h = 1e-6 * T;
+      double const slope = (path.distance_at(t + h) - path.distance_at(t - h)) / (2 * h);
+      CHECK(std::fabs(slope - st.speed) <= 1e-4 * (1 + st.speed));
+      CHECK(std::fabs(glm::length(st.velocity) - st.speed) <= 1e-9 * (1 + st.speed));
+    }
+  }
+  INFO("largest v^2 kappa / lateral limit: " << worst_lateral);
+  CHECK(worst_lateral <= 1 + 1e-3);
+  CHECK(path.distance_at(T) == m.length());
+  CHECK(path.distance_at(0) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("TimedPath is within 0.2% of a dense reference and keeps its limits, open curves",
+          "[timing]") {
+  std::mt19937 rng(41);
+  for (int c = 0; c < 3; ++c) {
+    Measured<Curve> const m(random_curve(rng, 12, false));
+    MotionLimits<double> const limits{
+        .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5};
+    Boundary<double> const ends{.start_speed = c == 1 ? 1.0 : 0.0, .end_speed = 0.5 * c};
+    TimedPath const path(m, limits, ends);
+    double const reference = reference_duration(m, limits, ends);
+    INFO("curve " << c << ": duration " << path.duration() << ", reference " << reference);
+    CHECK(std::fabs(path.duration() - reference) <= 2e-3 * reference);
+    CHECK(std::fabs(path.state(0).speed - ends.start_speed) <= 1e-12);
+    CHECK(std::fabs(path.state(path.duration()).speed - ends.end_speed) <= 1e-9);
+    check_limits_and_queries(path, limits);
+  }
+}
+
+TEST_CASE("TimedPath laps a closed curve periodically, within 0.2% of the reference", "[timing]") {
+  std::mt19937 rng(43);
+  for (int c = 0; c < 2; ++c) {
+    Measured<Curve> const m(random_curve(rng, 10, true));
+    MotionLimits<double> const limits{
+        .speed = 3, .acceleration = 1.5, .deceleration = 2, .lateral_acceleration = 2};
+    Boundary<double> const lap{.periodic = true};
+    TimedPath const path(m, limits, lap);
+    double const reference = reference_duration(m, limits, lap);
+    INFO("duration " << path.duration() << ", reference " << reference);
+    CHECK(std::fabs(path.duration() - reference) <= 2e-3 * reference);
+    CHECK(std::fabs(path.state(0).speed - path.state(path.duration()).speed) <= 1e-9);
+    CHECK(path.state(0).speed > 0);
+    check_limits_and_queries(path, limits);
+  }
+}
+
+TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
+  std::mt19937 rng(47);
+  Measured<Curve> const m(random_curve(rng, 8, false));
+  TimedPath const path(m, MotionLimits<double>{.speed = 2, .acceleration = 1, .deceleration = 1});
+  std::vector<glm::dvec3> frames(101);
+  path.sample(std::span<glm::dvec3>(frames));
+  CHECK(frames.front() == m.position(m.t_min()));
+  CHECK(crspline::test::near(frames.back(), m.position(m.t_max()), 1e-9));
+  std::vector<crspline::MotionState<glm::dvec3>> states(101);
+  path.sample_states(std::span<crspline::MotionState<glm::dvec3>>(states));
+  for (std::size_t i = 0; i < states.size(); i += 10) {
+    CHECK(states[i].position == frames[i]);
+  }
+  CHECK(std::isnan(path.state(std::numeric_limits<double>::quiet_NaN()).speed));
+  CHECK(path.state(-5).distance == 0);
+  CHECK(path.state(path.duration() + 5).distance == m.length());
+  // Without a lateral limit, straight up to the speed limit and down again.
+  CHECK(path.duration() >= m.length() / 2);
+}
+
+TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the value",
+          "[timing][errors]") {
+  std::vector<glm::dvec3> const points{{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 1, 0}};
+  Measured<Curve> const m{Curve(points)};
+  MotionLimits<double> const good{
+      .speed = 2, .acceleration = 1, .deceleration = 1, .lateral_acceleration = 1};
+  crspline::CurveError error;
+  auto refused = [&](MotionLimits<double> const& l, Boundary<double> const& b) {
+    return !TimedPath<Curve>::try_create(m, l, b, &error).has_value();
+  };
+  MotionLimits<double> l = good;
+  l.speed = std::numeric_limits<double>::quiet_NaN();
+  CHECK(refused(l, {}));
+  CHECK(error.code == crspline::ErrorCode::limit_not_valid);
+  CHECK(crspline::test::contains(
+      error.message(), "crspline::TimedPath: limits.speed = nan must be positive and finite"));
+  l = good;
+  l.deceleration = -1;
+  CHECK(refused(l, {}));
+  CHECK(crspline::test::contains(error.message(), "limits.deceleration = -1"));
+  l = good;
+  l.lateral_acceleration = 0;
+  CHECK(refused(l, {}));
+  CHECK(crspline::test::contains(error.message(), "limits.lateral_acceleration = 0"));
+  l = good;
+  l.jerk = 5;
+  CHECK(refused(l, {}));
+  CHECK(error.code == crspline::ErrorCode::jerk_limit_not_supported);
+  CHECK(refused(good, {.start_speed = -1}));
+  CHECK(crspline::test::contains(error.message(), "boundary.start_speed = -1"));
+  // The path bends at its start: the lateral limit allows 0.5 there, the speed limit 2.
+  CHECK(refused(good, {.start_speed = 3}));
+  CHECK(error.code == crspline::ErrorCode::boundary_speed_too_high);
+  CHECK(crspline::test::contains(error.message(), "boundary.start_speed = 3 is 2.50"));
+  CHECK(crspline::test::contains(
+      error.message(), "that limits.lateral_acceleration at the path's curvature allows"));
+  l = good;
+  l.lateral_acceleration = std::numeric_limits<double>::infinity();
+  CHECK(refused(l, {.end_speed = 3}));
+  CHECK(crspline::test::contains(error.message(),
+                                 "boundary.end_speed = 3 is 1 above the 2 that limits.speed "
+                                 "allows at that end"));
+  // Too fast to brake for the end: 2 at the start of a path about 3.3 long,
+  // braking at 0.1 needs 20.
+  l = good;
+  l.deceleration = 0.1;
+  l.lateral_acceleration = std::numeric_limits<double>::infinity();
+  CHECK(refused(l, {.start_speed = 2}));
+  CHECK(error.code == crspline::ErrorCode::boundary_speed_too_high);
+  CHECK(crspline::test::contains(error.message(), "braking within limits.deceleration"));
+  CHECK_THROWS_AS(TimedPath(m, l, Boundary<double>{.start_speed = 2}), crspline::InvalidCurveError);
+  std::vector<glm::dvec3> const still(3, glm::dvec3(1, 2, 3));
+  Measured<Curve> const point{Curve(still)};
+  CHECK_FALSE(TimedPath<Curve>::try_create(point, good, {}, &error));
+  CHECK(error.code == crspline::ErrorCode::path_too_short);
+}
