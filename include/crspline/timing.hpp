@@ -60,6 +60,7 @@ struct Boundary {
 /// @tparam V the curve's GLM vector type
 template <typename V>
 struct MotionState {
+  /// @brief The scalar type.
   using T = typename V::value_type;
   T time = T(0);            ///< seconds from the start
   T distance = T(0);        ///< arc length travelled, s
@@ -92,10 +93,15 @@ struct MotionState {
 template <typename Curve>
 class TimedPath {
  public:
+  /// @brief The measured curve the motion follows.
   using measured_type = Measured<Curve>;
+  /// @brief The curve's GLM vector type.
   using vec_type = typename Curve::vec_type;
+  /// @brief The scalar type.
   using value_type = typename Curve::value_type;
+  /// @brief The scalar type, short.
   using T = value_type;
+  /// @brief What `state` returns.
   using state_type = MotionState<vec_type>;
 
   /// @brief The fastest motion along `measured` under `limits` (copied in).

@@ -423,9 +423,13 @@ void exercise_kinds(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& p
       }
     }
   }
-  // glTF keys are the first min(count, n) points; every other kind keeps all.
+  // glTF keys are the first min(count, n) points (one key: held on two
+  // knots, so twice); every other kind keeps all.
   std::vector<V> const kept(made->points().begin(), made->points().end());
-  require(kind == 6 ? kept.size() <= n && std::equal(kept.begin(), kept.end(), points.begin())
+  bool const one_key =
+      kind == 6 && kept.size() == 2 && kept[0] == points[0] && kept[1] == points[0];
+  require(kind == 6 ? one_key ||
+                          (kept.size() <= n && std::equal(kept.begin(), kept.end(), points.begin()))
                     : kept == points,
           "a curve keeps the points it was given");
   check_measured(in, *made, kept);
