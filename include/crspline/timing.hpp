@@ -411,7 +411,7 @@ class TimedPath {
       // The node of the smallest cap moves at its cap in the periodic
       // optimum (nothing can force it lower): both passes start there and
       // go once round, node m being node 0.
-      std::size_t const first =
+      auto const first =
           static_cast<std::size_t>(std::min_element(w.begin(), w.end() - 1) - w.begin());
       for (std::size_t step = 0; step < m; ++step) {
         std::size_t const k = (first + step) % m;
