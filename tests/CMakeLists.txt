@@ -17,13 +17,18 @@ else()
 endif()
 message(STATUS "crspline: testing with Catch2 v${CRSPLINE_CATCH2_MAJOR}")
 
-# A test program's Catch2: v3's main, or ours (main.cpp) with v2.
+# A test program's Catch2: v3's main, or ours (main.cpp) with v2, compiled
+# once for every test program (Catch2's runner is half a minute a compile).
+if(CRSPLINE_CATCH2_MAJOR EQUAL 2)
+  add_library(crspline_catch2_main OBJECT main.cpp)
+  target_link_libraries(crspline_catch2_main PRIVATE crspline::crspline Catch2::Catch2)
+  target_compile_definitions(crspline_catch2_main PRIVATE CRSPLINE_CATCH2_MAJOR=2)
+endif()
 function(crspline_link_catch2 target)
   if(CRSPLINE_CATCH2_MAJOR EQUAL 3)
     target_link_libraries(${target} PRIVATE Catch2::Catch2WithMain)
   else()
-    target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-    target_link_libraries(${target} PRIVATE Catch2::Catch2)
+    target_link_libraries(${target} PRIVATE crspline_catch2_main Catch2::Catch2)
   endif()
   target_compile_definitions(${target} PRIVATE CRSPLINE_CATCH2_MAJOR=${CRSPLINE_CATCH2_MAJOR})
 endfunction()
