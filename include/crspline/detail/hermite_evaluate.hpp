@@ -90,17 +90,19 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   }
 }
 
-// The a1..a3 of a segment that is not cubic: zero (held), the chord and
-// zeros (linear), so that a linear segment is p0 + t (p1 - p0) exactly as
-// written.
+// The a1..a3 of segment j when it is not cubic, on the points `points` (the
+// view's, or a build's source before they are copied): zero (held), the
+// chord and zeros (linear), so that a linear segment is p0 + t (p1 - p0)
+// exactly as written.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] std::array<glm::vec<L, T, Q>, 3> moded_power(HermiteView<L, T, Q> const& v,
-                                                           std::size_t j) noexcept {
+[[nodiscard]] std::array<glm::vec<L, T, Q>, 3> moded_power(
+    HermiteView<L, T, Q> const& v, std::span<glm::vec<L, T, Q> const> points,
+    std::size_t j) noexcept {
   glm::vec<L, T, Q> const zero(T(0));
   if (v.mode(j) == Interpolation::constant) {
     return {zero, zero, zero};
   }
-  return {v.points[v.next(j)] - v.points[j], zero, zero};
+  return {points[v.next(j)] - points[j], zero, zero};
 }
 
 // Segment j's a1..a3, of interval h: read back in the in-cache layout, made
@@ -113,7 +115,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     return v.power[j];
   }
   if (v.mode(j) != Interpolation::cubic) [[unlikely]] {
-    return moded_power(v, j);
+    return moded_power(v, v.points, j);
   }
   std::size_t const next = v.next(j);
   PowerSegment<L, T, Q> const a =
@@ -130,7 +132,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std::size_t j, T h,
                                               std::array<glm::vec<L, T, Q>, 3>& upper) noexcept {
   if (v.mode(j) != Interpolation::cubic) [[unlikely]] {
-    upper = moded_power(v, j);
+    upper = moded_power(v, v.points, j);
     return;
   }
   using axis = glm::vec<1, T, Q>;

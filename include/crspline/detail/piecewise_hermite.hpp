@@ -148,9 +148,7 @@ class PiecewiseHermite {
   // reloaded it in pieces (a store-forwarding stall per segment).
   void make_power(std::span<vec_type const> from, std::size_t j, Power& u) const noexcept {
     if (view_.mode(j) != Interpolation::cubic) [[unlikely]] {
-      vec_type const zero(T(0));
-      bool const held = view_.mode(j) == Interpolation::constant;
-      u = {held ? zero : from[view_.next(j)] - from[j], zero, zero};
+      u = moded_power(view_, from, j);
       return;
     }
     using axis = glm::vec<1, T, Q>;
