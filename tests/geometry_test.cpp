@@ -3,6 +3,7 @@
 // geometry and frames.
 #include <crspline/catmull_rom_curve.hpp>
 #include <crspline/frames.hpp>
+#include <crspline/hermite_curve.hpp>
 #include <crspline/measured.hpp>
 
 #include <algorithm>
@@ -494,6 +495,39 @@ TEST_CASE("closest finds the turnaround of a hold, on the subdivision point", "[
     }
   }
   CHECK(wrong == 0);
+}
+
+TEST_CASE("closest on a 1-D curve: a query on the curve is at distance zero", "[geometry]") {
+  // A 1-D curve passes through every value between its extremes, so a query
+  // made as position(x) is on it. The fuzzer found a segment falling 154 with
+  // flat ends where the expanded quintic's rounding left the root 1e-10 off;
+  // here that segment, then random segments with tangents up to 200.
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<double> value(-100, 100);
+  std::uniform_real_distribution<double> slope(-200, 200);
+  for (int c = 0; c < 20; ++c) {
+    std::vector<double> knots{0, 1};
+    std::vector<glm::dvec1> points{glm::dvec1(99.9972381), glm::dvec1(-54.5098039)};
+    std::vector<glm::dvec1> tangents{glm::dvec1(0), glm::dvec1(0)};
+    if (c > 0) {
+      knots = {0, 1, 2.5, 3};
+      points.assign(4, glm::dvec1(0));
+      tangents.assign(4, glm::dvec1(0));
+      for (std::size_t i = 0; i < 4; ++i) {
+        points[i].x = value(rng);
+        tangents[i].x = slope(rng);
+      }
+    }
+    Measured const curve{crspline::HermiteCurve<1, double>(knots, points, tangents)};
+    std::uniform_real_distribution<double> x(0, knots.back());
+    double worst = 0;
+    for (int k = 0; k < 2000; ++k) {
+      worst = std::max(worst, curve.closest(curve.position(x(rng))).distance);
+    }
+    INFO("curve " << c);
+    // The curve's own rounding: a few ulps of values up to about 400.
+    CHECK(worst <= 64 * std::numeric_limits<double>::epsilon() * 400);
+  }
 }
 
 TEMPLATE_TEST_CASE("closest on a polyline traced with zero tangents (kappa = 0)", "[geometry]",
