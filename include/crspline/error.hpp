@@ -68,6 +68,12 @@ enum class ErrorCode {
                                  ///< path's curvature there, 2 braking or accelerating in time
   path_too_short,                ///< `TimedPath`: the path's length (value) is zero
   jerk_limit_not_supported,      ///< `TimedPath`: a finite jerk limit (not built yet)
+  weight_count_mismatch,         ///< `smoothing_spline`: not one weight per point
+  weight_not_valid,              ///< `smoothing_spline`: weight index (value) is negative or
+                                 ///< not finite
+  too_few_weighted_points,       ///< `smoothing_spline`: fewer than index points with a positive
+                                 ///< weight (count of them)
+  lambda_not_valid,              ///< `smoothing_spline`: lambda (value) is not positive and finite
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -301,6 +307,24 @@ struct CurveError {
                         "knot %zu (%.17g) and knot %zu (%.17g)",
                         prefix, index, value, index - 1, lower, index, upper);
         }
+        break;
+      case ErrorCode::weight_count_mismatch:
+        std::snprintf(buffer, sizeof buffer, "%sexpected %zu weights (one per point), got %zu",
+                      prefix, index, count);
+        break;
+      case ErrorCode::weight_not_valid:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sweight %zu is %g: weights must be zero or more and finite", prefix, index,
+                      value);
+        break;
+      case ErrorCode::too_few_weighted_points:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sneeds at least %zu points with a positive weight, got %zu", prefix, index,
+                      count);
+        break;
+      case ErrorCode::lambda_not_valid:
+        std::snprintf(buffer, sizeof buffer, "%slambda = %g must be positive and finite", prefix,
+                      value);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

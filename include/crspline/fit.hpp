@@ -1,0 +1,294 @@
+/// @file
+/// @brief Curves from measured data: `crspline::smoothing_spline`, the natural cubic
+/// smoothing spline (scipy's `make_smoothing_spline`), with lambda given or chosen by GCV.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <type_traits>
+
+#include "concepts.hpp"
+#include "config.hpp"
+#include "detail/glm_vectors.hpp"
+#include "detail/hermite_build.hpp"
+#include "detail/memory.hpp"
+#include "detail/piecewise_hermite.hpp"
+#include "detail/smoothing_spline.hpp"
+#include "detail/validation.hpp"
+#include "error.hpp"
+#include "hermite_curve.hpp"
+
+CRSPLINE_NAMESPACE_BEGIN
+
+namespace detail {
+
+// What a smoothing call asks for: one lambda for every component, or each
+// component's own by GCV (reported through chosen when not null).
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct Smoothing {
+  std::optional<T> lambda;
+  glm::vec<L, T, Q>* chosen = nullptr;
+};
+
+// Checks the input, drops the points of zero weight, solves each component
+// and builds the curve through the smoothed values with the spline's own
+// tangents. weights empty: all ones.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smooth(
+    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, std::span<T const> weights,
+    Smoothing<L, T, Q> const& how, CurveError* error) {
+  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  using vec = glm::vec<L, T, Q>;
+  return curve_by_rule<L, T, Q>(
+      "crspline::smoothing_spline", error,
+      [&](PiecewiseHermite<L, T, Q>& out) -> std::optional<CurveError> {
+        std::size_t const n = y.size();
+        if (auto e = check_knots(x, n, false)) {
+          return e;
+        }
+        if (auto e = check_finite(y, ErrorCode::point_not_finite)) {
+          return e;
+        }
+        if (!weights.empty() && weights.size() != n) {
+          return CurveError{ErrorCode::weight_count_mismatch, n, weights.size(), 0};
+        }
+        std::size_t kept = weights.empty() ? n : 0;
+        for (std::size_t i = 0; i < weights.size(); ++i) {
+          if (!(weights[i] >= T(0) && weights[i] <= std::numeric_limits<T>::max())) {
+            return CurveError{ErrorCode::weight_not_valid, i, 0, static_cast<double>(weights[i])};
+          }
+          kept += static_cast<std::size_t>(weights[i] > T(0));
+        }
+        if (kept < 3) {
+          return weights.empty() ? CurveError{ErrorCode::too_few_points, 3, n, 0}
+                                 : CurveError{ErrorCode::too_few_weighted_points, 3, kept, 0};
+        }
+        if (how.lambda && !(*how.lambda > T(0) && *how.lambda <= std::numeric_limits<T>::max())) {
+          return CurveError{ErrorCode::lambda_not_valid, 0, 0, static_cast<double>(*how.lambda)};
+        }
+        // The kept points, in W.
+        Buffer<T> knots(kept);
+        Buffer<W> xs(kept);
+        Buffer<W> ws(kept);
+        Buffer<std::size_t> from(kept);
+        for (std::size_t i = 0, k = 0; i < n; ++i) {
+          if (weights.empty() || weights[i] > T(0)) {
+            knots[k] = x[i];
+            xs[k] = static_cast<W>(x[i]);
+            ws[k] = weights.empty() ? W(1) : static_cast<W>(weights[i]);
+            from[k++] = i;
+          }
+        }
+        SmoothingSystem<W> system(xs, ws);
+        Buffer<W> yc(kept);
+        Buffer<W> g(kept);
+        Buffer<W> second(kept);
+        Buffer<vec> values(kept);
+        Buffer<vec> tangents(kept);
+        if (how.lambda) {
+          system.factor(static_cast<W>(*how.lambda));
+        }
+        for (glm::length_t c = 0; c < L; ++c) {
+          for (std::size_t k = 0; k < kept; ++k) {
+            yc[k] = static_cast<W>(y[from[k]][c]);
+          }
+          if (!how.lambda) {
+            W const lambda = gcv_lambda(system, yc.data(), g.data(), second.data());
+            if (how.chosen != nullptr) {
+              (*how.chosen)[c] = static_cast<T>(lambda);
+            }
+            system.factor(lambda);
+          }
+          (void)system.solve(yc.data(), g.data(), second.data());
+          // The natural spline's derivative at each knot, from the segment
+          // that starts there (the last knot: from the one that ends there).
+          for (std::size_t k = 0; k < kept; ++k) {
+            values[k][c] = static_cast<T>(g[k]);
+            std::size_t const j = k + 1 < kept ? k : k - 1;
+            W const h = xs[j + 1] - xs[j];
+            W const slope = (g[j + 1] - g[j]) / h;
+            W const d = k == j ? slope - h * (W(2) * second[j] + second[j + 1]) / W(6)
+                               : slope + h * (second[j] + W(2) * second[j + 1]) / W(6);
+            tangents[k][c] = static_cast<T>(d);
+          }
+        }
+        std::span<vec const> const points(values.data(), kept);
+        auto const rule = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+          detail::copy(tangents.begin(), tangents.end(), slots.tangents.begin());
+          return std::nullopt;
+        };
+        return build_piecewise(points, false, false,
+                               given_knots(std::span<T const>(knots.data(), kept), kept, false),
+                               rule, out);
+      });
+}
+
+}  // namespace detail
+
+/// @brief The natural cubic smoothing spline of data (x_i, y_i) with weights w_i:
+/// the f minimizing sum w_i |y_i - f(x_i)|^2 + lambda * integral of |f''|^2,
+/// component by component, as a C2 `HermiteCurve` with knots at the x_i.
+///
+/// The same problem and the same lambda as scipy 1.10's
+/// `make_smoothing_spline(x, y, w, lam)`: the same lambda gives the same
+/// curve. lambda has the units of y^2 / f''^2 integrated over x: it grows as
+/// the cube of the spacing. A point of zero weight is dropped (the curve's
+/// knots are the x of positive weight; scipy refuses zero weights). Beyond
+/// the data the curve continues as its end segments (the natural spline is
+/// straight there only with `Extrapolation::linear`). O(n) time and memory:
+/// one pentadiagonal LDL^T solve (Reinsch's algorithm).
+/// @param x strictly increasing and finite, one per point
+/// @param y the data, all finite; at least 3 points
+/// @param w one weight per point, zero or more and finite; at least 3 positive
+/// @param lambda positive and finite
+/// @param error if not null, receives the error when construction is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smoothing_spline(
+    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, std::span<T const> w, T lambda,
+    CurveError* error = nullptr) {
+  return detail::try_smooth(x, y, w, detail::Smoothing<L, T, Q>{lambda}, error);
+}
+
+/// @brief `try_smoothing_spline` with every weight one.
+/// @param x strictly increasing and finite, one per point
+/// @param y the data, all finite; at least 3 points
+/// @param lambda positive and finite
+/// @param error if not null, receives the error when construction is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smoothing_spline(
+    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, T lambda,
+    CurveError* error = nullptr) {
+  return detail::try_smooth(x, y, std::span<T const>(), detail::Smoothing<L, T, Q>{lambda}, error);
+}
+
+/// @brief The smoothing spline with each component's lambda chosen by generalized
+/// cross-validation, as scipy 1.10's `make_smoothing_spline(x, y, w)` chooses it.
+///
+/// Per component, the lambda in (0, n] (n the points of positive weight) of
+/// least GCV score V = (1/n) sum (y_i - f(x_i))^2 / (1 - tr A / n)^2, A the
+/// hat matrix, with the residuals unweighted as scipy computes them:
+/// scores at ratios of 10 from 1e-10 of the spacing's natural lambda up to
+/// n, then golden sections in log lambda around the best. Each score is
+/// O(n) (the trace from five bands of the inverse, by Hutchinson and de
+/// Hoog's recursion); about 60 of them per component. `smoothing_lambda`
+/// reports the lambdas chosen.
+/// @param x strictly increasing and finite, one per point
+/// @param y the data, all finite; at least 3 points
+/// @param w one weight per point, zero or more and finite; at least 3 positive
+/// @param error if not null, receives the error when construction is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smoothing_spline(
+    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, std::span<T const> w,
+    CurveError* error = nullptr) {
+  return detail::try_smooth(x, y, w, detail::Smoothing<L, T, Q>{}, error);
+}
+
+/// @brief The GCV smoothing spline with every weight one.
+/// @param x strictly increasing and finite, one per point
+/// @param y the data, all finite; at least 3 points
+/// @param error if not null, receives the error when construction is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smoothing_spline(
+    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, CurveError* error = nullptr) {
+  return detail::try_smooth(x, y, std::span<T const>(), detail::Smoothing<L, T, Q>{}, error);
+}
+
+/// @brief `try_smoothing_spline` that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> smoothing_spline(std::span<T const> x,
+                                                     std::span<glm::vec<L, T, Q> const> y,
+                                                     std::span<T const> w, T lambda) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_smoothing_spline(x, y, w, lambda, e); });
+}
+
+/// @brief `try_smoothing_spline` with every weight one, that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> smoothing_spline(std::span<T const> x,
+                                                     std::span<glm::vec<L, T, Q> const> y,
+                                                     T lambda) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_smoothing_spline(x, y, lambda, e); });
+}
+
+/// @brief The GCV smoothing spline, that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> smoothing_spline(std::span<T const> x,
+                                                     std::span<glm::vec<L, T, Q> const> y,
+                                                     std::span<T const> w) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_smoothing_spline(x, y, w, e); });
+}
+
+/// @brief The GCV smoothing spline with every weight one, that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> smoothing_spline(std::span<T const> x,
+                                                     std::span<glm::vec<L, T, Q> const> y) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_smoothing_spline(x, y, e); });
+}
+
+/// @brief The lambda of each component that `smoothing_spline(x, y, w)` chooses by GCV.
+/// @param x strictly increasing and finite, one per point
+/// @param y the data, all finite; at least 3 points
+/// @param w one weight per point, zero or more and finite (empty: all ones)
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] glm::vec<L, T, Q> smoothing_lambda(std::span<T const> x,
+                                                 std::span<glm::vec<L, T, Q> const> y,
+                                                 std::span<T const> w = {}) {
+  glm::vec<L, T, Q> chosen(T(0));
+  CurveError error;
+  if (!detail::try_smooth(x, y, w, detail::Smoothing<L, T, Q>{std::nullopt, &chosen}, &error)) {
+    detail::raise(error);
+  }
+  return chosen;
+}
+
+/// @brief `smoothing_spline` from contiguous ranges (`std::vector`, `std::array`, ...).
+template <detail::contiguous_points X, detail::contiguous_points R>
+[[nodiscard]] auto smoothing_spline(X const& x, R const& y,
+                                    typename detail::range_vec_traits<R>::value_type lambda) {
+  return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y), lambda);
+}
+
+/// @brief The GCV `smoothing_spline` from contiguous ranges.
+template <detail::contiguous_points X, detail::contiguous_points R>
+[[nodiscard]] auto smoothing_spline(X const& x, R const& y) {
+  return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y));
+}
+
+/// @brief The weighted `smoothing_spline` from contiguous ranges.
+template <detail::contiguous_points X, detail::contiguous_points R,
+          detail::contiguous_points Wr>
+[[nodiscard]] auto smoothing_spline(X const& x, R const& y, Wr const& w,
+                                    typename detail::range_vec_traits<R>::value_type lambda) {
+  return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y),
+                          detail::knots_span<R>(w), lambda);
+}
+
+/// @brief The weighted GCV `smoothing_spline` from contiguous ranges.
+template <detail::contiguous_points X, detail::contiguous_points R,
+          detail::contiguous_points Wr>
+[[nodiscard]] auto smoothing_spline(X const& x, R const& y, Wr const& w) {
+  return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y),
+                          detail::knots_span<R>(w));
+}
+
+/// @brief `smoothing_lambda` from contiguous ranges.
+template <detail::contiguous_points X, detail::contiguous_points R>
+[[nodiscard]] auto smoothing_lambda(X const& x, R const& y) {
+  return smoothing_lambda(detail::knots_span<R>(x), detail::points_span(y));
+}
+
+CRSPLINE_NAMESPACE_END
