@@ -30,6 +30,7 @@ target_sources(
             include/crspline/cubic_spline.hpp
             include/crspline/cursor.hpp
             include/crspline/error.hpp
+            include/crspline/fit.hpp
             include/crspline/frames.hpp
             include/crspline/hermite_curve.hpp
             include/crspline/hermite_segment.hpp
@@ -69,6 +70,7 @@ target_sources(
             include/crspline/detail/quaternion.hpp
             include/crspline/detail/quadrature.hpp
             include/crspline/detail/scaling.hpp
+            include/crspline/detail/smoothing_spline.hpp
             include/crspline/detail/segment_boxes.hpp
             include/crspline/detail/segment_lookup.hpp
             include/crspline/detail/validation.hpp

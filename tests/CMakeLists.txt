@@ -41,6 +41,7 @@ add_executable(
   channels_test.cpp
   edit_test.cpp
   extrapolation_test.cpp
+  fit_test.cpp
   flatten_test.cpp
   geometry_test.cpp
   curve_errors_test.cpp

@@ -10,6 +10,7 @@
 #include "cubic_spline.hpp"       // IWYU pragma: export
 #include "cursor.hpp"             // IWYU pragma: export
 #include "error.hpp"              // IWYU pragma: export
+#include "fit.hpp"                // IWYU pragma: export
 #include "frames.hpp"             // IWYU pragma: export
 #include "hermite_curve.hpp"      // IWYU pragma: export
 #include "hermite_segment.hpp"    // IWYU pragma: export

@@ -36,9 +36,11 @@ struct Smoothing {
 // and builds the curve through the smoothed values with the spline's own
 // tangents. weights empty: all ones.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smooth(
-    std::span<T const> x, std::span<glm::vec<L, T, Q> const> y, std::span<T const> weights,
-    Smoothing<L, T, Q> const& how, CurveError* error) {
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_smooth(std::span<T const> x,
+                                                              std::span<glm::vec<L, T, Q> const> y,
+                                                              std::span<T const> weights,
+                                                              Smoothing<L, T, Q> const& how,
+                                                              CurveError* error) {
   using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
   using vec = glm::vec<L, T, Q>;
   return curve_by_rule<L, T, Q>(
@@ -61,9 +63,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           }
           kept += static_cast<std::size_t>(weights[i] > T(0));
         }
+        if (n < 3) {
+          return CurveError{ErrorCode::too_few_points, 3, n, 0};
+        }
         if (kept < 3) {
-          return weights.empty() ? CurveError{ErrorCode::too_few_points, 3, n, 0}
-                                 : CurveError{ErrorCode::too_few_weighted_points, 3, kept, 0};
+          return CurveError{ErrorCode::too_few_weighted_points, 3, kept, 0};
         }
         if (how.lambda && !(*how.lambda > T(0) && *how.lambda <= std::numeric_limits<T>::max())) {
           return CurveError{ErrorCode::lambda_not_valid, 0, 0, static_cast<double>(*how.lambda)};
@@ -269,8 +273,7 @@ template <detail::contiguous_points X, detail::contiguous_points R>
 }
 
 /// @brief The weighted `smoothing_spline` from contiguous ranges.
-template <detail::contiguous_points X, detail::contiguous_points R,
-          detail::contiguous_points Wr>
+template <detail::contiguous_points X, detail::contiguous_points R, detail::contiguous_points Wr>
 [[nodiscard]] auto smoothing_spline(X const& x, R const& y, Wr const& w,
                                     typename detail::range_vec_traits<R>::value_type lambda) {
   return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y),
@@ -278,8 +281,7 @@ template <detail::contiguous_points X, detail::contiguous_points R,
 }
 
 /// @brief The weighted GCV `smoothing_spline` from contiguous ranges.
-template <detail::contiguous_points X, detail::contiguous_points R,
-          detail::contiguous_points Wr>
+template <detail::contiguous_points X, detail::contiguous_points R, detail::contiguous_points Wr>
 [[nodiscard]] auto smoothing_spline(X const& x, R const& y, Wr const& w) {
   return smoothing_spline(detail::knots_span<R>(x), detail::points_span(y),
                           detail::knots_span<R>(w));

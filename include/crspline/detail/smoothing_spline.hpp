@@ -39,8 +39,17 @@ class SmoothingSystem {
  public:
   // x: n >= 3 knots, w: their weights (all positive); both copied.
   SmoothingSystem(std::span<W const> x, std::span<W const> w)
-      : n_(x.size()), h_(n_ - 1), inv_w_(n_), r0_(n_ - 2), r1_(n_ - 2), p0_(n_ - 2), p1_(n_ - 2),
-        p2_(n_ - 2), d_(n_ - 2), l1_(n_ - 2), l2_(n_ - 2) {
+      : n_(x.size()),
+        h_(n_ - 1),
+        inv_w_(n_),
+        r0_(n_ - 2),
+        r1_(n_ - 2),
+        p0_(n_ - 2),
+        p1_(n_ - 2),
+        p2_(n_ - 2),
+        d_(n_ - 2),
+        l1_(n_ - 2),
+        l2_(n_ - 2) {
     for (std::size_t i = 0; i + 1 < n_; ++i) {
       h_[i] = x[i + 1] - x[i];
     }
@@ -56,8 +65,8 @@ class SmoothingSystem {
       r0_[j] = (h_[j] + h_[j + 1]) / W(3);
       r1_[j] = j + 1 < m ? h_[j + 1] / W(6) : W(0);
       p0_[j] = a * a * inv_w_[j] + b * b * inv_w_[j + 1] + c * c * inv_w_[j + 2];
-      p1_[j] = j + 1 < m ? b * q_top(j + 1) * inv_w_[j + 1] + c * q_mid(j + 1) * inv_w_[j + 2]
-                         : W(0);
+      p1_[j] =
+          j + 1 < m ? b * q_top(j + 1) * inv_w_[j + 1] + c * q_mid(j + 1) * inv_w_[j + 2] : W(0);
       p2_[j] = j + 2 < m ? c * q_top(j + 2) * inv_w_[j + 2] : W(0);
     }
   }
@@ -182,9 +191,7 @@ class SmoothingSystem {
  private:
   // Q's column j: rows j, j + 1 and j + 2.
   [[nodiscard]] W q_top(std::size_t j) const noexcept { return W(1) / h_[j]; }
-  [[nodiscard]] W q_mid(std::size_t j) const noexcept {
-    return -W(1) / h_[j] - W(1) / h_[j + 1];
-  }
+  [[nodiscard]] W q_mid(std::size_t j) const noexcept { return -W(1) / h_[j] - W(1) / h_[j + 1]; }
   [[nodiscard]] W q_low(std::size_t j) const noexcept { return W(1) / h_[j + 1]; }
 
   std::size_t n_;
