@@ -43,6 +43,10 @@ add_executable(crspline_timing_bench timing_bench.cpp)
 target_link_libraries(crspline_timing_bench PRIVATE crspline::crspline benchmark::benchmark)
 crspline_target_warnings(crspline_timing_bench)
 
+add_executable(crspline_fit_bench fit_bench.cpp)
+target_link_libraries(crspline_fit_bench PRIVATE crspline::crspline benchmark::benchmark)
+crspline_target_warnings(crspline_fit_bench)
+
 add_executable(crspline_edit_bench edit_bench.cpp)
 target_link_libraries(crspline_edit_bench PRIVATE crspline::crspline benchmark::benchmark)
 crspline_target_warnings(crspline_edit_bench)
@@ -61,6 +65,7 @@ if(CRSPLINE_HAS_MARCH_NATIVE)
   target_compile_options(crspline_edit_bench PRIVATE -O3 -march=native)
   target_compile_options(crspline_animation_bench PRIVATE -O3 -march=native)
   target_compile_options(crspline_timing_bench PRIVATE -O3 -march=native)
+  target_compile_options(crspline_fit_bench PRIVATE -O3 -march=native)
 endif()
 
 # A smoke run (a handful of iterations each: it checks that every benchmark
@@ -74,9 +79,10 @@ add_custom_target(
   COMMAND crspline_edit_bench --benchmark_min_time=0.0001 --benchmark_format=console
   COMMAND crspline_animation_bench --benchmark_min_time=0.0001 --benchmark_format=console
   COMMAND crspline_timing_bench --benchmark_min_time=0.0001 --benchmark_format=console
+  COMMAND crspline_fit_bench --benchmark_min_time=0.0001 --benchmark_format=console
   DEPENDS crspline_bench crspline_geometry_bench crspline_construction_bench
           crspline_rotation_bench crspline_edit_bench crspline_animation_bench
-          crspline_timing_bench
+          crspline_timing_bench crspline_fit_bench
   USES_TERMINAL)
 
 # For callgrind instruction counts; AVX2 + FMA, which valgrind decodes.

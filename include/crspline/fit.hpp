@@ -3,6 +3,7 @@
 /// smoothing spline (scipy's `make_smoothing_spline`), with lambda given or chosen by GCV.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -31,6 +32,48 @@ struct Smoothing {
   std::optional<T> lambda;
   glm::vec<L, T, Q>* chosen = nullptr;
 };
+
+// Each component's lambda in (0, n] of least GCV score: scores at ratios
+// of 100 from 1e-6 of the balance up to n, one factorization and trace per
+// lambda serving every component, then Brent's method in log lambda
+// between the best score's neighbours, component by component. load(c)
+// puts component c's data in the system.
+template <glm::length_t L, scalar W, typename Load>
+[[nodiscard]] std::array<W, static_cast<std::size_t>(L)> gcv_lambdas(SmoothingSystem<W>& system,
+                                                                     Load const& load) {
+  W const hi = std::log(static_cast<W>(system.size()));
+  W const step = std::log(W(100));
+  W const lo = std::fmin(std::log(system.balance()) - W(3) * step, hi - step);
+  auto const count = static_cast<std::size_t>(std::ceil((hi - lo) / step));
+  std::array<W, static_cast<std::size_t>(L)> best_at{};
+  std::array<W, static_cast<std::size_t>(L)> best{};
+  best.fill(std::numeric_limits<W>::infinity());
+  for (std::size_t k = 0; k <= count; ++k) {
+    W const at = k == count ? hi : lo + static_cast<W>(k) * step;
+    system.factor(std::exp(at));
+    W const fraction = system.one_minus_trace_fraction();
+    for (std::size_t c = 0; c < L; ++c) {
+      load(static_cast<glm::length_t>(c));
+      W const v = system.gcv(fraction);
+      if (v < best[c]) {
+        best[c] = v;
+        best_at[c] = at;
+      }
+    }
+  }
+  std::array<W, static_cast<std::size_t>(L)> lambdas{};
+  for (std::size_t c = 0; c < L; ++c) {
+    load(static_cast<glm::length_t>(c));
+    auto const score = [&](W at) {
+      system.factor(std::exp(at));
+      return system.gcv(system.one_minus_trace_fraction());
+    };
+    W const at = brent_minimum(score, std::fmax(best_at[c] - step, lo),
+                               std::fmin(best_at[c] + step, hi), W(1e-5));
+    lambdas[c] = std::exp(score(at) < best[c] ? at : best_at[c]);
+  }
+  return lambdas;
+}
 
 // Checks the input, drops the points of zero weight, solves each component
 // and builds the curve through the smoothed values with the spline's own
@@ -72,46 +115,51 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
         if (how.lambda && !(*how.lambda > T(0) && *how.lambda <= std::numeric_limits<T>::max())) {
           return CurveError{ErrorCode::lambda_not_valid, 0, 0, static_cast<double>(*how.lambda)};
         }
-        // The kept points, in W.
-        Buffer<T> knots(kept);
-        Buffer<W> xs(kept);
-        Buffer<W> ws(kept);
-        Buffer<std::size_t> from(kept);
-        for (std::size_t i = 0, k = 0; i < n; ++i) {
-          if (weights.empty() || weights[i] > T(0)) {
+        // The kept points: all, or (kept < n) the indices of positive weight.
+        Buffer<std::size_t> from(kept < n ? kept : 0);
+        Buffer<T> knots(kept < n ? kept : 0);
+        for (std::size_t i = 0, k = 0; kept < n && i < n; ++i) {
+          if (weights[i] > T(0)) {
             knots[k] = x[i];
-            xs[k] = static_cast<W>(x[i]);
-            ws[k] = weights.empty() ? W(1) : static_cast<W>(weights[i]);
             from[k++] = i;
           }
         }
-        SmoothingSystem<W> system(xs, ws);
-        Buffer<W> yc(kept);
-        Buffer<W> g(kept);
-        Buffer<W> second(kept);
+        auto const at = [&](std::size_t k) { return kept < n ? from[k] : k; };
+        SmoothingSystem<W> system(x, weights, std::span<std::size_t const>(from));
+        auto const load = [&](glm::length_t c) {
+          W* const data = system.data();
+          for (std::size_t k = 0; k < kept; ++k) {
+            data[k] = static_cast<W>(y[at(k)][c]);
+          }
+        };
+        std::array<W, static_cast<std::size_t>(L)> lambdas{};
+        if (how.lambda) {
+          lambdas.fill(static_cast<W>(*how.lambda));
+        } else {
+          lambdas = gcv_lambdas<L>(system, load);
+          if (how.chosen != nullptr) {
+            for (glm::length_t c = 0; c < L; ++c) {
+              (*how.chosen)[c] = static_cast<T>(lambdas[static_cast<std::size_t>(c)]);
+            }
+          }
+        }
         Buffer<vec> values(kept);
         Buffer<vec> tangents(kept);
-        if (how.lambda) {
-          system.factor(static_cast<W>(*how.lambda));
-        }
         for (glm::length_t c = 0; c < L; ++c) {
-          for (std::size_t k = 0; k < kept; ++k) {
-            yc[k] = static_cast<W>(y[from[k]][c]);
-          }
-          if (!how.lambda) {
-            W const lambda = gcv_lambda(system, yc.data(), g.data(), second.data());
-            if (how.chosen != nullptr) {
-              (*how.chosen)[c] = static_cast<T>(lambda);
-            }
+          W const lambda = lambdas[static_cast<std::size_t>(c)];
+          if (c == 0 || lambda != lambdas[static_cast<std::size_t>(c - 1)]) {
             system.factor(lambda);
           }
-          (void)system.solve(yc.data(), g.data(), second.data());
+          load(c);
+          (void)system.solve(true);
+          W const* g = system.values();
+          W const* second = system.second_derivatives();
           // The natural spline's derivative at each knot, from the segment
           // that starts there (the last knot: from the one that ends there).
           for (std::size_t k = 0; k < kept; ++k) {
             values[k][c] = static_cast<T>(g[k]);
             std::size_t const j = k + 1 < kept ? k : k - 1;
-            W const h = xs[j + 1] - xs[j];
+            W const h = system.step_at(j);
             W const slope = (g[j + 1] - g[j]) / h;
             W const d = k == j ? slope - h * (W(2) * second[j] + second[j + 1]) / W(6)
                                : slope + h * (second[j] + W(2) * second[j + 1]) / W(6);
@@ -124,7 +172,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           return std::nullopt;
         };
         return build_piecewise(points, false, false,
-                               given_knots(std::span<T const>(knots.data(), kept), kept, false),
+                               given_knots(kept < n ? std::span<T const>(knots) : x, kept, false),
                                rule, out);
       });
 }
@@ -175,10 +223,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 /// Per component, the lambda in (0, n] (n the points of positive weight) of
 /// least GCV score V = (1/n) sum (y_i - f(x_i))^2 / (1 - tr A / n)^2, A the
 /// hat matrix, with the residuals unweighted as scipy computes them:
-/// scores at ratios of 10 from 1e-10 of the spacing's natural lambda up to
-/// n, then golden sections in log lambda around the best. Each score is
+/// scores at ratios of 100 from 1e-6 of the spacing's natural lambda up to
+/// n (one factorization per lambda serving every component), then Brent's
+/// method in log lambda between the best score's neighbours. Each score is
 /// O(n) (the trace from five bands of the inverse, by Hutchinson and de
-/// Hoog's recursion); about 60 of them per component. `smoothing_lambda`
+/// Hoog's recursion); about 25 of them for one component. `smoothing_lambda`
 /// reports the lambdas chosen.
 /// @param x strictly increasing and finite, one per point
 /// @param y the data, all finite; at least 3 points

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 
 #include "../concepts.hpp"
@@ -20,7 +21,7 @@ namespace detail {
 // ("Nonparametric Regression and Generalized Linear Models", 2.3): the
 // values g at the knots and the second derivatives gamma at the interior
 // knots solve
-//   (R + lambda Q^T W^-1 Q) gamma = Q^T y,   g = y - lambda W^-1 Q gamma,
+//   (R + lambda P) gamma = Q^T y,   g = y - lambda W^-1 Q gamma,   P = Q^T W^-1 Q,
 // where Q (n x n-2) holds the second divided differences' weights and R
 // (n-2 x n-2) the integrals of the hat functions' products. That matrix is
 // symmetric, pentadiagonal and positive definite: an LDL^T factorization in
@@ -31,47 +32,52 @@ namespace detail {
 //   V(lambda) = (1/n) sum (y_i - g_i)^2 / (1 - tr A / n)^2
 // with the residuals unweighted even when weights are given, as scipy
 // computes it, and A the weighted problem's hat matrix. Its trace needs only
-// the five central bands of the inverse of the factored matrix
-// (Hutchinson and de Hoog, 1985): 1 - tr A / n = lambda tr(B P) / n with
-// B that inverse and P = Q^T W^-1 Q.
+// the five central bands of the inverse B of the factored matrix (Hutchinson
+// and de Hoog, 1985): 1 - tr A / n = lambda tr(B P) / n. The factorization
+// and the trace do not depend on y: one of each serves every component.
+//
+// All arrays live in one block, advised onto huge pages when large: a
+// million points take 96 MB, whose first touch in 4 KiB pages would cost
+// more than the solves.
 template <scalar W>
 class SmoothingSystem {
  public:
-  // x: n >= 3 knots, w: their weights (all positive); both copied.
-  SmoothingSystem(std::span<W const> x, std::span<W const> w)
-      : n_(x.size()),
-        h_(n_ - 1),
-        inv_w_(n_),
-        r0_(n_ - 2),
-        r1_(n_ - 2),
-        p0_(n_ - 2),
-        p1_(n_ - 2),
-        p2_(n_ - 2),
-        d_(n_ - 2),
-        l1_(n_ - 2),
-        l2_(n_ - 2) {
-    for (std::size_t i = 0; i + 1 < n_; ++i) {
-      h_[i] = x[i + 1] - x[i];
-    }
+  // The knots x and weights w (empty: all ones) of the points kept[0..n),
+  // or of every point when kept is empty.
+  template <scalar T>
+  SmoothingSystem(std::span<T const> x, std::span<T const> w, std::span<std::size_t const> kept)
+      : n_(kept.empty() ? x.size() : kept.size()), block_(new W[kArrays * n_]) {
+    advise_huge_pages(block_.get(), kArrays * n_ * sizeof(W));
+    auto const at = [&](std::size_t i) { return kept.empty() ? i : kept[i]; };
     for (std::size_t i = 0; i < n_; ++i) {
-      inv_w_[i] = W(1) / w[i];
+      array(inv_w)[i] = w.empty() ? W(1) : W(1) / static_cast<W>(w[at(i)]);
+      if (i + 1 < n_) {
+        W const h = static_cast<W>(x[at(i + 1)]) - static_cast<W>(x[at(i)]);
+        array(step)[i] = h;
+        array(inv_step)[i] = W(1) / h;
+      }
     }
-    std::size_t const m = n_ - 2;
     // Column j of Q, for interior knot j + 1, has entries at rows j, j+1, j+2.
+    std::size_t const m = n_ - 2;
+    W const* iw = array(inv_w);
     for (std::size_t j = 0; j < m; ++j) {
       W const a = q_top(j);
       W const b = q_mid(j);
       W const c = q_low(j);
-      r0_[j] = (h_[j] + h_[j + 1]) / W(3);
-      r1_[j] = j + 1 < m ? h_[j + 1] / W(6) : W(0);
-      p0_[j] = a * a * inv_w_[j] + b * b * inv_w_[j + 1] + c * c * inv_w_[j + 2];
-      p1_[j] =
-          j + 1 < m ? b * q_top(j + 1) * inv_w_[j + 1] + c * q_mid(j + 1) * inv_w_[j + 2] : W(0);
-      p2_[j] = j + 2 < m ? c * q_top(j + 2) * inv_w_[j + 2] : W(0);
+      array(p0)[j] = a * a * iw[j] + b * b * iw[j + 1] + c * c * iw[j + 2];
+      array(p1)[j] = j + 1 < m ? b * q_top(j + 1) * iw[j + 1] + c * q_mid(j + 1) * iw[j + 2] : W(0);
+      array(p2)[j] = j + 2 < m ? c * q_top(j + 2) * iw[j + 2] : W(0);
     }
   }
 
   [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  [[nodiscard]] W step_at(std::size_t i) const noexcept { return array(step)[i]; }
+
+  // One component's data, its smoothed values and second derivatives (n
+  // each, the latter zero at both ends): the system's own scratch.
+  [[nodiscard]] W* data() noexcept { return array(y); }
+  [[nodiscard]] W const* values() const noexcept { return array(g); }
+  [[nodiscard]] W const* second_derivatives() const noexcept { return array(second); }
 
   // The ratio that balances the two parts of the matrix: lambda near it
   // smooths at about the knot spacing, so GCV's search is centred there.
@@ -79,8 +85,8 @@ class SmoothingSystem {
     W r(0);
     W p(0);
     for (std::size_t j = 0; j < n_ - 2; ++j) {
-      r += r0_[j];
-      p += p0_[j];
+      r += (array(step)[j] + array(step)[j + 1]) / W(3);
+      p += array(p0)[j];
     }
     return r / p;
   }
@@ -89,70 +95,83 @@ class SmoothingSystem {
   void factor(W lambda) noexcept {
     lambda_ = lambda;
     std::size_t const m = n_ - 2;
+    W const* h = array(step);
+    W* inv_d = array(inverse_pivot);
+    W* l1 = array(lower1);
+    W* l2 = array(lower2);
+    W d1(0);  // d[i - 1]
+    W d2(0);  // d[i - 2]
     for (std::size_t i = 0; i < m; ++i) {
-      W const a0 = r0_[i] + lambda * p0_[i];
-      W l2 = W(0);
-      W l1 = W(0);
+      W const a0 = (h[i] + h[i + 1]) / W(3) + lambda * array(p0)[i];
+      W b2 = W(0);
+      W b1 = W(0);
       if (i >= 2) {
-        l2 = lambda * p2_[i - 2] / d_[i - 2];
+        b2 = lambda * array(p2)[i - 2] * inv_d[i - 2];
       }
       if (i >= 1) {
-        W const a1 = r1_[i - 1] + lambda * p1_[i - 1];
-        l1 = (a1 - (i >= 2 ? l2 * l1_[i - 1] * d_[i - 2] : W(0))) / d_[i - 1];
+        W const a1 = h[i] / W(6) + lambda * array(p1)[i - 1];
+        b1 = (a1 - b2 * l1[i - 1] * d2) * inv_d[i - 1];
       }
-      l1_[i] = l1;
-      l2_[i] = l2;
-      d_[i] = a0 - l1 * l1 * (i >= 1 ? d_[i - 1] : W(0)) - l2 * l2 * (i >= 2 ? d_[i - 2] : W(0));
+      l1[i] = b1;
+      l2[i] = b2;
+      W const d = a0 - b1 * b1 * d1 - b2 * b2 * d2;
+      inv_d[i] = W(1) / d;
+      d2 = d1;
+      d1 = d;
     }
   }
 
-  // With the system factored: the smoothed values g (n) and second
-  // derivatives (n, zero at both ends) of one component y. Returns the sum
-  // of the squared unweighted residuals.
-  W solve(W const* y, W* g, W* second) const noexcept {
+  // With the system factored: gamma for the data in data(), and the sum of
+  // the squared unweighted residuals; with `values`, also g.
+  W solve(bool values) noexcept {
     std::size_t const m = n_ - 2;
-    W* const z = second + 1;  // gamma in place, at the interior knots
-    auto Z = [&](std::size_t j) -> W& { return z[j]; };
+    W const* yv = array(y);
+    W const* ih = array(inv_step);
+    W const* inv_d = array(inverse_pivot);
+    W const* l1 = array(lower1);
+    W const* l2 = array(lower2);
+    W* const z = array(second) + 1;  // gamma in place, at the interior knots
     for (std::size_t j = 0; j < m; ++j) {
-      W const y0 = y[j];
-      W const y1 = y[j + 1];
-      W const y2 = y[j + 2];
-      W v = (y2 - y1) / h_[j + 1] - (y1 - y0) / h_[j];
+      W v = (yv[j + 2] - yv[j + 1]) * ih[j + 1] - (yv[j + 1] - yv[j]) * ih[j];
       if (j >= 1) {
-        v -= l1_[j] * Z(j - 1);
+        v -= l1[j] * z[j - 1];
       }
       if (j >= 2) {
-        v -= l2_[j] * Z(j - 2);
+        v -= l2[j] * z[j - 2];
       }
-      Z(j) = v;
+      z[j] = v;
     }
     for (std::size_t j = m; j-- > 0;) {
-      W v = Z(j) / d_[j];
+      W v = z[j] * inv_d[j];
       if (j + 1 < m) {
-        v -= l1_[j + 1] * Z(j + 1);
+        v -= l1[j + 1] * z[j + 1];
       }
       if (j + 2 < m) {
-        v -= l2_[j + 2] * Z(j + 2);
+        v -= l2[j + 2] * z[j + 2];
       }
-      Z(j) = v;
+      z[j] = v;
     }
-    second[0] = W(0);
-    second[n_ - 1] = W(0);
+    array(second)[0] = W(0);
+    array(second)[n_ - 1] = W(0);
+    W const* iw = array(inv_w);
+    W* gv = array(g);
     W residual2(0);
     for (std::size_t i = 0; i < n_; ++i) {
       // (Q gamma)_i from the columns j = i - 2, i - 1, i that reach row i.
       W qg(0);
       if (i >= 2) {
-        qg += q_low(i - 2) * Z(i - 2);
+        qg += q_low(i - 2) * z[i - 2];
       }
       if (i >= 1 && i - 1 < m) {
-        qg += q_mid(i - 1) * Z(i - 1);
+        qg += q_mid(i - 1) * z[i - 1];
       }
       if (i < m) {
-        qg += q_top(i) * Z(i);
+        qg += q_top(i) * z[i];
       }
-      W const r = lambda_ * inv_w_[i] * qg;
-      g[i] = y[i] - r;
+      W const r = lambda_ * iw[i] * qg;
+      if (values) {
+        gv[i] = yv[i] - r;
+      }
       residual2 += r * r;
     }
     return residual2;
@@ -161,6 +180,9 @@ class SmoothingSystem {
   // With the system factored: lambda tr(B P) / n, that is 1 - tr A / n.
   [[nodiscard]] W one_minus_trace_fraction() const noexcept {
     std::size_t const m = n_ - 2;
+    W const* inv_d = array(inverse_pivot);
+    W const* l1 = array(lower1);
+    W const* l2 = array(lower2);
     // B's bands from the bottom right (Hutchinson and de Hoog): with U = L^T,
     // B[i][j] = delta_ij / d_i - U[i][i+1] B[i+1][j] - U[i][i+2] B[i+2][j], j >= i.
     W b0_next2(0);  // B[i+2][i+2]
@@ -168,12 +190,12 @@ class SmoothingSystem {
     W b1_next(0);   // B[i+1][i+2]
     W trace(0);
     for (std::size_t i = m; i-- > 0;) {
-      W const u1 = i + 1 < m ? l1_[i + 1] : W(0);
-      W const u2 = i + 2 < m ? l2_[i + 2] : W(0);
+      W const u1 = i + 1 < m ? l1[i + 1] : W(0);
+      W const u2 = i + 2 < m ? l2[i + 2] : W(0);
       W const b2 = -u1 * b1_next - u2 * b0_next2;  // B[i][i+2]
       W const b1 = -u1 * b0_next - u2 * b1_next;   // B[i][i+1]
-      W const b0 = W(1) / d_[i] - u1 * b1 - u2 * b2;
-      trace += b0 * p0_[i] + W(2) * (b1 * p1_[i] + b2 * p2_[i]);
+      W const b0 = inv_d[i] - u1 * b1 - u2 * b2;
+      trace += b0 * array(p0)[i] + W(2) * (b1 * array(p1)[i] + b2 * array(p2)[i]);
       b0_next2 = b0_next;
       b0_next = b0;
       b1_next = b1;
@@ -181,77 +203,113 @@ class SmoothingSystem {
     return lambda_ * trace / static_cast<W>(n_);
   }
 
-  // The GCV score of one component at the factored lambda.
-  [[nodiscard]] W gcv(W const* y, W* g, W* second) const noexcept {
-    W const residual2 = solve(y, g, second);
-    W const denominator = one_minus_trace_fraction();
-    return residual2 / static_cast<W>(n_) / (denominator * denominator);
+  // The GCV score of the data in data() at the factored lambda, given that
+  // lambda's one_minus_trace_fraction(); infinity where it is not a number.
+  [[nodiscard]] W gcv(W fraction) noexcept {
+    W const v = solve(false) / static_cast<W>(n_) / (fraction * fraction);
+    return std::isnan(v) ? std::numeric_limits<W>::infinity() : v;
   }
 
  private:
+  enum Array : std::size_t {
+    step,
+    inv_step,
+    inv_w,
+    p0,
+    p1,
+    p2,
+    inverse_pivot,
+    lower1,
+    lower2,
+    y,
+    g,
+    second,
+    kArrays
+  };
+  [[nodiscard]] W* array(Array a) noexcept { return block_.get() + a * n_; }
+  [[nodiscard]] W const* array(Array a) const noexcept { return block_.get() + a * n_; }
+
   // Q's column j: rows j, j + 1 and j + 2.
-  [[nodiscard]] W q_top(std::size_t j) const noexcept { return W(1) / h_[j]; }
-  [[nodiscard]] W q_mid(std::size_t j) const noexcept { return -W(1) / h_[j] - W(1) / h_[j + 1]; }
-  [[nodiscard]] W q_low(std::size_t j) const noexcept { return W(1) / h_[j + 1]; }
+  [[nodiscard]] W q_top(std::size_t j) const noexcept { return array(inv_step)[j]; }
+  [[nodiscard]] W q_mid(std::size_t j) const noexcept {
+    return -array(inv_step)[j] - array(inv_step)[j + 1];
+  }
+  [[nodiscard]] W q_low(std::size_t j) const noexcept { return array(inv_step)[j + 1]; }
 
   std::size_t n_;
   W lambda_ = W(0);
-  Buffer<W> h_, inv_w_;
-  Buffer<W> r0_, r1_;       // R's diagonal and first superdiagonal
-  Buffer<W> p0_, p1_, p2_;  // P = Q^T W^-1 Q: diagonal and two superdiagonals
-  Buffer<W> d_, l1_, l2_;   // the factorization
+  std::unique_ptr<W[]> block_;  // kArrays arrays of n_, uninitialized until written
 };
 
-// The lambda in (0, n] that minimizes one component's GCV score: scores on
-// a grid of ratios of 10 from the balance down to 1e-10 of it and up to n,
-// then golden sections in log lambda around the best. Leaves the system
-// factored at an unspecified lambda.
-template <scalar W>
-[[nodiscard]] W gcv_lambda(SmoothingSystem<W>& system, W const* y, W* g, W* second) {
-  W const top = static_cast<W>(system.size());
-  auto score = [&](W log_lambda) {
-    system.factor(std::exp(log_lambda));
-    W const v = system.gcv(y, g, second);
-    return std::isnan(v) ? std::numeric_limits<W>::infinity() : v;
-  };
-  W const hi = std::log(top);
-  W const lo = std::fmin(std::log(system.balance()) - W(10) * std::log(W(10)), hi - W(1));
-  W const step = std::log(W(10));
-  std::size_t const count = static_cast<std::size_t>(std::ceil((hi - lo) / step)) + 1;
-  W best_at = hi;
-  W best = score(hi);
-  for (std::size_t k = 0; k + 1 < count; ++k) {
-    W const at = lo + static_cast<W>(k) * step;
-    W const v = score(at);
-    if (v < best) {
-      best = v;
-      best_at = at;
+// The minimum of f on [a, b] to within tolerance in its argument: Brent's
+// method (parabolic steps through the three best points, golden sections
+// where a parabola would step badly), as in Brent's "Algorithms for
+// Minimization without Derivatives", chapter 5.
+template <scalar W, typename F>
+[[nodiscard]] W brent_minimum(F const& f, W a, W b, W tolerance) {
+  W const golden = (W(3) - std::sqrt(W(5))) / W(2);
+  W x = a + golden * (b - a);
+  W w = x;
+  W v = x;
+  W fx = f(x);
+  W fw = fx;
+  W fv = fx;
+  W d(0);
+  W e(0);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    W const middle = (a + b) / W(2);
+    if (std::fabs(x - middle) <= W(2) * tolerance - (b - a) / W(2)) {
+      break;
     }
-  }
-  W a = std::fmax(best_at - step, lo);
-  W b = std::fmin(best_at + step, hi);
-  W const ratio = (std::sqrt(W(5)) - W(1)) / W(2);
-  W c = b - ratio * (b - a);
-  W d = a + ratio * (b - a);
-  W fc = score(c);
-  W fd = score(d);
-  for (int k = 0; k < 48 && b - a > W(1e-9); ++k) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - ratio * (b - a);
-      fc = score(c);
+    bool parabolic = false;
+    if (std::fabs(e) > tolerance) {
+      W r = (x - w) * (fx - fv);
+      W q = (x - v) * (fx - fw);
+      W p = (x - v) * q - (x - w) * r;
+      q = W(2) * (q - r);
+      if (q > W(0)) {
+        p = -p;
+      }
+      q = std::fabs(q);
+      W const previous = e;
+      e = d;
+      if (std::fabs(p) < std::fabs(q * previous / W(2)) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        W const u = x + d;
+        if (u - a < W(2) * tolerance || b - u < W(2) * tolerance) {
+          d = x < middle ? tolerance : -tolerance;
+        }
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = (x < middle ? b : a) - x;
+      d = golden * e;
+    }
+    W const u = std::fabs(d) >= tolerance ? x + d : x + (d > W(0) ? tolerance : -tolerance);
+    W const fu = f(u);
+    if (fu <= fx) {
+      (u < x ? b : a) = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
     } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + ratio * (b - a);
-      fd = score(d);
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u;
+        fv = fu;
+      }
     }
   }
-  W const refined = fc < fd ? c : d;
-  return std::fmin(fc, fd) < best ? std::exp(refined) : std::exp(best_at);
+  return x;
 }
 
 }  // namespace detail
