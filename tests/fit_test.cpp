@@ -364,3 +364,148 @@ TEST_CASE("smoothing_spline refuses bad input, naming what and where", "[fit]") 
                                         0.0, &error));
   CHECK(error.code == crspline::ErrorCode::lambda_not_valid);
 }
+
+namespace {
+
+// A smooth channel: a sum of sines, with uniform noise of the given amplitude.
+std::vector<glm::dvec2> channel(std::mt19937& rng, std::vector<double> const& times, double noise) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_real_distribution<double> frequency(0.2, 2.5);
+  std::array<double, 6> f{};
+  for (double& v : f) {
+    v = frequency(rng);
+  }
+  std::vector<glm::dvec2> out(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    double const t = times[i];
+    out[i] =
+        glm::dvec2(std::sin(f[0] * t) + 0.4 * std::sin(f[1] * t + 1) + 0.1 * std::cos(f[2] * t),
+                   0.5 * std::cos(f[3] * t) + 0.3 * std::sin(f[4] * t) + 0.2 * f[5] * t) +
+        noise * glm::dvec2(u(rng), u(rng));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("fit of a channel: every sample within tolerance, keys on sample times", "[fit]") {
+  std::mt19937 rng(83);
+  for (double rate : {30.0, 60.0, 120.0}) {
+    for (double tolerance : {0.003, 0.02}) {
+      std::vector<double> times(static_cast<std::size_t>(rate * 8));
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        times[i] = double(i) / rate;
+      }
+      auto const values = channel(rng, times, tolerance / 4);
+      auto const curve = crspline::fit(times, values, tolerance);
+      double worst = 0;
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        worst = std::max(worst, glm::length(curve.position(times[i]) - values[i]));
+      }
+      INFO("rate " << rate << " tolerance " << tolerance << " keys " << curve.points().size()
+                   << " of " << times.size() << " worst " << worst);
+      CHECK(worst <= tolerance);
+      CHECK(curve.points().size() * 5 <= times.size());
+      for (double k : curve.knots()) {
+        CHECK(std::binary_search(times.begin(), times.end(), k));
+      }
+      CHECK(curve.position(times.front()) == values.front());
+      CHECK(curve.position(times.back()) == values.back());
+    }
+  }
+}
+
+TEST_CASE("fit of a path: every point within tolerance by true distance", "[fit]") {
+  std::mt19937 rng(89);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    double const tolerance = trial % 2 == 0 ? 0.05 : 0.2;
+    std::vector<glm::dvec2> points;
+    std::size_t const n = 400 + 300 * static_cast<std::size_t>(trial);
+    for (std::size_t i = 0; i < n; ++i) {
+      double const s = 10.0 * double(i) / double(n);
+      points.emplace_back(std::cos(s) * (3 + std::sin(2 * s + trial)),
+                          std::sin(s) * (3 + std::sin(2 * s + trial)));
+      points.back() += tolerance / 3 * glm::dvec2(u(rng), u(rng));
+    }
+    if (trial >= 2) {
+      // A corner: a straight run at right angles to the end.
+      glm::dvec2 const end = points.back();
+      glm::dvec2 const away =
+          glm::normalize(glm::dvec2(-(end - points[n - 20]).y, (end - points[n - 20]).x));
+      for (int k = 1; k <= 200; ++k) {
+        points.push_back(end + 0.01 * k * away + tolerance / 3 * glm::dvec2(u(rng), u(rng)));
+      }
+    }
+    auto const curve = crspline::fit(points, tolerance);
+    // The brute-force distance: dense samples of every segment give an
+    // upper bound on the true distance.
+    std::vector<glm::dvec2> dense(400 * curve.segment_count() + 1);
+    for (std::size_t k = 0; k < dense.size(); ++k) {
+      dense[k] = curve.position(curve.t_min() + (curve.t_max() - curve.t_min()) * double(k) /
+                                                    double(dense.size() - 1));
+    }
+    double worst = 0;
+    for (auto const& p : points) {
+      double best = std::numeric_limits<double>::infinity();
+      for (auto const& d : dense) {
+        best = std::min(best, glm::length(d - p));
+      }
+      worst = std::max(worst, best);
+    }
+    INFO("trial " << trial << " keys " << curve.points().size() << " of " << points.size()
+                  << " worst " << worst);
+    CHECK(worst <= tolerance * 1.001);
+    CHECK(curve.points().size() * 10 <= points.size());
+    CHECK(curve.points().front() == points.front());
+    CHECK(curve.points().back() == points.back());
+    bool broken = false;
+    for (std::size_t k = 1; k + 1 < curve.points().size(); ++k) {
+      auto const in = glm::normalize(curve.in_tangents()[k]);
+      auto const out = glm::normalize(curve.out_tangents()[k]);
+      broken = broken || glm::dot(in, out) < 0.5;
+    }
+    CHECK(broken == (trial >= 2));
+  }
+}
+
+TEST_CASE("fit stops at max_keys", "[fit]") {
+  std::mt19937 rng(97);
+  std::vector<double> times(600);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    times[i] = double(i) / 60;
+  }
+  auto const values = channel(rng, times, 0.0);
+  auto const curve =
+      crspline::fit(times, values, 1e-6, crspline::FitOptions<double>{.max_keys = 7});
+  CHECK(curve.points().size() <= 7);
+}
+
+TEST_CASE("fit refuses bad input, naming what and where", "[fit]") {
+  std::vector<double> times{0, 1, 2, 3};
+  std::vector<glm::dvec2> values{{0, 0}, {1, 0}, {2, 1}, {3, 0}};
+  auto const channel_message = [&](double tolerance, crspline::FitOptions<double> options = {}) {
+    return thrown_message([&] { (void)crspline::fit(times, values, tolerance, options); });
+  };
+  CHECK(contains(channel_message(0), "crspline::fit: tolerance = 0 must be positive and finite"));
+  CHECK(contains(channel_message(std::nan("")), "tolerance = nan"));
+  CHECK(contains(channel_message(INFINITY), "tolerance = inf"));
+  CHECK(contains(channel_message(0.1, {.corner_angle = 0}),
+                 "options.corner_angle must be in (0, pi] radians (got 0)"));
+  CHECK(contains(channel_message(0.1, {.corner_angle = 4}), "(got 4)"));
+  CHECK(contains(channel_message(0.1, {.max_keys = 1}),
+                 "options.max_keys must be at least 2 (got 1)"));
+  times[2] = 0.5;
+  CHECK(contains(channel_message(0.1), "knot 2 (0.5) is not greater than knot 1 (1)"));
+  times.pop_back();
+  CHECK(contains(channel_message(0.1), "expected 4 knots"));
+  values[1].x = NAN;
+  CHECK(contains(thrown_message([&] { (void)crspline::fit(values, 0.1); }),
+                 "crspline::fit: point 1 has a non-finite coordinate (x = nan)"));
+  std::vector<glm::dvec2> const same(5, glm::dvec2(1, 2));
+  CHECK(contains(thrown_message([&] { (void)crspline::fit(same, 0.1); }),
+                 "crspline::fit: the path's length is 0"));
+  crspline::CurveError error;
+  CHECK(!crspline::try_fit(std::span<glm::dvec2 const>(same), 0.1, {}, &error));
+  CHECK(error.code == crspline::ErrorCode::path_too_short);
+}

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +75,9 @@ enum class ErrorCode {
   too_few_weighted_points,       ///< `smoothing_spline`: fewer than index points with a positive
                                  ///< weight (count of them)
   lambda_not_valid,              ///< `smoothing_spline`: lambda (value) is not positive and finite
+  tolerance_not_valid,           ///< `fit`: the tolerance (value) is not positive and finite
+  fit_option_not_valid,          ///< `fit`: option index (0 corner_angle, not in (0, pi]; 1
+                                 ///< max_keys, below 2) has value
 };
 
 /// @brief A construction error: the rule broken, where, and the offending value.
@@ -325,6 +329,17 @@ struct CurveError {
       case ErrorCode::lambda_not_valid:
         std::snprintf(buffer, sizeof buffer, "%slambda = %g must be positive and finite", prefix,
                       value);
+        break;
+      case ErrorCode::tolerance_not_valid:
+        std::snprintf(buffer, sizeof buffer, "%stolerance = %g must be positive and finite", prefix,
+                      value);
+        break;
+      case ErrorCode::fit_option_not_valid:
+        std::snprintf(buffer, sizeof buffer, "%s%s", prefix,
+                      index == 0 ? "options.corner_angle must be in (0, pi] radians"
+                                 : "options.max_keys must be at least 2");
+        std::snprintf(buffer + std::strlen(buffer), sizeof buffer - std::strlen(buffer),
+                      " (got %g)", value);
         break;
       case ErrorCode::not_representable:
         std::snprintf(buffer, sizeof buffer,

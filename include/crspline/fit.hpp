@@ -1,11 +1,14 @@
 /// @file
 /// @brief Curves from measured data: `crspline::smoothing_spline`, the natural cubic
-/// smoothing spline (scipy's `make_smoothing_spline`), with lambda given or chosen by GCV.
+/// smoothing spline (scipy's `make_smoothing_spline`), with lambda given or chosen by GCV;
+/// `crspline::fit`, a curve through few keys within a tolerance of points or of a channel.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <type_traits>
@@ -14,6 +17,7 @@
 #include "config.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/hermite_build.hpp"
+#include "detail/key_fit.hpp"
 #include "detail/memory.hpp"
 #include "detail/piecewise_hermite.hpp"
 #include "detail/smoothing_spline.hpp"
@@ -340,6 +344,268 @@ template <detail::contiguous_points X, detail::contiguous_points R, detail::cont
 template <detail::contiguous_points X, detail::contiguous_points R>
 [[nodiscard]] auto smoothing_lambda(X const& x, R const& y) {
   return smoothing_lambda(detail::knots_span<R>(x), detail::points_span(y));
+}
+
+/// @brief How `fit` chooses its keys.
+template <scalar T>
+struct FitOptions {
+  /// @brief A path turning by more than this (radians) over about four tolerances
+  /// either side of a point is broken there: a key with separate in and out
+  /// tangents. Default 60 degrees; pi breaks nowhere.
+  T corner_angle = std::numbers::pi_v<T> / T(3);
+  /// @brief The most keys the curve may have (at least 2): reached, `fit` stops
+  /// adding keys, and the tolerance may not hold.
+  std::size_t max_keys = std::numeric_limits<std::size_t>::max();
+};
+
+namespace detail {
+
+template <scalar T>
+[[nodiscard]] std::optional<CurveError> check_fit(T tolerance, FitOptions<T> const& options) {
+  if (!(tolerance > T(0) && tolerance <= std::numeric_limits<T>::max())) {
+    return CurveError{ErrorCode::tolerance_not_valid, 0, 0, static_cast<double>(tolerance)};
+  }
+  if (!(options.corner_angle > T(0) && options.corner_angle <= std::numbers::pi_v<T>)) {
+    return CurveError{ErrorCode::fit_option_not_valid, 0, 0,
+                      static_cast<double>(options.corner_angle)};
+  }
+  if (options.max_keys < 2) {
+    return CurveError{ErrorCode::fit_option_not_valid, 1, 0, static_cast<double>(options.max_keys)};
+  }
+  return std::nullopt;
+}
+
+// The keys of the pieces (pieces[i] to pieces[i + 1] of the samples, held
+// at both ends), fitted within tolerance and assembled into one curve:
+// broken tangents where pieces meet.
+template <glm::length_t L, scalar T, glm::qualifier Q, scalar W>
+[[nodiscard]] std::optional<CurveError> fit_pieces(std::span<W> t,
+                                                   std::span<glm::vec<L, W, Q> const> v,
+                                                   std::span<std::size_t const> pieces, T tolerance,
+                                                   bool reparametrize, std::size_t max_keys,
+                                                   PiecewiseHermite<L, T, Q>& out) {
+  using vec = glm::vec<L, T, Q>;
+  Buffer<T> knots;
+  Buffer<vec> points;
+  Buffer<vec> in;
+  Buffer<vec> outgoing;
+  std::size_t const count = pieces.size() - 1;
+  for (std::size_t piece = 0; piece < count; ++piece) {
+    std::size_t const a = pieces[piece];
+    std::size_t const b = pieces[piece + 1];
+    KeyFit<L, W, Q> fit(std::span<W const>(t.subspan(a, b - a + 1)), v.subspan(a, b - a + 1));
+    std::size_t const used = knots.size();
+    std::size_t const budget =
+        max_keys > used + (count - piece) ? max_keys - used - (count - piece - 1) : 2;
+    // The tolerance in W, a hair inside so that rounding back to T keeps it.
+    fit.refine(static_cast<W>(tolerance) * (W(1) - W(64) * std::numeric_limits<T>::epsilon()),
+               reparametrize, std::max<std::size_t>(budget, 2));
+    auto const keys = fit.keys();
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      vec const m(fit.tangents()[k]);
+      if (k == 0 && piece > 0) {
+        outgoing.back() = m;  // the corner's key: the left piece's last
+        continue;
+      }
+      knots.push_back(static_cast<T>(t[a + keys[k]]));
+      points.push_back(vec(fit.points()[k]));
+      in.push_back(m);
+      outgoing.push_back(m);
+    }
+  }
+  auto const rule = [&](TangentSlots<L, T, Q> const& slots) -> std::optional<CurveError> {
+    detail::copy(outgoing.begin(), outgoing.end(), slots.tangents.begin());
+    detail::copy(in.begin(), in.end(), slots.in_tangents.begin());
+    return std::nullopt;
+  };
+  std::span<vec const> const keys(points.data(), points.size());
+  return build_piecewise(
+      keys, false, true,
+      given_knots(std::span<T const>(knots.data(), knots.size()), keys.size(), false), rule, out);
+}
+
+}  // namespace detail
+
+/// @brief A curve over time through a subset of the sample times, within tolerance
+/// of every sample: |f(times[i]) - values[i]| <= tolerance (Euclidean), the key
+/// reduction of a baked or captured animation channel.
+///
+/// The first and last samples are keys and held exactly. Between them keys are
+/// added where the fit is worst, and the keys' values and tangents are a least-
+/// squares fit to all the samples (a C1 `HermiteCurve`, so keys need not sit on
+/// noisy samples), until every sample is within tolerance or `options.max_keys`
+/// is reached. O(samples x rounds), the rounds about log2 of the keys.
+/// @param times strictly increasing and finite, one per value (at least 2)
+/// @param values the samples, all finite
+/// @param tolerance positive and finite
+/// @param options the most keys (`corner_angle` is for paths, unused here)
+/// @param error if not null, receives the error when the fit is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_fit(
+    std::span<T const> times, std::span<glm::vec<L, T, Q> const> values, T tolerance,
+    FitOptions<T> const& options = {}, CurveError* error = nullptr) {
+  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  return detail::curve_by_rule<L, T, Q>(
+      "crspline::fit", error,
+      [&](detail::PiecewiseHermite<L, T, Q>& out) -> std::optional<CurveError> {
+        if (auto e = detail::check_points(values, false)) {
+          return e;
+        }
+        if (auto e = detail::check_knots(times, values.size(), false)) {
+          return e;
+        }
+        if (auto e = detail::check_fit(tolerance, options)) {
+          return e;
+        }
+        std::size_t const n = values.size();
+        detail::Buffer<W> t(n);
+        detail::Buffer<glm::vec<L, W, Q>> v(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          t[i] = static_cast<W>(times[i]);
+          v[i] = glm::vec<L, W, Q>(values[i]);
+        }
+        std::array<std::size_t, 2> const whole{0, n - 1};
+        return detail::fit_pieces<L, T, Q, W>(t, v, whole, tolerance, false, options.max_keys, out);
+      });
+}
+
+/// @brief A curve through few keys with every point within tolerance of it by true
+/// (Euclidean, nearest-point) distance: the simplification of a digitized stroke,
+/// a GPS track or an outline.
+///
+/// The curve starts at the first point and ends at the last. Its knots are the
+/// points' cumulative chord lengths at the keys. Where the path turns by more
+/// than `options.corner_angle` (over about four tolerances either side) it is
+/// split, and the pieces meet at a key with broken tangents; elsewhere the
+/// curve is C1. Within a piece, keys are added where the fit is worst; the
+/// keys' positions and tangents are a least-squares fit to all the points, each
+/// point at its nearest parameter on the curve (found again after each fit,
+/// Schneider's reparametrization), until every point is within tolerance of
+/// its parameter's point, which bounds its distance to the curve. Consecutive
+/// repeated points count once.
+/// @param points at least 2, all finite
+/// @param tolerance positive and finite, in the points' units
+/// @param options the corner angle and the most keys
+/// @param error if not null, receives the error when the fit is refused
+/// @return the curve, or an empty optional on invalid input
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] std::optional<HermiteCurve<L, T, Q>> try_fit(
+    std::span<glm::vec<L, T, Q> const> points, T tolerance, FitOptions<T> const& options = {},
+    CurveError* error = nullptr) {
+  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  using V = glm::vec<L, W, Q>;
+  return detail::curve_by_rule<L, T, Q>(
+      "crspline::fit", error,
+      [&](detail::PiecewiseHermite<L, T, Q>& out) -> std::optional<CurveError> {
+        if (auto e = detail::check_points(points, false)) {
+          return e;
+        }
+        if (auto e = detail::check_fit(tolerance, options)) {
+          return e;
+        }
+        detail::Buffer<V> v;
+        v.reserve(points.size());
+        for (auto const& p : points) {
+          if (v.empty() || V(p) != v.back()) {
+            v.push_back(V(p));
+          }
+        }
+        if (v.size() < 2) {
+          return CurveError{ErrorCode::path_too_short, 0, 0, 0};
+        }
+        std::size_t const n = v.size();
+        // Parameters: the chord length between anchors a tolerance or more
+        // apart, and by index between them (the chord length of every
+        // noisy step would count the noise: a path 7x too long).
+        detail::Buffer<W> t(n);
+        W const spacing = static_cast<W>(tolerance);
+        t[0] = W(0);
+        for (std::size_t anchor = 0; anchor + 1 < n;) {
+          std::size_t next = anchor + 1;
+          while (next + 1 < n && glm::length(v[next] - v[anchor]) < spacing) {
+            ++next;
+          }
+          W const step = glm::length(v[next] - v[anchor]);
+          for (std::size_t i = anchor + 1; i <= next; ++i) {
+            t[i] = t[anchor] + step * static_cast<W>(i - anchor) / static_cast<W>(next - anchor);
+          }
+          anchor = next;
+        }
+        // Corners: the turn between the chords to the points about `reach`
+        // away on either side; of a run of points over the angle, the sharpest.
+        W const reach = W(4) * static_cast<W>(tolerance);
+        W const limit = std::cos(static_cast<W>(options.corner_angle));
+        detail::Buffer<std::size_t> pieces{0};
+        W run_best = W(2);
+        std::size_t run_at = 0;
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+          std::size_t a = i;
+          while (a > 0 && glm::length(v[i] - v[a]) < reach && i - a < 1024) {
+            --a;
+          }
+          std::size_t b = i;
+          while (b + 1 < n && glm::length(v[b] - v[i]) < reach && b - i < 1024) {
+            ++b;
+          }
+          V const back = v[i] - v[a];
+          V const ahead = v[b] - v[i];
+          // Near the ends the chords are shorter than the noise: no corner.
+          W const lengths = glm::length(back) * glm::length(ahead);
+          W const cosine = glm::length(back) >= reach && glm::length(ahead) >= reach
+                               ? glm::dot(back, ahead) / lengths
+                               : W(1);
+          if (cosine < limit) {
+            if (cosine < run_best) {
+              run_best = cosine;
+              run_at = i;
+            }
+          } else if (run_best < W(2)) {
+            pieces.push_back(run_at);
+            run_best = W(2);
+          }
+        }
+        if (run_best < W(2)) {
+          pieces.push_back(run_at);
+        }
+        pieces.push_back(n - 1);
+        return detail::fit_pieces<L, T, Q, W>(t, v, pieces, tolerance, true, options.max_keys, out);
+      });
+}
+
+/// @brief `try_fit` of a channel over time, that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> fit(std::span<T const> times,
+                                        std::span<glm::vec<L, T, Q> const> values, T tolerance,
+                                        FitOptions<T> const& options = {}) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_fit(times, values, tolerance, options, e); });
+}
+
+/// @brief `try_fit` of a path, that throws.
+/// @throws InvalidCurveError (a std::invalid_argument) naming the rule, the index and the value
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] HermiteCurve<L, T, Q> fit(std::span<glm::vec<L, T, Q> const> points, T tolerance,
+                                        FitOptions<T> const& options = {}) {
+  return detail::curve_or_raise<HermiteCurve<L, T, Q>>(
+      [&](CurveError* e) { return try_fit(points, tolerance, options, e); });
+}
+
+/// @brief `fit` of a path from a contiguous range (`std::vector`, `std::array`, ...).
+template <detail::contiguous_points R>
+[[nodiscard]] auto fit(
+    R const& points, typename detail::range_vec_traits<R>::value_type tolerance,
+    FitOptions<typename detail::range_vec_traits<R>::value_type> const& options = {}) {
+  return fit(detail::points_span(points), tolerance, options);
+}
+
+/// @brief `fit` of a channel from contiguous ranges.
+template <detail::contiguous_points K, detail::contiguous_points R>
+[[nodiscard]] auto fit(
+    K const& times, R const& values, typename detail::range_vec_traits<R>::value_type tolerance,
+    FitOptions<typename detail::range_vec_traits<R>::value_type> const& options = {}) {
+  return fit(detail::knots_span<R>(times), detail::points_span(values), tolerance, options);
 }
 
 CRSPLINE_NAMESPACE_END
