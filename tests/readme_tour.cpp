@@ -182,6 +182,16 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
          "time_at_distance inverts distance_at");                                                 \
   expect(drive.state(0.0).speed == 0.0 && drive.state(seconds).speed < 1e-9, "from rest to rest");
 
+// Curves from measured data.
+#define CRSPLINE_README_CHECK_7                                                                \
+  for (std::size_t i = 0; i < t.size(); ++i) {                                                 \
+    expect(glm::length(keyed.position(t[i]) - noisy[i]) <= 0.01, "every sample within 0.01");  \
+    expect(glm::length(smooth.position(t[i]) - noisy[i]) < 0.01, "smoothing stays near");      \
+  }                                                                                            \
+  expect(keyed.points().size() * 10 < t.size(), "few keys");                                   \
+  expect(simpler.points().front() == noisy.front() && simpler.points().back() == noisy.back(), \
+         "the path keeps its ends");
+
 int main() {
   try {
 #include "readme_tour.inc"
