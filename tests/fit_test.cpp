@@ -336,8 +336,9 @@ TEST_CASE("smoothing_spline refuses bad input, naming what and where", "[fit]") 
   CHECK(contains(with([](auto& x2, auto&, auto&) { x2[2] = 1; }),
                  "knot 2 (1) is not greater than knot 1 (1)"));
   CHECK(contains(with([](auto& x2, auto&, auto&) { x2[3] = std::nan(""); }), "knot 3"));
-  CHECK(contains(with([](auto&, auto& y2, auto&) { y2[4].y = INFINITY; }),
-                 "point 4 has a non-finite coordinate (y = inf)"));
+  CHECK(contains(
+      with([](auto&, auto& y2, auto&) { y2[4].y = std::numeric_limits<double>::infinity(); }),
+      "point 4 has a non-finite coordinate (y = inf)"));
   CHECK(contains(with([](auto&, auto&, auto& w2) { w2.pop_back(); }),
                  "expected 5 weights (one per point), got 4"));
   CHECK(contains(with([](auto&, auto&, auto& w2) { w2[1] = -0.5; }),
@@ -489,7 +490,7 @@ TEST_CASE("fit refuses bad input, naming what and where", "[fit]") {
   };
   CHECK(contains(channel_message(0), "crspline::fit: tolerance = 0 must be positive and finite"));
   CHECK(contains(channel_message(std::nan("")), "tolerance = nan"));
-  CHECK(contains(channel_message(INFINITY), "tolerance = inf"));
+  CHECK(contains(channel_message(std::numeric_limits<double>::infinity()), "tolerance = inf"));
   CHECK(contains(channel_message(0.1, {.corner_angle = 0}),
                  "options.corner_angle must be in (0, pi] radians (got 0)"));
   CHECK(contains(channel_message(0.1, {.corner_angle = 4}), "(got 4)"));
@@ -499,7 +500,7 @@ TEST_CASE("fit refuses bad input, naming what and where", "[fit]") {
   CHECK(contains(channel_message(0.1), "knot 2 (0.5) is not greater than knot 1 (1)"));
   times.pop_back();
   CHECK(contains(channel_message(0.1), "expected 4 knots"));
-  values[1].x = NAN;
+  values[1].x = std::numeric_limits<double>::quiet_NaN();
   CHECK(contains(thrown_message([&] { (void)crspline::fit(values, 0.1); }),
                  "crspline::fit: point 1 has a non-finite coordinate (x = nan)"));
   std::vector<glm::dvec2> const same(5, glm::dvec2(1, 2));
