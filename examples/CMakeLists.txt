@@ -1,7 +1,7 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
-set(CRSPLINE_EXAMPLES animation_channels camera_rail clip_player keyframe_camera resample_points
-                      svg_curves)
+set(CRSPLINE_EXAMPLES animation_channels camera_rail clip_player fit_points keyframe_camera
+                      resample_points svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -68,6 +68,16 @@ crspline_example_test(camera_rail_svg COMMAND $<TARGET_FILE:camera_rail> --svg E
                       EXPECT "<path fill=\"none\" stroke=\"#888\" stroke-width=\"2\" d=\"M [^\"]+ C ")
 crspline_example_test(camera_rail_bad_argument COMMAND $<TARGET_FILE:camera_rail> --nope EXIT 2
                       EXPECT "unknown argument '--nope'")
+
+crspline_example_test(fit_points COMMAND $<TARGET_FILE:fit_points> -o
+                      ${CMAKE_CURRENT_BINARY_DIR}/fit_points.svg EXIT 0
+                      EXPECT "^1500 points, [0-9]+ keys, largest distance 0\\.0[0-9]+ \\(tolerance 0\\.0[0-9]+\\)\n$")
+crspline_example_test(fit_points_csv COMMAND $<TARGET_FILE:fit_points> --tolerance 0.01
+                      ${data}/square.csv EXIT 0 EXPECT "<path fill=\"none\" stroke=\"#1f77b4\"")
+crspline_example_test(fit_points_bad_tolerance COMMAND $<TARGET_FILE:fit_points> --tolerance -1
+                      EXIT 2 EXPECT "--tolerance takes a positive number, got '-1'")
+crspline_example_test(fit_points_missing_file COMMAND $<TARGET_FILE:fit_points> ${data}/nope.csv
+                      EXIT 1 EXPECT "nope.csv: cannot open the file")
 
 crspline_example_test(svg_curves COMMAND $<TARGET_FILE:svg_curves> EXIT 0
                       EXPECT "<path fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" d=\"M [^\"]+ C ")

@@ -15,6 +15,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/glm_vectors.hpp"
 #include "detail/hermite_build.hpp"
 #include "detail/key_fit.hpp"
@@ -399,7 +400,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q, scalar W>
         max_keys > used + (count - piece) ? max_keys - used - (count - piece - 1) : 2;
     // The tolerance in W, a hair inside so that rounding back to T keeps it.
     fit.refine(static_cast<W>(tolerance) * (W(1) - W(64) * std::numeric_limits<T>::epsilon()),
-               reparametrize, std::max<std::size_t>(budget, 2));
+               reparametrize, detail::larger<std::size_t>(budget, 2));
     auto const keys = fit.keys();
     for (std::size_t k = 0; k < keys.size(); ++k) {
       vec const m(fit.tangents()[k]);
@@ -532,27 +533,44 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           }
           anchor = next;
         }
-        // Corners: the turn between the chords to the points about `reach`
-        // away on either side; of a run of points over the angle, the sharpest.
+        // Corners: the turn between the chords to the points `reach` or more
+        // away in parameter (which does not count the noise) on either side;
+        // of a run of points over the angle, the sharpest. Both ends of the
+        // window only move forward: O(n).
         W const reach = W(4) * static_cast<W>(tolerance);
         W const limit = std::cos(static_cast<W>(options.corner_angle));
         detail::Buffer<std::size_t> pieces{0};
         W run_best = W(2);
         std::size_t run_at = 0;
-        for (std::size_t i = 1; i + 1 < n; ++i) {
-          std::size_t a = i;
-          while (a > 0 && glm::length(v[i] - v[a]) < reach && i - a < 1024) {
-            --a;
+        // Noise can split one turn into runs: of corners closer than
+        // `reach`, the sharper.
+        W last_cosine = W(2);
+        auto const add_corner = [&](std::size_t at, W cosine) {
+          if (pieces.size() > 1 && t[at] - t[pieces.back()] < reach) {
+            if (cosine < last_cosine) {
+              pieces.back() = at;
+              last_cosine = cosine;
+            }
+            return;
           }
-          std::size_t b = i;
-          while (b + 1 < n && glm::length(v[b] - v[i]) < reach && b - i < 1024) {
+          pieces.push_back(at);
+          last_cosine = cosine;
+        };
+        std::size_t a = 0;
+        std::size_t b = 0;
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+          while (a + 1 < i && t[i] - t[a + 1] >= reach) {
+            ++a;
+          }
+          b = detail::larger(b, i);
+          while (b + 1 < n && t[b] - t[i] < reach) {
             ++b;
           }
           V const back = v[i] - v[a];
           V const ahead = v[b] - v[i];
-          // Near the ends the chords are shorter than the noise: no corner.
+          // Near the ends the chords are too short to see past the noise: no corner.
           W const lengths = glm::length(back) * glm::length(ahead);
-          W const cosine = glm::length(back) >= reach && glm::length(ahead) >= reach
+          W const cosine = glm::length(back) >= reach / W(2) && glm::length(ahead) >= reach / W(2)
                                ? glm::dot(back, ahead) / lengths
                                : W(1);
           if (cosine < limit) {
@@ -561,12 +579,12 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
               run_at = i;
             }
           } else if (run_best < W(2)) {
-            pieces.push_back(run_at);
+            add_corner(run_at, run_best);
             run_best = W(2);
           }
         }
         if (run_best < W(2)) {
-          pieces.push_back(run_at);
+          add_corner(run_at, run_best);
         }
         pieces.push_back(n - 1);
         return detail::fit_pieces<L, T, Q, W>(t, v, pieces, tolerance, true, options.max_keys, out);

@@ -3,7 +3,6 @@
 /// tangential acceleration and lateral acceleration limits, with exact queries at any time.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -15,6 +14,7 @@
 
 #include "concepts.hpp"
 #include "config.hpp"
+#include "detail/algorithm.hpp"
 #include "detail/quadrature.hpp"
 #include "error.hpp"
 #include "frames.hpp"
@@ -249,13 +249,13 @@ class TimedPath {
   }
 
   [[nodiscard]] Piece const& piece_at_time(T t) const noexcept {
-    auto const it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
-                                     [](T x, Piece const& p) { return x < p.t1; });
+    auto const it = detail::partition_point(pieces_.begin(), pieces_.end(),
+                                            [t](Piece const& p) { return !(t < p.t1); });
     return it == pieces_.end() ? pieces_.back() : *it;
   }
   [[nodiscard]] Piece const& piece_at_distance(T s) const noexcept {
-    auto const it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
-                                     [](T x, Piece const& p) { return x < p.s1; });
+    auto const it = detail::partition_point(pieces_.begin(), pieces_.end(),
+                                            [s](Piece const& p) { return !(s < p.s1); });
     return it == pieces_.end() ? pieces_.back() : *it;
   }
 
@@ -411,8 +411,10 @@ class TimedPath {
       // The node of the smallest cap moves at its cap in the periodic
       // optimum (nothing can force it lower): both passes start there and
       // go once round, node m being node 0.
-      auto const first =
-          static_cast<std::size_t>(std::min_element(w.begin(), w.end() - 1) - w.begin());
+      std::size_t first = 0;
+      for (std::size_t k = 1; k + 1 < w.size(); ++k) {
+        first = w[k] < w[first] ? k : first;
+      }
       for (std::size_t step = 0; step < m; ++step) {
         std::size_t const k = (first + step) % m;
         std::size_t const next = (k + 1) % m;

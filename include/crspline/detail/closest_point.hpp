@@ -2,7 +2,6 @@
 /// @brief The point of one segment nearest a query: the roots of a quintic.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <type_traits>
@@ -11,6 +10,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "polynomial_roots.hpp"
 #include "power_form.hpp"
 
@@ -65,7 +65,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
       if (!(slope > W(0))) {
         return;  // not a minimum's basin: keep the isolated root
       }
-      t = std::clamp(t - glm::dot(r, r1) / slope, W(0), W(1));
+      t = clamp(t - glm::dot(r, r1) / slope, W(0), W(1));
       consider(t);
     }
   };

@@ -3,7 +3,6 @@
 /// adding keys until every sample is within a tolerance: `crspline::fit`'s engine.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -13,6 +12,7 @@
 
 #include "../concepts.hpp"
 #include "../config.hpp"
+#include "algorithm.hpp"
 #include "memory.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
@@ -106,9 +106,12 @@ class KeyFit {
         }
         continue;
       }
-      added.resize(std::min(added.size(), max_keys - before));
+      added.resize(smaller(added.size(), max_keys - before));
       Buffer<std::size_t> merged(keys_.size() + added.size());
-      std::merge(keys_.begin(), keys_.end(), added.begin(), added.end(), merged.begin());
+      for (std::size_t k = 0, i = 0, j = 0; k < merged.size(); ++k) {
+        merged[k] = j == added.size() || (i < keys_.size() && keys_[i] < added[j]) ? keys_[i++]
+                                                                                   : added[j++];
+      }
       Buffer<unsigned char> held(merged.size(), 0);
       for (std::size_t k = 0, j = 0; k < merged.size(); ++k) {
         if (j < keys_.size() && keys_[j] == merged[k]) {
@@ -201,7 +204,7 @@ class KeyFit {
       W const diagonal = a[r][0];
       for (std::size_t k = r >= 3 ? r - 3 : 0; k < r; ++k) {
         W const ukr = a[k][r - k];
-        for (std::size_t c = r; c < std::min(unknowns, k + 4); ++c) {
+        for (std::size_t c = r; c < smaller(unknowns, k + 4); ++c) {
           a[r][c - r] -= ukr * a[k][c - k];
         }
       }
@@ -251,7 +254,7 @@ class KeyFit {
           if (!(slope > W(0))) {
             break;
           }
-          s = std::clamp(s - glm::dot(r, d1) / slope, W(0), W(1));
+          s = clamp(s - glm::dot(r, d1) / slope, W(0), W(1));
         }
         t_[i] = t0 + s * h;
       }

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <memory>
 #include <span>
 
 #include "../concepts.hpp"
@@ -46,7 +45,7 @@ class SmoothingSystem {
   // or of every point when kept is empty.
   template <scalar T>
   SmoothingSystem(std::span<T const> x, std::span<T const> w, std::span<std::size_t const> kept)
-      : n_(kept.empty() ? x.size() : kept.size()), block_(new W[kArrays * n_]) {
+      : n_(kept.empty() ? x.size() : kept.size()), block_(kArrays * n_ * sizeof(W)) {
     advise_huge_pages(block_.get(), kArrays * n_ * sizeof(W));
     auto const at = [&](std::size_t i) { return kept.empty() ? i : kept[i]; };
     for (std::size_t i = 0; i < n_; ++i) {
@@ -226,8 +225,11 @@ class SmoothingSystem {
     second,
     kArrays
   };
-  [[nodiscard]] W* array(Array a) noexcept { return block_.get() + a * n_; }
-  [[nodiscard]] W const* array(Array a) const noexcept { return block_.get() + a * n_; }
+  // new std::byte[] is aligned for W and creates its objects implicitly.
+  [[nodiscard]] W* array(Array a) noexcept { return reinterpret_cast<W*>(block_.get()) + a * n_; }
+  [[nodiscard]] W const* array(Array a) const noexcept {
+    return reinterpret_cast<W const*>(block_.get()) + a * n_;
+  }
 
   // Q's column j: rows j, j + 1 and j + 2.
   [[nodiscard]] W q_top(std::size_t j) const noexcept { return array(inv_step)[j]; }
@@ -238,7 +240,7 @@ class SmoothingSystem {
 
   std::size_t n_;
   W lambda_ = W(0);
-  std::unique_ptr<W[]> block_;  // kArrays arrays of n_, uninitialized until written
+  ByteBlock block_;  // kArrays arrays of n_, uninitialized until written
 };
 
 // The minimum of f on [a, b] to within tolerance in its argument: Brent's
