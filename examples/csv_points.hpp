@@ -11,6 +11,8 @@
 #include <charconv>
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <istream>
 #include <optional>
 #include <sstream>
@@ -152,6 +154,25 @@ inline std::optional<PointTable> read_points(std::istream& in, std::string const
     table.lines.push_back(number);
   }
   return table;
+}
+
+// The points of the file at path, or of standard input when path is empty
+// ("<stdin>" in messages); on failure, the one-line error naming the file
+// (and line) in error.
+inline std::optional<PointTable> read_point_file(std::string const& path, std::string& error) {
+  if (path.empty()) {
+    return read_points(std::cin, "<stdin>", error);
+  }
+  if (std::string const why = cannot_read(path); !why.empty()) {
+    error = path + ": " + why;
+    return std::nullopt;
+  }
+  std::ifstream file(path);
+  if (!file) {
+    error = path + ": cannot open the file";
+    return std::nullopt;
+  }
+  return read_points(file, path, error);
 }
 
 // A curve's refusal of the points, where they came from: "source:line: ..."

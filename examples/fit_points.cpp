@@ -189,17 +189,8 @@ int main(int argc, char** argv) {
 
   std::vector<glm::dvec2> points = built_in_points();
   if (!input.empty()) {
-    if (std::string const why = examples::cannot_read(input); !why.empty()) {
-      std::fprintf(stderr, "fit_points: %s: %s\n", input.c_str(), why.c_str());
-      return 1;
-    }
-    std::ifstream file(input);
-    if (!file) {
-      std::fprintf(stderr, "fit_points: %s: cannot open the file\n", input.c_str());
-      return 1;
-    }
     std::string error;
-    auto read = examples::read_points(file, input, error);
+    auto const read = examples::read_point_file(input, error);
     if (!read) {
       std::fprintf(stderr, "fit_points: %s\n", error.c_str());
       return 1;

@@ -8,8 +8,6 @@
 
 #include <charconv>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -83,20 +81,8 @@ int main(int argc, char** argv) {
   }
 
   std::string const source = input.empty() ? "<stdin>" : input;
-  std::ifstream file;
-  if (!input.empty()) {
-    if (std::string const why = examples::cannot_read(input); !why.empty()) {
-      std::fprintf(stderr, "resample_points: %s: %s\n", input.c_str(), why.c_str());
-      return 1;
-    }
-    file.open(input);
-    if (!file) {
-      std::fprintf(stderr, "resample_points: %s: cannot open the file\n", input.c_str());
-      return 1;
-    }
-  }
   std::string error;
-  auto const table = examples::read_points(input.empty() ? std::cin : file, source, error);
+  auto const table = examples::read_point_file(input, error);
   if (!table) {
     std::fprintf(stderr, "resample_points: %s\n", error.c_str());
     return 1;

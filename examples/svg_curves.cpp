@@ -240,17 +240,8 @@ int main(int argc, char** argv) {
   examples::PointTable table;
   bool flattened_3d = false;
   if (!input.empty()) {
-    if (std::string const why = examples::cannot_read(input); !why.empty()) {
-      std::fprintf(stderr, "svg_curves: %s: %s\n", input.c_str(), why.c_str());
-      return 1;
-    }
-    std::ifstream file(input);
-    if (!file) {
-      std::fprintf(stderr, "svg_curves: %s: cannot open the file\n", input.c_str());
-      return 1;
-    }
     std::string error;
-    auto read = examples::read_points(file, input, error);
+    auto read = examples::read_point_file(input, error);
     if (!read) {
       std::fprintf(stderr, "svg_curves: %s\n", error.c_str());
       return 1;

@@ -20,7 +20,9 @@
 
 using crspline::HermiteCurve;
 using crspline::test::contains;
+using crspline::test::read_numbers;
 using crspline::test::thrown_message;
+using crspline::test::vectors;
 
 namespace {
 
@@ -31,14 +33,6 @@ struct Case {
   double lambda = 0;
   std::vector<double> x, y, w, params, values, gcv_lambdas;
 };
-
-std::vector<double> read_numbers(std::istringstream& in, std::size_t count) {
-  std::vector<double> out(count);
-  for (double& v : out) {
-    in >> v;
-  }
-  return out;
-}
 
 std::vector<Case> read_cases() {
   std::ifstream file(CRSPLINE_TEST_DATA_DIR "/smoothing_reference.txt");
@@ -67,17 +61,6 @@ std::vector<Case> read_cases() {
     cases.push_back(std::move(c));
   }
   return cases;
-}
-
-template <glm::length_t L>
-std::vector<glm::vec<L, double>> vectors(std::vector<double> const& flat) {
-  std::vector<glm::vec<L, double>> out(flat.size() / L);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    for (glm::length_t c = 0; c < L; ++c) {
-      out[i][c] = flat[i * L + static_cast<std::size_t>(c)];
-    }
-  }
-  return out;
 }
 
 HermiteCurve<1, double> smooth_1d(std::vector<double> const& x, std::vector<double> const& y,

@@ -23,6 +23,9 @@
 
 #include "test_framework.hpp"
 
+using crspline::test::read_numbers;
+using crspline::test::vectors;
+
 namespace {
 
 struct Case {
@@ -36,14 +39,6 @@ struct Case {
   std::vector<double> params;
   std::vector<double> values;  // params.size() * 4 * dim
 };
-
-std::vector<double> read_numbers(std::istringstream& in, std::size_t count) {
-  std::vector<double> out(count);
-  for (double& v : out) {
-    in >> v;
-  }
-  return out;
-}
 
 std::vector<Case> read_cases() {
   std::ifstream file(CRSPLINE_TEST_DATA_DIR "/scipy_reference.txt");
@@ -73,17 +68,6 @@ std::vector<Case> read_cases() {
     cases.push_back(std::move(c));
   }
   return cases;
-}
-
-template <glm::length_t L>
-std::vector<glm::vec<L, double>> vectors(std::vector<double> const& flat) {
-  std::vector<glm::vec<L, double>> out(flat.size() / L);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    for (glm::length_t c = 0; c < L; ++c) {
-      out[i][c] = flat[i * L + static_cast<std::size_t>(c)];
-    }
-  }
-  return out;
 }
 
 template <glm::length_t L>

@@ -117,6 +117,27 @@ std::vector<T> random_knots(std::mt19937& rng, std::size_t n, T start = T(0), T 
   return out;
 }
 
+// count whitespace-separated numbers from a line of a reference file.
+inline std::vector<double> read_numbers(std::istringstream& in, std::size_t count) {
+  std::vector<double> out(count);
+  for (double& v : out) {
+    in >> v;
+  }
+  return out;
+}
+
+// Flat numbers, L to a vector.
+template <glm::length_t L>
+std::vector<glm::vec<L, double>> vectors(std::vector<double> const& flat) {
+  std::vector<glm::vec<L, double>> out(flat.size() / L);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (glm::length_t c = 0; c < L; ++c) {
+      out[i][c] = flat[i * L + static_cast<std::size_t>(c)];
+    }
+  }
+  return out;
+}
+
 // The message of the InvalidCurveError f throws, or a marker when it throws none.
 template <typename F>
 std::string thrown_message(F&& f) {
