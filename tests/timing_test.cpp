@@ -224,6 +224,10 @@ TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the
   CHECK(error.code == crspline::ErrorCode::boundary_speed_too_high);
   CHECK(crspline::test::contains(error.message(), "braking within limits.deceleration"));
   CHECK_THROWS_AS(TimedPath(m, l, Boundary<double>{.start_speed = 2}), crspline::InvalidCurveError);
+  // A lap on an open path is refused, not run as an open motion.
+  CHECK(refused(good, {.periodic = true}));
+  CHECK(error.code == crspline::ErrorCode::periodic_on_open_path);
+  CHECK(crspline::test::contains(error.message(), "boundary.periodic: a lap needs a closed curve"));
   std::vector<glm::dvec3> const still(3, glm::dvec3(1, 2, 3));
   Measured<Curve> const point{Curve(still)};
   CHECK_FALSE(TimedPath<Curve>::try_create(point, good, {}, &error));

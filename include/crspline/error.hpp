@@ -69,6 +69,7 @@ enum class ErrorCode {
                                  ///< path's curvature there, 2 braking or accelerating in time
   path_too_short,                ///< `TimedPath`: the path's length (value) is zero
   jerk_limit_not_supported,      ///< `TimedPath`: a finite jerk limit (not built yet)
+  periodic_on_open_path,         ///< `TimedPath`: boundary.periodic on a curve that is not closed
   weight_count_mismatch,         ///< `smoothing_spline`: not one weight per point
   weight_not_valid,              ///< `smoothing_spline`: weight index (value) is negative or
                                  ///< not finite
@@ -231,6 +232,12 @@ struct CurveError {
       case ErrorCode::path_too_short:
         std::snprintf(buffer, sizeof buffer, "%sthe path's length is %g: nothing to move along",
                       prefix, value);
+        break;
+      case ErrorCode::periodic_on_open_path:
+        std::snprintf(buffer, sizeof buffer,
+                      "%sboundary.periodic: a lap needs a closed curve; this one is open (give "
+                      "start and end speeds instead)",
+                      prefix);
         break;
       case ErrorCode::jerk_limit_not_supported:
         std::snprintf(buffer, sizeof buffer,

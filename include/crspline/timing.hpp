@@ -15,7 +15,6 @@
 #include "concepts.hpp"
 #include "config.hpp"
 #include "detail/algorithm.hpp"
-#include "detail/quadrature.hpp"
 #include "error.hpp"
 #include "frames.hpp"
 #include "measured.hpp"
@@ -52,7 +51,8 @@ struct Boundary {
   /// @brief The speed at the end of an open path: zero or more.
   T end_speed = T(0);
   /// @brief On a closed curve: the fastest lap that starts at the speed it
-  /// ends with (the boundary speeds are then not used).
+  /// ends with (the boundary speeds are then not used). An open curve with
+  /// periodic set is refused (`periodic_on_open_path`).
   bool periodic = false;
 };
 
@@ -297,10 +297,9 @@ class TimedPath {
   // for what lies between them).
   // Following such a cap is a piece of constant acceleration, so the
   // profile stays exact. Each segment starts as 16 equal parameter pieces; a
-  // piece whose chord rises above g, or sags below it, by more than 1e-3 of
-  // g is halved, down to 2^-8 of the start. The interior samples' distances come from
-  // Simpson's rule on the speeds there, scaled to the piece's length (one
-  // Gauss-Kronrod panel: a piece is a small part of a cubic).
+  // piece whose chord rises above g, or sags below it, by more than 1e-2 of
+  // g is halved, down to 1/64 of the start. The samples' distances, the
+  // piece's length among them, come from Simpson's rule on the speeds there.
   struct Interval {
     T s0, s1;  // where it starts and ends
     T c0, c1;  // the cap squared at both ends
@@ -314,9 +313,6 @@ class TimedPath {
       // 1e-4 below the lateral limit, for what lies between the samples.
       return kappa > T(0) ? detail::smaller(top, limits.lateral_acceleration * T(0.9999) / kappa)
                           : top;
-    };
-    auto const speed = [&](T x) {
-      return detail::robust_length(measured_.template derivative<1>(x));
     };
     std::vector<std::pair<T, T>> todo;
     T at = T(0);
@@ -367,7 +363,9 @@ class TimedPath {
             continue;
           }
           T const lower = rise;
-          T const length = detail::gauss_kronrod(speed, x0, x1).kronrod;
+          // The length by Simpson's rule on the two halves (the speeds are
+          // smooth on a piece this small: within 1e-2 of a chord).
+          T const length = r[4] * (x1 - x0) / T(2);
           grid.push_back({at, at + length, detail::larger(g[0] - lower, T(0)),
                           detail::larger(g[4] - lower, T(0))});
           at += length;
@@ -390,7 +388,10 @@ class TimedPath {
     if (!(total > T(0))) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
     }
-    bool const periodic = boundary.periodic && measured_.closed();
+    if (boundary.periodic && !measured_.closed()) {
+      return refuse({ErrorCode::periodic_on_open_path, 0, 0, 0});
+    }
+    bool const periodic = boundary.periodic;
     std::vector<Interval> grid;
     make_grid(grid, limits);
     if (grid.empty()) {
