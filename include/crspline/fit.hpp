@@ -41,37 +41,32 @@ struct Smoothing {
 // Each component's lambda in (0, n] of least GCV score: scores at ratios
 // of 100 from 1e-6 of the balance up to n, one factorization and trace per
 // lambda serving every component, then Brent's method in log lambda
-// between the best score's neighbours, component by component. load(c)
-// puts component c's data in the system.
-template <glm::length_t L, scalar W, typename Load>
-[[nodiscard]] std::array<W, static_cast<std::size_t>(L)> gcv_lambdas(SmoothingSystem<W>& system,
-                                                                     Load const& load) {
+// between the best score's neighbours, component by component.
+template <glm::length_t L, scalar W>
+[[nodiscard]] std::array<W, static_cast<std::size_t>(L)> gcv_lambdas(SmoothingSystem<W>& system) {
+  constexpr auto components = static_cast<std::size_t>(L);
   W const hi = std::log(static_cast<W>(system.size()));
   W const step = std::log(W(100));
   W const lo = std::fmin(std::log(system.balance()) - W(3) * step, hi - step);
   auto const count = static_cast<std::size_t>(std::ceil((hi - lo) / step));
-  std::array<W, static_cast<std::size_t>(L)> best_at{};
-  std::array<W, static_cast<std::size_t>(L)> best{};
+  std::array<W, components> best_at{};
+  std::array<W, components> best{};
   best.fill(std::numeric_limits<W>::infinity());
   for (std::size_t k = 0; k <= count; ++k) {
     W const at = k == count ? hi : lo + static_cast<W>(k) * step;
-    system.factor(std::exp(at));
-    W const fraction = system.one_minus_trace_fraction();
-    for (std::size_t c = 0; c < L; ++c) {
-      load(static_cast<glm::length_t>(c));
-      W const v = system.gcv(fraction);
+    auto const scores = system.evaluate(std::exp(at), 0, components, true);
+    for (std::size_t c = 0; c < components; ++c) {
+      W const v = system.gcv(scores, c);
       if (v < best[c]) {
         best[c] = v;
         best_at[c] = at;
       }
     }
   }
-  std::array<W, static_cast<std::size_t>(L)> lambdas{};
-  for (std::size_t c = 0; c < L; ++c) {
-    load(static_cast<glm::length_t>(c));
+  std::array<W, components> lambdas{};
+  for (std::size_t c = 0; c < components; ++c) {
     auto const score = [&](W at) {
-      system.factor(std::exp(at));
-      return system.gcv(system.one_minus_trace_fraction());
+      return system.gcv(system.evaluate(std::exp(at), c, 1, true), 0);
     };
     W const at = brent_minimum(score, std::fmax(best_at[c] - step, lo),
                                std::fmin(best_at[c] + step, hi), W(1e-5));
@@ -130,35 +125,40 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
           }
         }
         auto const at = [&](std::size_t k) { return kept < n ? from[k] : k; };
-        SmoothingSystem<W> system(x, weights, std::span<std::size_t const>(from));
-        auto const load = [&](glm::length_t c) {
-          W* const data = system.data();
+        SmoothingSystem<W> system(x, weights, std::span<std::size_t const>(from),
+                                  static_cast<std::size_t>(L));
+        for (glm::length_t c = 0; c < L; ++c) {
+          W* const data = system.data(static_cast<std::size_t>(c));
           for (std::size_t k = 0; k < kept; ++k) {
             data[k] = static_cast<W>(y[at(k)][c]);
           }
-        };
+        }
         std::array<W, static_cast<std::size_t>(L)> lambdas{};
         if (how.lambda) {
           lambdas.fill(static_cast<W>(*how.lambda));
         } else {
-          lambdas = gcv_lambdas<L>(system, load);
+          lambdas = gcv_lambdas<L>(system);
           if (how.chosen != nullptr) {
             for (glm::length_t c = 0; c < L; ++c) {
               (*how.chosen)[c] = static_cast<T>(lambdas[static_cast<std::size_t>(c)]);
             }
           }
         }
+        // One evaluation for the components that share a lambda (all, when
+        // it is given), then each one's values and tangents.
+        for (std::size_t c = 0; c < static_cast<std::size_t>(L);) {
+          std::size_t same = 1;
+          while (c + same < static_cast<std::size_t>(L) && lambdas[c + same] == lambdas[c]) {
+            ++same;
+          }
+          (void)system.evaluate(lambdas[c], c, same, false);
+          c += same;
+        }
         Buffer<vec> values(kept);
         Buffer<vec> tangents(kept);
         for (glm::length_t c = 0; c < L; ++c) {
-          W const lambda = lambdas[static_cast<std::size_t>(c)];
-          if (c == 0 || lambda != lambdas[static_cast<std::size_t>(c - 1)]) {
-            system.factor(lambda);
-          }
-          load(c);
-          (void)system.solve(true);
-          W const* g = system.values();
-          W const* second = system.second_derivatives();
+          W const* g = system.values(static_cast<std::size_t>(c));
+          W const* second = system.second_derivatives(static_cast<std::size_t>(c));
           // The natural spline's derivative at each knot, from the segment
           // that starts there (the last knot: from the one that ends there).
           for (std::size_t k = 0; k < kept; ++k) {

@@ -3,6 +3,7 @@
 /// spline that minimizes sum w (y - f)^2 + lambda int f''^2, and its GCV score.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -36,17 +37,28 @@ namespace detail {
 // and the trace do not depend on y: one of each serves every component.
 //
 // All arrays live in one block, advised onto huge pages when large: a
-// million points take 96 MB, whose first touch in 4 KiB pages would cost
-// more than the solves.
+// million points of three components take 128 MB, whose first touch in
+// 4 KiB pages would cost more than the solves.
 template <scalar W>
 class SmoothingSystem {
  public:
+  // What one evaluation at a lambda gives: 1 - tr A / n (with `trace`) and
+  // each component's sum of squared unweighted residuals.
+  struct Scores {
+    W fraction = W(0);
+    std::array<W, 4> residual2{};
+  };
+
   // The knots x and weights w (empty: all ones) of the points kept[0..n),
-  // or of every point when kept is empty.
+  // or of every point when kept is empty, for `components` (1 to 4)
+  // components of data.
   template <scalar T>
-  SmoothingSystem(std::span<T const> x, std::span<T const> w, std::span<std::size_t const> kept)
-      : n_(kept.empty() ? x.size() : kept.size()), block_(kArrays * n_ * sizeof(W)) {
-    advise_huge_pages(block_.get(), kArrays * n_ * sizeof(W));
+  SmoothingSystem(std::span<T const> x, std::span<T const> w, std::span<std::size_t const> kept,
+                  std::size_t components)
+      : n_(kept.empty() ? x.size() : kept.size()),
+        components_(components),
+        block_((kFixed + 2 * components + 1) * n_ * sizeof(W)) {
+    advise_huge_pages(block_.get(), (kFixed + 2 * components + 1) * n_ * sizeof(W));
     auto const at = [&](std::size_t i) { return kept.empty() ? i : kept[i]; };
     for (std::size_t i = 0; i < n_; ++i) {
       array(inv_w)[i] = w.empty() ? W(1) : W(1) / static_cast<W>(w[at(i)]);
@@ -72,11 +84,8 @@ class SmoothingSystem {
   [[nodiscard]] std::size_t size() const noexcept { return n_; }
   [[nodiscard]] W step_at(std::size_t i) const noexcept { return array(step)[i]; }
 
-  // One component's data, its smoothed values and second derivatives (n
-  // each, the latter zero at both ends): the system's own scratch.
-  [[nodiscard]] W* data() noexcept { return array(y); }
-  [[nodiscard]] W const* values() const noexcept { return array(g); }
-  [[nodiscard]] W const* second_derivatives() const noexcept { return array(second); }
+  // Component c's data (n values), to be filled before evaluating.
+  [[nodiscard]] W* data(std::size_t c) noexcept { return array(kFixed + c); }
 
   // The ratio that balances the two parts of the matrix: lambda near it
   // smooths at about the knot spacing, so GCV's search is centred there.
@@ -90,25 +99,40 @@ class SmoothingSystem {
     return r / p;
   }
 
-  // Factors R + lambda P = L D L^T (L unit lower, two subdiagonals).
-  void factor(W lambda) noexcept {
-    lambda_ = lambda;
+  // Factors R + lambda P = L D L^T (L unit lower, two subdiagonals) and
+  // solves for gamma of components first..first+count-1, in two passes over
+  // the arrays: forward, the factorization with the forward substitution;
+  // backward, the back substitution with each residual as soon as its three
+  // gammas are known and, with `trace`, the five central bands of the
+  // inverse (the bytes read decide the cost past the caches).
+  Scores evaluate(W lambda, std::size_t first, std::size_t count, bool trace) noexcept {
     std::size_t const m = n_ - 2;
     W const* h = array(step);
+    W const* ih = array(inv_step);
+    W const* q0 = array(p0);
+    W const* q1 = array(p1);
+    W const* q2 = array(p2);
     W* inv_d = array(inverse_pivot);
     W* l1 = array(lower1);
     W* l2 = array(lower2);
+    std::array<W const*, 4> y{};
+    std::array<W*, 4> z{};  // gamma in place, at the interior knots
+    for (std::size_t k = 0; k < count; ++k) {
+      y[k] = array(kFixed + first + k);
+      z[k] = array(kFixed + components_ + first + k) + 1;
+      lambda_of_[first + k] = lambda;
+    }
     W d1(0);  // d[i - 1]
     W d2(0);  // d[i - 2]
     for (std::size_t i = 0; i < m; ++i) {
-      W const a0 = (h[i] + h[i + 1]) / W(3) + lambda * array(p0)[i];
+      W const a0 = (h[i] + h[i + 1]) / W(3) + lambda * q0[i];
       W b2 = W(0);
       W b1 = W(0);
       if (i >= 2) {
-        b2 = lambda * array(p2)[i - 2] * inv_d[i - 2];
+        b2 = lambda * q2[i - 2] * inv_d[i - 2];
       }
       if (i >= 1) {
-        W const a1 = h[i] / W(6) + lambda * array(p1)[i - 1];
+        W const a1 = h[i] / W(6) + lambda * q1[i - 1];
         b1 = (a1 - b2 * l1[i - 1] * d2) * inv_d[i - 1];
       }
       l1[i] = b1;
@@ -117,117 +141,121 @@ class SmoothingSystem {
       inv_d[i] = W(1) / d;
       d2 = d1;
       d1 = d;
+      for (std::size_t k = 0; k < count; ++k) {
+        W const* yk = y[k];
+        W v = (yk[i + 2] - yk[i + 1]) * ih[i + 1] - (yk[i + 1] - yk[i]) * ih[i];
+        if (i >= 1) {
+          v -= b1 * z[k][i - 1];
+        }
+        if (i >= 2) {
+          v -= b2 * z[k][i - 2];
+        }
+        z[k][i] = v;
+      }
     }
-  }
-
-  // With the system factored: gamma for the data in data(), and the sum of
-  // the squared unweighted residuals; with `values`, also g.
-  W solve(bool values) noexcept {
-    std::size_t const m = n_ - 2;
-    W const* yv = array(y);
-    W const* ih = array(inv_step);
-    W const* inv_d = array(inverse_pivot);
-    W const* l1 = array(lower1);
-    W const* l2 = array(lower2);
-    W* const z = array(second) + 1;  // gamma in place, at the interior knots
-    for (std::size_t j = 0; j < m; ++j) {
-      W v = (yv[j + 2] - yv[j + 1]) * ih[j + 1] - (yv[j + 1] - yv[j]) * ih[j];
-      if (j >= 1) {
-        v -= l1[j] * z[j - 1];
-      }
-      if (j >= 2) {
-        v -= l2[j] * z[j - 2];
-      }
-      z[j] = v;
-    }
-    for (std::size_t j = m; j-- > 0;) {
-      W v = z[j] * inv_d[j];
-      if (j + 1 < m) {
-        v -= l1[j + 1] * z[j + 1];
-      }
-      if (j + 2 < m) {
-        v -= l2[j + 2] * z[j + 2];
-      }
-      z[j] = v;
-    }
-    array(second)[0] = W(0);
-    array(second)[n_ - 1] = W(0);
+    Scores out;
     W const* iw = array(inv_w);
-    W* gv = array(g);
-    W residual2(0);
-    for (std::size_t i = 0; i < n_; ++i) {
-      // (Q gamma)_i from the columns j = i - 2, i - 1, i that reach row i.
-      W qg(0);
+    // (Q gamma)_i from the columns i - 2, i - 1, i that reach row i.
+    auto const q_gamma = [&](W const* zk, std::size_t i) {
+      W v(0);
       if (i >= 2) {
-        qg += q_low(i - 2) * z[i - 2];
+        v += q_low(i - 2) * zk[i - 2];
       }
       if (i >= 1 && i - 1 < m) {
-        qg += q_mid(i - 1) * z[i - 1];
+        v += q_mid(i - 1) * zk[i - 1];
       }
       if (i < m) {
-        qg += q_top(i) * z[i];
+        v += q_top(i) * zk[i];
       }
-      W const r = lambda_ * iw[i] * qg;
-      if (values) {
-        gv[i] = yv[i] - r;
-      }
-      residual2 += r * r;
-    }
-    return residual2;
-  }
-
-  // With the system factored: lambda tr(B P) / n, that is 1 - tr A / n.
-  [[nodiscard]] W one_minus_trace_fraction() const noexcept {
-    std::size_t const m = n_ - 2;
-    W const* inv_d = array(inverse_pivot);
-    W const* l1 = array(lower1);
-    W const* l2 = array(lower2);
+      return v;
+    };
     // B's bands from the bottom right (Hutchinson and de Hoog): with U = L^T,
     // B[i][j] = delta_ij / d_i - U[i][i+1] B[i+1][j] - U[i][i+2] B[i+2][j], j >= i.
     W b0_next2(0);  // B[i+2][i+2]
     W b0_next(0);   // B[i+1][i+1]
     W b1_next(0);   // B[i+1][i+2]
-    W trace(0);
-    for (std::size_t i = m; i-- > 0;) {
-      W const u1 = i + 1 < m ? l1[i + 1] : W(0);
-      W const u2 = i + 2 < m ? l2[i + 2] : W(0);
-      W const b2 = -u1 * b1_next - u2 * b0_next2;  // B[i][i+2]
-      W const b1 = -u1 * b0_next - u2 * b1_next;   // B[i][i+1]
-      W const b0 = inv_d[i] - u1 * b1 - u2 * b2;
-      trace += b0 * array(p0)[i] + W(2) * (b1 * array(p1)[i] + b2 * array(p2)[i]);
-      b0_next2 = b0_next;
-      b0_next = b0;
-      b1_next = b1;
+    W bands(0);
+    for (std::size_t j = m; j-- > 0;) {
+      W const u1 = j + 1 < m ? l1[j + 1] : W(0);
+      W const u2 = j + 2 < m ? l2[j + 2] : W(0);
+      for (std::size_t k = 0; k < count; ++k) {
+        W* const zk = z[k];
+        W v = zk[j] * inv_d[j];
+        if (j + 1 < m) {
+          v -= u1 * zk[j + 1];
+        }
+        if (j + 2 < m) {
+          v -= u2 * zk[j + 2];
+        }
+        zk[j] = v;
+        W const r = lambda * iw[j + 2] * q_gamma(zk, j + 2);
+        out.residual2[k] += r * r;
+      }
+      if (trace) {
+        W const b2 = -u1 * b1_next - u2 * b0_next2;  // B[j][j+2]
+        W const b1 = -u1 * b0_next - u2 * b1_next;   // B[j][j+1]
+        W const b0 = inv_d[j] - u1 * b1 - u2 * b2;
+        bands += b0 * q0[j] + W(2) * (b1 * q1[j] + b2 * q2[j]);
+        b0_next2 = b0_next;
+        b0_next = b0;
+        b1_next = b1;
+      }
     }
-    return lambda_ * trace / static_cast<W>(n_);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        W const r = lambda * iw[i] * q_gamma(z[k], i);
+        out.residual2[k] += r * r;
+      }
+      z[k][-1] = W(0);  // the natural ends
+      z[k][n_ - 2] = W(0);
+    }
+    out.fraction = lambda * bands / static_cast<W>(n_);
+    return out;
   }
 
-  // The GCV score of the data in data() at the factored lambda, given that
-  // lambda's one_minus_trace_fraction(); infinity where it is not a number.
-  [[nodiscard]] W gcv(W fraction) noexcept {
-    W const v = solve(false) / static_cast<W>(n_) / (fraction * fraction);
+  // After evaluate() of component c: its smoothed values, written to the
+  // system's scratch, and its second derivatives (zero at both ends).
+  [[nodiscard]] W const* values(std::size_t c) noexcept {
+    W const* z = second_derivatives(c) + 1;
+    W const* yc = array(kFixed + c);
+    W const* iw = array(inv_w);
+    std::size_t const m = n_ - 2;
+    W* g = array(values_array());
+    for (std::size_t i = 0; i < n_; ++i) {
+      W v(0);
+      if (i >= 2) {
+        v += q_low(i - 2) * z[i - 2];
+      }
+      if (i >= 1 && i - 1 < m) {
+        v += q_mid(i - 1) * z[i - 1];
+      }
+      if (i < m) {
+        v += q_top(i) * z[i];
+      }
+      g[i] = yc[i] - lambda_of_[c] * iw[i] * v;
+    }
+    return g;
+  }
+  [[nodiscard]] W const* second_derivatives(std::size_t c) const noexcept {
+    return array(kFixed + components_ + c);
+  }
+
+  // The GCV score from an evaluation's scores (infinity where it is not a number).
+  [[nodiscard]] W gcv(Scores const& scores, std::size_t k) const noexcept {
+    W const v = scores.residual2[k] / static_cast<W>(n_) / (scores.fraction * scores.fraction);
     return std::isnan(v) ? std::numeric_limits<W>::infinity() : v;
   }
 
  private:
-  enum Array : std::size_t {
-    step,
-    inv_step,
-    inv_w,
-    p0,
-    p1,
-    p2,
-    inverse_pivot,
-    lower1,
-    lower2,
-    y,
-    g,
-    second,
-    kArrays
-  };
+  // The fixed arrays; then the components' data, their gammas, and g.
+  enum Array : std::size_t { step, inv_step, inv_w, p0, p1, p2, inverse_pivot, lower1, lower2 };
+  static constexpr std::size_t kFixed = 9;
+  [[nodiscard]] std::size_t values_array() const noexcept { return kFixed + 2 * components_; }
   // new std::byte[] is aligned for W and creates its objects implicitly.
-  [[nodiscard]] W* array(Array a) noexcept { return reinterpret_cast<W*>(block_.get()) + a * n_; }
-  [[nodiscard]] W const* array(Array a) const noexcept {
+  [[nodiscard]] W* array(std::size_t a) noexcept {
+    return reinterpret_cast<W*>(block_.get()) + a * n_;
+  }
+  [[nodiscard]] W const* array(std::size_t a) const noexcept {
     return reinterpret_cast<W const*>(block_.get()) + a * n_;
   }
 
@@ -239,8 +267,9 @@ class SmoothingSystem {
   [[nodiscard]] W q_low(std::size_t j) const noexcept { return array(inv_step)[j + 1]; }
 
   std::size_t n_;
-  W lambda_ = W(0);
-  ByteBlock block_;  // kArrays arrays of n_, uninitialized until written
+  std::size_t components_;
+  std::array<W, 4> lambda_of_{};  // each component's last lambda
+  ByteBlock block_;  // the arrays of n_ each, uninitialized until written
 };
 
 // The minimum of f on [a, b] to within tolerance in its argument: Brent's
