@@ -270,7 +270,7 @@ TEST_CASE("GCV's lambda is the least score over (0, n]", "[fit]") {
   CHECK(score <= brute_gcv(x, y, ones, chosen / 1.01));
 }
 
-TEST_CASE("A float smoothing spline is the double one, rounded", "[fit]") {
+TEST_CASE("A float smoothing spline is the double one, rounded; float fits hold", "[fit]") {
   std::mt19937 rng(79);
   std::uniform_real_distribution<double> noise(-0.1, 0.1);
   std::size_t const n = 50;
@@ -294,6 +294,14 @@ TEST_CASE("A float smoothing spline is the double one, rounded", "[fit]") {
     CHECK(glm::length(glm::dvec2(f.position(t)) - d.position(double(t))) <= 1e-5);
     CHECK(glm::length(glm::dvec2(fg.position(t)) - dg.position(double(t))) <= 1e-4);
   }
+  // fit in float: the tolerance holds at every sample, to float's rounding.
+  auto const keyed = crspline::fit(xf, yf, 0.05f);
+  auto const path = crspline::fit(yf, 0.05f);
+  for (std::size_t i = 0; i < n; ++i) {
+    CHECK(glm::length(keyed.position(xf[i]) - yf[i]) <= 0.05f * (1 + 1e-5f));
+  }
+  CHECK(path.points().front() == yf.front());
+  CHECK(keyed.points().size() < n);
 }
 
 TEST_CASE("smoothing_spline refuses bad input, naming what and where", "[fit]") {

@@ -399,7 +399,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q, scalar W>
     std::size_t const budget =
         max_keys > used + (count - piece) ? max_keys - used - (count - piece - 1) : 2;
     // The tolerance in W, a hair inside so that rounding back to T keeps it.
-    fit.refine(static_cast<W>(tolerance) * (W(1) - W(64) * std::numeric_limits<T>::epsilon()),
+    fit.refine(static_cast<W>(tolerance) *
+                   (W(1) - W(64) * static_cast<W>(std::numeric_limits<T>::epsilon())),
                reparametrize, detail::larger<std::size_t>(budget, 2));
     auto const keys = fit.keys();
     for (std::size_t k = 0; k < keys.size(); ++k) {

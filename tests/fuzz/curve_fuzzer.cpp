@@ -435,6 +435,57 @@ void exercise_kinds(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& p
   check_measured(in, *made, kept);
 }
 
+// Curves from measured data on the same points and knots: a smoothing
+// spline at a lambda from the bytes, and fits within a tolerance from the
+// bytes. A refusal carries a message; a result is finite at its knots; a
+// channel fit of data of moderate size (below 1e6, tolerance above 1e-6 of
+// it) holds every sample within its tolerance, to the rounding of the
+// scalar type.
+template <glm::length_t L, typename T>
+void exercise_fit(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& points,
+                  std::vector<T> const& knots) {
+  using V = glm::vec<L, T>;
+  std::size_t const n = std::min(points.size(), knots.size());
+  std::span<T const> const x(knots.data(), n);
+  std::span<V const> const y(points.data(), n);
+  crspline::CurveError error{};
+  T const lambda = any_value<T>(in);
+  auto const smooth = crspline::try_smoothing_spline(x, y, lambda, &error);
+  require(smooth.has_value() || !error.message().empty(), "a refused smoothing has a message");
+  if (smooth) {
+    for (T const k : smooth->knots()) {
+      require(finite(smooth->position(k)), "a smoothing spline is finite at its knots");
+    }
+  }
+  T const tolerance = any_value<T>(in);
+  auto const channel = crspline::try_fit(x, y, tolerance, {}, &error);
+  require(channel.has_value() || !error.message().empty(), "a refused fit has a message");
+  if (channel) {
+    T scale(0);
+    for (V const& p : y) {
+      scale = std::max(scale, largest(p));
+    }
+    bool const moderate = scale < T(1e6) && tolerance > T(1e-6) * (T(1) + scale);
+    T const slack = T(256) * std::numeric_limits<T>::epsilon() * (scale + tolerance);
+    for (std::size_t i = 0; i < n; ++i) {
+      V const f = channel->position(x[i]);
+      require(finite(f), "a channel fit is finite at the sample times");
+      if (moderate && !(glm::length(f - y[i]) <= tolerance + slack)) {
+        std::fprintf(stderr, "sample %zu of %zu: %.17g from the fit, tolerance %.17g\n", i, n,
+                     double(glm::length(f - y[i])), double(tolerance));
+        require(false, "a channel fit holds every sample within its tolerance");
+      }
+    }
+  }
+  auto const path = crspline::try_fit(y, tolerance, {}, &error);
+  require(path.has_value() || !error.message().empty(), "a refused path fit has a message");
+  if (path) {
+    for (V const& p : path->points()) {
+      require(finite(p), "a path fit's keys are finite");
+    }
+  }
+}
+
 // RotationCurve from the bytes left: keys (sometimes repeated, negated or
 // huge), knots, kappa. It must agree with its throwing form, pass exactly
 // through its (normalized) keys, and give unit quaternions and finite
@@ -559,6 +610,7 @@ void exercise(FuzzedDataProvider& in) {
   }
   exercise_kinds<L, T>(in, points, knots);
   exercise_rotation<T>(in);
+  exercise_fit<L, T>(in, points, knots);
 }
 
 }  // namespace
