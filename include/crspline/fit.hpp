@@ -68,9 +68,10 @@ template <glm::length_t L, scalar W>
     auto const score = [&](W at) {
       return system.gcv(system.evaluate(std::exp(at), c, 1, true), 0);
     };
-    W const at = brent_minimum(score, std::fmax(best_at[c] - step, lo),
-                               std::fmin(best_at[c] + step, hi), W(1e-5));
-    lambdas[c] = std::exp(score(at) < best[c] ? at : best_at[c]);
+    // A tolerance of 1e-4 in log lambda: the score is flat to 1e-8 there.
+    auto const [at, v] = brent_minimum(score, std::fmax(best_at[c] - step, lo),
+                                       std::fmin(best_at[c] + step, hi), W(1e-4));
+    lambdas[c] = std::exp(v < best[c] ? at : best_at[c]);
   }
   return lambdas;
 }

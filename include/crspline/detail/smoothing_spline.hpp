@@ -269,15 +269,16 @@ class SmoothingSystem {
   std::size_t n_;
   std::size_t components_;
   std::array<W, 4> lambda_of_{};  // each component's last lambda
-  ByteBlock block_;  // the arrays of n_ each, uninitialized until written
+  ByteBlock block_;               // the arrays of n_ each, uninitialized until written
 };
 
-// The minimum of f on [a, b] to within tolerance in its argument: Brent's
+// The minimum of f on [a, b] to within tolerance in its argument, and f
+// there: Brent's
 // method (parabolic steps through the three best points, golden sections
 // where a parabola would step badly), as in Brent's "Algorithms for
 // Minimization without Derivatives", chapter 5.
 template <scalar W, typename F>
-[[nodiscard]] W brent_minimum(F const& f, W a, W b, W tolerance) {
+[[nodiscard]] std::array<W, 2> brent_minimum(F const& f, W a, W b, W tolerance) {
   W const golden = (W(3) - std::sqrt(W(5))) / W(2);
   W x = a + golden * (b - a);
   W w = x;
@@ -340,7 +341,7 @@ template <scalar W, typename F>
       }
     }
   }
-  return x;
+  return {x, fx};
 }
 
 }  // namespace detail
