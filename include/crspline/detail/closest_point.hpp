@@ -53,20 +53,17 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   // The expanded quintic's rounding bounds how well its root is found:
   // its terms are products of the coefficients, and cancel where the curve
   // crosses q at speed (a 1-D curve through q, where the distance is zero).
-  // Two Newton steps on the unexpanded (c(t) - q) . c'(t), each kept only
-  // if nearer, bring the root to the rounding of the curve itself.
+  // One Newton step on the unexpanded (c(t) - q) . c'(t), kept only if
+  // nearer, brings the root to the rounding of the curve itself (from 1e-10
+  // off, quadratic convergence needs no second).
   auto const polish = [&](W t) {
     consider(t);
-    for (int k = 0; k < 2; ++k) {
-      V const r = ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
-      V const r1 = (d[2] * t + d[1]) * t + d[0];
-      V const r2 = W(6) * c[3] * t + W(2) * c[2];
-      W const slope = glm::dot(r1, r1) + glm::dot(r, r2);
-      if (!(slope > W(0))) {
-        return;  // not a minimum's basin: keep the isolated root
-      }
-      t = clamp(t - glm::dot(r, r1) / slope, W(0), W(1));
-      consider(t);
+    V const r = ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
+    V const r1 = (d[2] * t + d[1]) * t + d[0];
+    V const r2 = W(6) * c[3] * t + W(2) * c[2];
+    W const slope = glm::dot(r1, r1) + glm::dot(r, r2);
+    if (slope > W(0)) {  // a minimum's basin
+      consider(clamp(t - glm::dot(r, r1) / slope, W(0), W(1)));
     }
   };
   roots_in_unit_interval(f, polish);
