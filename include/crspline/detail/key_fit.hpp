@@ -13,7 +13,9 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 #include "algorithm.hpp"
+#include "hermite_basis.hpp"
 #include "memory.hpp"
+#include "power_form.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
@@ -133,13 +135,13 @@ class KeyFit {
     return c[0] * p_[k] + c[1] * m_[k] + c[2] * p_[k + 1] + c[3] * m_[k + 1];
   }
 
-  // The Hermite basis at s, the tangent weights times h (tangents are
+  // The Hermite basis at s, its tangent weights times h (tangents are
   // derivatives with respect to t).
   [[nodiscard]] static std::array<W, 4> basis(W s, W h) noexcept {
-    W const s2 = s * s;
-    W const s3 = s2 * s;
-    return {W(2) * s3 - W(3) * s2 + W(1), h * (s3 - W(2) * s2 + s), W(3) * s2 - W(2) * s3,
-            h * (s3 - s2)};
+    std::array<W, 4> w = basis_weights<W, 0>(s);
+    w[1] *= h;
+    w[3] *= h;
+    return w;
   }
 
   // The least-squares fit on the current keys and parameters.
@@ -240,10 +242,7 @@ class KeyFit {
       W const t0 = t_[keys_[k]];
       W const t1 = t_[keys_[k + 1]];
       W const h = t1 - t0;
-      vec const a0 = p_[k];
-      vec const a1 = h * m_[k];
-      vec const a2 = W(3) * (p_[k + 1] - p_[k]) - h * (W(2) * m_[k] + m_[k + 1]);
-      vec const a3 = W(2) * (p_[k] - p_[k + 1]) + h * (m_[k] + m_[k + 1]);
+      auto const [a0, a1, a2, a3] = hermite_to_power(p_[k], h * m_[k], p_[k + 1], h * m_[k + 1]);
       for (std::size_t i = keys_[k] + 1; i < keys_[k + 1]; ++i) {
         W s = (t_[i] - t0) / h;
         for (int step = 0; step < 3; ++step) {

@@ -155,20 +155,6 @@ class SmoothingSystem {
     }
     Scores out;
     W const* iw = array(inv_w);
-    // (Q gamma)_i from the columns i - 2, i - 1, i that reach row i.
-    auto const q_gamma = [&](W const* zk, std::size_t i) {
-      W v(0);
-      if (i >= 2) {
-        v += q_low(i - 2) * zk[i - 2];
-      }
-      if (i >= 1 && i - 1 < m) {
-        v += q_mid(i - 1) * zk[i - 1];
-      }
-      if (i < m) {
-        v += q_top(i) * zk[i];
-      }
-      return v;
-    };
     // B's bands from the bottom right (Hutchinson and de Hoog): with U = L^T,
     // B[i][j] = delta_ij / d_i - U[i][i+1] B[i+1][j] - U[i][i+2] B[i+2][j], j >= i.
     W b0_next2(0);  // B[i+2][i+2]
@@ -219,20 +205,9 @@ class SmoothingSystem {
     W const* z = second_derivatives(c) + 1;
     W const* yc = array(kFixed + c);
     W const* iw = array(inv_w);
-    std::size_t const m = n_ - 2;
     W* g = array(values_array());
     for (std::size_t i = 0; i < n_; ++i) {
-      W v(0);
-      if (i >= 2) {
-        v += q_low(i - 2) * z[i - 2];
-      }
-      if (i >= 1 && i - 1 < m) {
-        v += q_mid(i - 1) * z[i - 1];
-      }
-      if (i < m) {
-        v += q_top(i) * z[i];
-      }
-      g[i] = yc[i] - lambda_of_[c] * iw[i] * v;
+      g[i] = yc[i] - lambda_of_[c] * iw[i] * q_gamma(z, i);
     }
     return g;
   }
@@ -257,6 +232,23 @@ class SmoothingSystem {
   }
   [[nodiscard]] W const* array(std::size_t a) const noexcept {
     return reinterpret_cast<W const*>(block_.get()) + a * n_;
+  }
+
+  // (Q gamma)_i, gamma at the interior knots (z[j] at knot j + 1), from the
+  // columns i - 2, i - 1, i that reach row i.
+  [[nodiscard]] W q_gamma(W const* z, std::size_t i) const noexcept {
+    std::size_t const m = n_ - 2;
+    W v(0);
+    if (i >= 2) {
+      v += q_low(i - 2) * z[i - 2];
+    }
+    if (i >= 1 && i - 1 < m) {
+      v += q_mid(i - 1) * z[i - 1];
+    }
+    if (i < m) {
+      v += q_top(i) * z[i];
+    }
+    return v;
   }
 
   // Q's column j: rows j, j + 1 and j + 2.
