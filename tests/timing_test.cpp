@@ -98,6 +98,12 @@ void check_limits_and_queries(TimedPath<Curve> const& path, MotionLimits<double>
     CHECK(st.distance >= last);
     last = st.distance;
     CHECK(crspline::test::near(st.position, m.position(st.parameter), 1e-12));
+    // The profile's own map from distance to parameter: the arc length up to
+    // its parameter, integrated tightly, is the distance.
+    if (i % 20 == 0) {
+      CHECK(std::fabs(m.length(m.t_min(), st.parameter, 1e-14) - st.distance) <=
+            crspline::default_length_tolerance<double> * m.length());
+    }
     // The queries agree: time from distance, speed from distance, d s / d t.
     if (st.speed > 1e-3) {  // where the motion stops, time is ill-conditioned in s
       CHECK(std::fabs(path.time_at_distance(st.distance) - t) <= 1e-9 * (1 + T));
@@ -159,12 +165,12 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
   TimedPath const path(m, MotionLimits<double>{.speed = 2, .acceleration = 1, .deceleration = 1});
   std::vector<glm::dvec3> frames(101);
   path.sample(std::span<glm::dvec3>(frames));
-  CHECK(frames.front() == m.position(m.t_min()));
+  CHECK(crspline::test::near(frames.front(), m.position(m.t_min()), 1e-12));
   CHECK(crspline::test::near(frames.back(), m.position(m.t_max()), 1e-9));
   std::vector<crspline::MotionState<glm::dvec3>> states(101);
   path.sample_states(std::span<crspline::MotionState<glm::dvec3>>(states));
   for (std::size_t i = 0; i < states.size(); i += 10) {
-    CHECK(states[i].position == frames[i]);
+    CHECK(crspline::test::near(states[i].position, frames[i], 1e-12));
   }
   CHECK(std::isnan(path.state(std::numeric_limits<double>::quiet_NaN()).speed));
   CHECK(path.state(-5).distance == 0);

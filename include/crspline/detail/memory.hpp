@@ -98,6 +98,55 @@ struct Allocator {
 template <typename T>
 using Buffer = std::vector<T, Allocator<T>>;
 
+// The allocator of buffers that a build fills once and queries then read,
+// which grow large with the input (a motion profile's intervals and pieces):
+// from 1 MiB on, a block of whole 2 MiB pages, aligned to them and advised
+// onto huge pages (where the system leaves that to the program), so that filling it
+// costs one page fault per 2 MiB instead of 512. Below, std::allocator's
+// work. glibc maps such an aligned block apart and unmaps it when it is
+// freed, so that the advice goes with it.
+template <typename T>
+struct LargeBlockAllocator {
+  using value_type = T;
+  static constexpr std::size_t large = std::size_t(1) << 20;
+  static constexpr std::size_t huge = std::size_t(2) << 20;
+
+  LargeBlockAllocator() noexcept = default;
+  template <typename U>
+  explicit(false) LargeBlockAllocator(LargeBlockAllocator<U> const& /*other*/) noexcept {}
+
+  [[nodiscard]] T* allocate(std::size_t n) {
+    std::size_t const bytes = n * sizeof(T);
+    if (bytes < large) {
+      return Allocator<T>().allocate(n);
+    }
+    // Whole huge pages: the last one too.
+    std::size_t const whole = (bytes + huge - 1) / huge * huge;
+    void* const block = ::operator new(whole, std::align_val_t(huge));
+#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
+    static_cast<void>(madvise(block, whole, MADV_HUGEPAGE));
+#endif
+    return static_cast<T*>(block);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < large) {
+      Allocator<T>().deallocate(p, n);
+    } else {
+      ::operator delete(p, std::align_val_t(huge));
+    }
+  }
+
+  template <typename U>
+  [[nodiscard]] friend constexpr bool operator==(LargeBlockAllocator const& /*a*/,
+                                                 LargeBlockAllocator<U> const& /*b*/) noexcept {
+    return true;
+  }
+};
+
+// A growable array of crspline's own that may grow large (see above).
+template <typename T>
+using LargeBuffer = std::vector<T, LargeBlockAllocator<T>>;
+
 // Blocks this many bytes and more that a build writes and does not read
 // back (the segments' coefficients and the points' copy where the segments
 // take this much, the lookup's grid where it does) are streamed to

@@ -1,0 +1,274 @@
+/// @file
+/// @brief Motion profiles along arc length: the fastest constant-acceleration
+/// profile under a speed envelope (forward and backward passes), its
+/// jerk-limited smoothing (a moving average in time), and the lookups by time
+/// and by distance.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "../concepts.hpp"
+#include "../config.hpp"
+#include "algorithm.hpp"
+#include "memory.hpp"
+#include "speed_envelope.hpp"
+
+CRSPLINE_NAMESPACE_BEGIN
+namespace detail {
+
+// A piece of constant jerk j from (t0, s0, v0, a0) to (t1, s1): s(tau) =
+// s0 + v0 tau + a0 tau^2 / 2 + j tau^3 / 6. Without a jerk limit j is zero.
+template <scalar T>
+struct MotionPiece {
+  T t0, t1, s0, s1, v0, a0, j;
+  [[nodiscard]] T distance(T tau) const noexcept {
+    return smaller(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))), s1);
+  }
+  [[nodiscard]] T speed(T tau) const noexcept {
+    return larger(v0 + tau * (a0 + T(0.5) * j * tau), T(0));
+  }
+  [[nodiscard]] T acceleration(T tau) const noexcept { return a0 + j * tau; }
+  // The time after t0 at which distance d from s0 is reached, d in [0, s1 - s0].
+  [[nodiscard]] T time_after(T d) const noexcept {
+    T const span = t1 - t0;
+    if (j == T(0)) {
+      // d = v0 tau + a tau^2 / 2, solved without cancellation.
+      T const v = std::sqrt(larger(v0 * v0 + T(2) * a0 * d, T(0)));
+      T const sum = v0 + v;
+      return sum > T(0) ? smaller(T(2) * d / sum, span) : T(0);
+    }
+    // Newton from the chord's guess, kept inside a shrinking bracket (the
+    // distance grows with tau: the speed is never negative).
+    T lo = T(0);
+    T hi = span;
+    T const whole = s1 - s0;
+    T tau = whole > T(0) ? span * (d / whole) : T(0);
+    for (int k = 0; k < 40; ++k) {
+      T const f = tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))) - d;
+      (f > T(0) ? hi : lo) = tau;
+      T const v = v0 + tau * (a0 + T(0.5) * j * tau);
+      T next = v > T(0) ? tau - f / v : T(0.5) * (lo + hi);
+      if (!(next > lo && next < hi)) {
+        next = T(0.5) * (lo + hi);
+      }
+      if (std::fabs(next - tau) <= T(4) * std::numeric_limits<T>::epsilon() * span) {
+        return next;
+      }
+      tau = next;
+    }
+    return tau;
+  }
+};
+
+// O(1) lookup of the item holding x among items sorted by their start, item
+// i holding [start_i, start_{i+1}): as many buckets as items over [lo, hi],
+// each the first item that reaches into it, then a binary search between a
+// bucket's first item and the next bucket's.
+class BucketIndex {
+ public:
+  template <typename T, typename Start>
+  void build(std::size_t n, T lo, T hi, Start const& start) {
+    first_.assign(n + 1, 0);
+    lo_ = static_cast<double>(lo);
+    scale_ = hi > lo ? static_cast<double>(n) / static_cast<double>(hi - lo) : 0.0;
+    double const step = scale_ > 0.0 ? 1.0 / scale_ : 0.0;
+    std::size_t item = 0;
+    for (std::size_t b = 0; b <= n; ++b) {
+      double const x = lo_ + static_cast<double>(b) * step;
+      while (item + 1 < n && !(static_cast<double>(start(item + 1)) > x)) {
+        ++item;
+      }
+      first_[b] = static_cast<std::uint32_t>(item);
+    }
+  }
+  // The item holding x (the first or the last outside them).
+  template <typename T, typename Start>
+  [[nodiscard]] std::size_t find(T x, Start const& start) const noexcept {
+    std::size_t const n = first_.size() - 1;
+    double const f = (static_cast<double>(x) - lo_) * scale_;
+    std::size_t const b = f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) : n) : 0;
+    std::size_t lo = first_[b];
+    std::size_t hi = b < n ? first_[b + 1] + 1 : n;  // one past the last candidate
+    hi = smaller(hi, n);
+    // The last item in [lo, hi) whose start is not above x.
+    while (hi - lo > 1) {
+      std::size_t const mid = lo + (hi - lo) / 2;
+      (start(mid) > x ? hi : lo) = mid;
+    }
+    return lo;
+  }
+
+ private:
+  LargeBuffer<std::uint32_t> first_;
+  double lo_ = 0.0;
+  double scale_ = 0.0;
+};
+
+// What refused a profile: an end speed above what the limits allow there.
+template <scalar T>
+struct ProfileRefusal {
+  std::size_t end;    // 0 start, 1 end
+  std::size_t count;  // 0 the speed limit, 1 the lateral limit, 2 braking or accelerating in time
+  T upper;            // the largest speed allowed at that end
+};
+
+// The envelope's caps squared at both ends of each interval, as given or
+// lowered: each interval's cap speed minus lower[i] (lower empty: none).
+template <scalar T>
+[[nodiscard]] std::array<T, 2> lowered_caps(EnvelopeInterval<T> const& e, std::span<T const> lower,
+                                            std::size_t i) noexcept {
+  if (lower.empty() || !(lower[i] > T(0))) {
+    return {e.c0, e.c1};
+  }
+  auto const down = [&](T c) {
+    T const v = larger(std::sqrt(c) - lower[i], T(0));
+    return v * v;
+  };
+  return {down(e.c0), down(e.c1)};
+}
+
+// The fastest profile under the envelope's caps (lowered by `lower`), the
+// tangential acceleration in [-deceleration, acceleration], from start_speed
+// to end_speed or, periodic, a lap that ends at the speed it starts with.
+// Node speeds squared first: at most the caps on both sides, then an
+// acceleration pass forward and a braking pass backward. Then each interval
+// is the lowest of three lines in v^2 against s (the acceleration line from
+// its start, the braking line to its end, the cap): at most three pieces,
+// each of constant acceleration (half the line's slope).
+template <scalar T>
+[[nodiscard]] std::optional<ProfileRefusal<T>> fastest_profile(
+    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower, T acceleration,
+    T deceleration, T start_speed, T end_speed, bool periodic, LargeBuffer<T>& w,
+    LargeBuffer<MotionPiece<T>>& pieces) {
+  std::size_t const m = grid.size();
+  w.resize(m + 1);
+  auto const caps = [&](std::size_t i) { return lowered_caps(grid[i], lower, i); };
+  for (std::size_t j = 0; j <= m; ++j) {
+    T const before = j > 0 ? caps(j - 1)[1] : (periodic ? caps(m - 1)[1] : caps(0)[0]);
+    T const after = j < m ? caps(j)[0] : (periodic ? caps(0)[0] : caps(m - 1)[1]);
+    w[j] = smaller(before, after);
+  }
+  auto const ds = [&](std::size_t j) { return grid[j].s1 - grid[j].s0; };
+  T const a2 = T(2) * acceleration;
+  T const d2 = T(2) * deceleration;
+  if (periodic) {
+    // The node of the smallest cap moves at its cap in the periodic optimum
+    // (nothing can force it lower): both passes start there and go once
+    // round, node m being node 0.
+    std::size_t first = 0;
+    for (std::size_t k = 1; k + 1 < w.size(); ++k) {
+      first = w[k] < w[first] ? k : first;
+    }
+    for (std::size_t step = 0; step < m; ++step) {
+      std::size_t const k = (first + step) % m;
+      std::size_t const next = (k + 1) % m;
+      w[next] = smaller(w[next], w[k] + a2 * ds(k));
+    }
+    for (std::size_t step = 0; step < m; ++step) {
+      std::size_t const k = (first + 2 * m - 1 - step) % m;
+      w[k] = smaller(w[k], w[(k + 1) % m] + d2 * ds(k));
+    }
+    w[m] = w[0];
+  } else {
+    T const start = start_speed * start_speed;
+    T const end = end_speed * end_speed;
+    for (std::size_t k = 0; k < 2; ++k) {
+      T const want = k == 0 ? start : end;
+      T const cap = k == 0 ? w[0] : w[m];
+      if (want > cap * (T(1) + T(1e-12))) {
+        return ProfileRefusal<T>{k, 1, std::sqrt(cap)};  // which limit: the caller says
+      }
+    }
+    w[0] = start;
+    w[m] = end;
+    for (std::size_t j = 0; j < m; ++j) {
+      w[j + 1] = smaller(w[j + 1], w[j] + a2 * ds(j));
+    }
+    for (std::size_t j = m; j-- > 0;) {
+      w[j] = smaller(w[j], w[j + 1] + d2 * ds(j));
+    }
+    for (std::size_t k = 0; k < 2; ++k) {
+      T const want = k == 0 ? start : end;
+      T const got = k == 0 ? w[0] : w[m];
+      if (got < want * (T(1) - T(1e-9))) {
+        return ProfileRefusal<T>{k, 2, std::sqrt(got)};
+      }
+    }
+  }
+  pieces.clear();
+  pieces.reserve(2 * m + 8);
+  T t = T(0);
+  auto const add = [&](T s0, T s1, T v0sq, T v1sq) {
+    if (!(s1 > s0)) {
+      return;
+    }
+    T const v0 = std::sqrt(larger(v0sq, T(0)));
+    T const v1 = std::sqrt(larger(v1sq, T(0)));
+    T const dt = T(2) * (s1 - s0) / (v0 + v1);
+    T const a = (v1 - v0) / dt;
+    if (!pieces.empty() && pieces.back().a0 == a && pieces.back().s1 == s0) {
+      pieces.back().t1 = t + dt;  // the same acceleration goes on
+      pieces.back().s1 = s1;
+    } else {
+      pieces.push_back({t, t + dt, s0, s1, v0, a, T(0)});
+    }
+    t += dt;
+  };
+  for (std::size_t j = 0; j < m; ++j) {
+    EnvelopeInterval<T> const& in = grid[j];
+    std::array<T, 2> const c = caps(j);
+    T const length = in.s1 - in.s0;
+    // Lines value(u) = start + slope u, u the distance from in.s0.
+    std::array<std::pair<T, T>, 3> const lines{
+        std::pair{w[j], a2}, std::pair{w[j + 1] + d2 * length, -d2},
+        std::pair{c[0], length > T(0) ? (c[1] - c[0]) / length : T(0)}};
+    auto const value = [&](std::size_t l, T u) { return lines[l].first + lines[l].second * u; };
+    std::array<T, 5> cut{T(0), length, length, length, length};
+    std::size_t cuts = 1;
+    for (std::size_t p = 0; p < 3; ++p) {
+      for (std::size_t q = p + 1; q < 3; ++q) {
+        T const dslope = lines[p].second - lines[q].second;
+        if (dslope != T(0)) {
+          T const u = (lines[q].first - lines[p].first) / dslope;
+          if (u > T(0) && u < length) {
+            cut[cuts++] = u;
+          }
+        }
+      }
+    }
+    cut[cuts++] = length;
+    for (std::size_t k = 1; k < cuts; ++k) {  // at most five: by insertion
+      for (std::size_t b = k; b > 0 && cut[b] < cut[b - 1]; --b) {
+        std::swap(cut[b], cut[b - 1]);
+      }
+    }
+    for (std::size_t k = 0; k + 1 < cuts; ++k) {
+      T const u0 = cut[k];
+      T const u1 = cut[k + 1];
+      if (!(u1 > u0)) {
+        continue;
+      }
+      T const mid = (u0 + u1) / T(2);
+      std::size_t best = 0;
+      for (std::size_t l = 1; l < 3; ++l) {
+        if (value(l, mid) < value(best, mid)) {
+          best = l;
+        }
+      }
+      add(in.s0 + u0, k + 2 == cuts ? in.s1 : in.s0 + u1, value(best, u0),
+          k + 2 == cuts ? w[j + 1] : value(best, u1));
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+CRSPLINE_NAMESPACE_END

@@ -1,0 +1,229 @@
+/// @file
+/// @brief The speed envelope of a path, one segment at a time: arc-length
+/// intervals, each with a speed cap whose square is linear in arc length, and
+/// the map from arc length back to the segment's parameter.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+
+#include "../concepts.hpp"
+#include "../config.hpp"
+#include "algorithm.hpp"
+#include "memory.hpp"
+#include "differential.hpp"
+#include "vec_math.hpp"
+
+CRSPLINE_NAMESPACE_BEGIN
+namespace detail {
+
+// One interval of the envelope. The cap squared runs linearly from c0 at s0
+// to c1 at s1. The interval is the piece [u0, u1] of segment `segment`'s unit
+// parameter; du and ddu are du/ds and d^2u/ds^2 at both ends, for the quintic
+// Hermite guess of u(s) that one Newton step then makes exact.
+template <scalar T>
+struct EnvelopeInterval {
+  T s0, s1;
+  T c0, c1;
+  T u0, u1;
+  T du0, du1;
+  T ddu0, ddu1;
+  std::uint32_t segment;
+};
+
+// A segment's power form a0 + a1 u + a2 u^2 + a3 u^3 on u in [0, 1], with its
+// derivatives.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct SegmentCubic {
+  using V = glm::vec<L, T, Q>;
+  std::array<V, 4> a;
+  [[nodiscard]] V position(T u) const noexcept { return a[0] + u * (a[1] + u * (a[2] + u * a[3])); }
+  [[nodiscard]] V first(T u) const noexcept { return a[1] + u * (T(2) * a[2] + u * (T(3) * a[3])); }
+  [[nodiscard]] V second(T u) const noexcept { return T(2) * a[2] + u * (T(6) * a[3]); }
+  [[nodiscard]] T speed(T u) const noexcept {
+    V const d = first(u);
+    return std::sqrt(glm::dot(d, d));
+  }
+  // The length of [u0, u1] by 4-point Gauss-Legendre (exact for degree 7),
+  // for pieces of the envelope's intervals, on which the speed is smooth.
+  [[nodiscard]] T length(T u0, T u1) const noexcept {
+    constexpr T x0 = T(0.3399810435848562648026658);
+    constexpr T x1 = T(0.8611363115940525752239465);
+    constexpr T w0 = T(0.6521451548625461426269361);
+    constexpr T w1 = T(0.3478548451374538573730639);
+    T const mid = T(0.5) * (u0 + u1);
+    T const half = T(0.5) * (u1 - u0);
+    return half * (w0 * (speed(mid - half * x0) + speed(mid + half * x0)) +
+                   w1 * (speed(mid - half * x1) + speed(mid + half * x1)));
+  }
+};
+
+// The SegmentCubic of a GLM vector type.
+template <typename V>
+struct cubic_of;
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct cubic_of<glm::vec<L, T, Q>> {
+  using type = SegmentCubic<L, T, Q>;
+};
+
+// What the envelope samples at one parameter: the cap squared, the speed
+// |c'(u)| and c' . c'' (for d^2u/ds^2).
+template <scalar T>
+struct EnvelopeSample {
+  T cap, speed, along;
+};
+
+// Splits segment j into intervals on which the chord of the cap squared
+// g(s) = min(top, lateral / kappa(s)) rises above g, or sags below it, by at
+// most 1e-2 of g at five samples, and Simpson's rule on the whole agrees
+// with Simpson on the length to 1e-8 of the length (which is Boole's rule): 8 equal pieces first, each halved
+// down to 1/512 of the segment. The length reuse the three samples their
+// parent already took. The cap of an interval is that chord lowered by the
+// most it rises above g, and g itself is taken 1e-4 below the lateral limit,
+// for what lies between the samples. Appends to out, starting at distance at;
+// returns the distance at the segment's end.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lateral, T at,
+                   LargeBuffer<EnvelopeInterval<T>>& out) {
+  using V = glm::vec<L, T, Q>;
+  T const margin = lateral * T(0.9999);
+  // kappa = |d1 x d2| / |d1|^3, with |d1 x d2|^2 = |d1|^2 |d2|^2 - (d1 . d2)^2
+  // (nearly parallel d1 and d2 round it to zero or below: straight, no cap).
+  auto const sample = [&](T u) {
+    V const d1 = c.first(u);
+    V const d2 = c.second(u);
+    T const v2 = glm::dot(d1, d1);
+    T const along = glm::dot(d1, d2);
+    T const cross2 = v2 * glm::dot(d2, d2) - along * along;
+    T const v = std::sqrt(v2);
+    T g = top;
+    if (cross2 > T(0)) {
+      T const lateral_cap = margin * (v2 * v) / std::sqrt(cross2);
+      g = lateral_cap < top ? lateral_cap : top;
+    }
+    return EnvelopeSample<T>{g, v, along};
+  };
+  constexpr int start = 4;
+  constexpr T smallest = T(1) / T(512);
+  // Depth-first over each start piece, earlier length first; the samples of a
+  // pending piece are kept beside its ends.
+  struct Pending {
+    T u0, u1;
+    std::array<EnvelopeSample<T>, 5> q;
+  };
+  std::array<Pending, 16> stack{};  // depth <= log2(512 / 8) + 1 per start piece
+  EnvelopeSample<T> left = sample(T(0));
+  for (int k = 0; k < start; ++k) {
+    T const u0 = T(k) / T(start);
+    T const u1 = k + 1 == start ? T(1) : T(k + 1) / T(start);
+    std::size_t depth = 0;
+    Pending& first = stack[depth++];
+    first.u0 = u0;
+    first.u1 = u1;
+    first.q[0] = left;
+    for (std::size_t i = 1; i < 5; ++i) {
+      first.q[i] = sample(u0 + (u1 - u0) * (T(i) / T(4)));
+    }
+    left = first.q[4];
+    while (depth > 0) {
+      Pending const p = stack[--depth];
+      std::array<EnvelopeSample<T>, 5> const& q = p.q;
+      T const h = p.u1 - p.u0;
+      // Distances at the samples: Simpson on each half, the quarters by the
+      // trapezoid corrected to the length.
+      T const half0 = (q[0].speed + T(4) * q[1].speed + q[2].speed) / T(12);
+      T const half1 = (q[2].speed + T(4) * q[3].speed + q[4].speed) / T(12);
+      std::array<T, 5> r{};
+      T const quarter0 = q[0].speed + T(2) * q[1].speed + q[2].speed;
+      T const quarter1 = q[2].speed + T(2) * q[3].speed + q[4].speed;
+      r[1] = quarter0 > T(0) ? half0 * (q[0].speed + q[1].speed) / quarter0 : T(0);
+      r[2] = half0;
+      r[3] = half0 + (quarter1 > T(0) ? half1 * (q[2].speed + q[3].speed) / quarter1 : T(0));
+      r[4] = half0 + half1;
+      T lowest = smaller(q[0].cap, q[4].cap);
+      T rise = T(0);  // how far the chord rises above g (the cap must not)
+      T sag = T(0);   // how far it sags below g (time lost)
+      for (std::size_t i = 1; i < 4; ++i) {
+        T const f = r[4] > T(0) ? r[i] / r[4] : T(i) / T(4);
+        T const chord = q[0].cap + (q[4].cap - q[0].cap) * f;
+        rise = larger(rise, chord - q[i].cap);
+        sag = larger(sag, q[i].cap - chord);
+        lowest = smaller(lowest, q[i].cap);
+      }
+      T const mid = p.u0 + h / T(2);
+      bool const splits = h > smallest * T(1.5);
+      bool rough = larger(rise, sag) > T(2e-2) * lowest;
+      T length = T(0);
+      if (!rough || !splits) {
+        // 4-point Gauss-Legendre against Boole's rule on the samples (exact
+        // to degree 7 and 5): where they agree to 1e-10, Gauss-Legendre is
+        // better still.
+        length = c.length(p.u0, p.u1);
+        T const boole = (T(7) * (q[0].speed + q[4].speed) + T(32) * (q[1].speed + q[3].speed) +
+                         T(12) * q[2].speed) *
+                        (h / T(90));
+        rough = std::fabs(length - boole) > T(1e-9) * length;
+      }
+      if (rough && splits) {
+        Pending& later = stack[depth++];
+        later.u0 = mid;
+        later.u1 = p.u1;
+        later.q = {q[2], sample(mid + h / T(8)), q[3], sample(mid + T(3) * h / T(8)), q[4]};
+        Pending& earlier = stack[depth++];
+        earlier.u0 = p.u0;
+        earlier.u1 = mid;
+        earlier.q = {q[0], sample(p.u0 + h / T(8)), q[1], sample(p.u0 + T(3) * h / T(8)), q[2]};
+        continue;
+      }
+      if (!(length > T(0))) {
+        continue;  // a held key or a point: nothing to move along
+      }
+      auto const du = [](EnvelopeSample<T> const& e) { return T(1) / e.speed; };
+      auto const ddu = [](EnvelopeSample<T> const& e) {
+        T const v2 = e.speed * e.speed;
+        return -e.along / (v2 * v2);
+      };
+      out.push_back({at, at + length, larger(q[0].cap - rise, T(0)), larger(q[4].cap - rise, T(0)),
+                     p.u0, p.u1, du(q[0]), du(q[4]), ddu(q[0]), ddu(q[4]), j});
+      at += length;
+    }
+  }
+  return at;
+}
+
+// u(s) in interval e: the quintic Hermite guess from both ends' u, du/ds and
+// d^2u/ds^2, then one Newton step on the exact length from u0.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T envelope_parameter(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c,
+                                   T s) noexcept {
+  T const h = e.s1 - e.s0;
+  T const x = clamp((s - e.s0) / h, T(0), T(1));
+  T const y = T(1) - x;
+  // The quintic Hermite basis on [0, 1] with its slopes and curvatures
+  // scaled by h and h^2.
+  T const x2 = x * x;
+  T const y2 = y * y;
+  T const x3 = x2 * x;
+  T const y3 = y2 * y;
+  T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
+  T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
+  T const h10 = y3 * x * (T(1) + T(3) * x);
+  T const h11 = -x3 * y * (T(1) + T(3) * y);
+  T const h20 = T(0.5) * y3 * x2;
+  T const h21 = T(0.5) * x3 * y2;
+  T u = h00 * e.u0 + h01 * e.u1 + h * (h10 * e.du0 + h11 * e.du1) +
+        (h * h) * (h20 * e.ddu0 + h21 * e.ddu1);
+  u = clamp(u, e.u0, e.u1);
+  T const speed = c.speed(u);
+  if (speed > T(0)) {
+    u = clamp(u - (c.length(e.u0, u) - (s - e.s0)) / speed, e.u0, e.u1);
+  }
+  return u;
+}
+
+}  // namespace detail
+CRSPLINE_NAMESPACE_END
