@@ -63,6 +63,7 @@ target_sources(
             include/crspline/detail/kochanek_bartels.hpp
             include/crspline/detail/local_edit.hpp
             include/crspline/detail/memory.hpp
+            include/crspline/detail/motion_profile.hpp
             include/crspline/detail/pchip.hpp
             include/crspline/detail/platform.hpp
             include/crspline/detail/piecewise_hermite.hpp
@@ -72,6 +73,7 @@ target_sources(
             include/crspline/detail/quadrature.hpp
             include/crspline/detail/scaling.hpp
             include/crspline/detail/smoothing_spline.hpp
+            include/crspline/detail/speed_envelope.hpp
             include/crspline/detail/segment_boxes.hpp
             include/crspline/detail/segment_lookup.hpp
             include/crspline/detail/validation.hpp
