@@ -70,6 +70,27 @@ struct cubic_of<glm::vec<L, T, Q>> {
   using type = SegmentCubic<L, T, Q>;
 };
 
+// u at the fraction x of interval e's length: the quintic Hermite
+// interpolant of both ends' u, du/ds and d^2u/ds^2.
+template <scalar T>
+[[nodiscard]] T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
+  T const h = e.s1 - e.s0;
+  T const y = T(1) - x;
+  T const x2 = x * x;
+  T const y2 = y * y;
+  T const x3 = x2 * x;
+  T const y3 = y2 * y;
+  T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
+  T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
+  T const h10 = y3 * x * (T(1) + T(3) * x);
+  T const h11 = -x3 * y * (T(1) + T(3) * y);
+  T const h20 = T(0.5) * y3 * x2;
+  T const h21 = T(0.5) * x3 * y2;
+  return clamp(h00 * e.u0 + h01 * e.u1 + h * (h10 * e.du0 + h11 * e.du1) +
+                   (h * h) * (h20 * e.ddu0 + h21 * e.ddu1),
+               e.u0, e.u1);
+}
+
 // What the envelope samples at one parameter: the cap squared, the speed
 // |c'(u)| and c' . c'' (for d^2u/ds^2).
 template <scalar T>
@@ -77,15 +98,18 @@ struct EnvelopeSample {
   T cap, speed, along;
 };
 
-// Splits segment j into intervals on which the chord of the cap squared
-// g(s) = min(top, lateral / kappa(s)) rises above g, or sags below it, by at
-// most 1e-2 of g at five samples, and Simpson's rule on the whole agrees
-// with Simpson on the length to 1e-8 of the length (which is Boole's rule): 8 equal pieces first, each halved
-// down to 1/512 of the segment. The length reuse the three samples their
-// parent already took. The cap of an interval is that chord lowered by the
-// most it rises above g, and g itself is taken 1e-4 below the lateral limit,
-// for what lies between the samples. Appends to out, starting at distance at;
-// returns the distance at the segment's end.
+// Splits segment j into intervals on which
+// - the chord of the cap squared g(s) = min(top, lateral / kappa(s)) rises
+//   above g, or sags below it, by at most 2e-2 of g at five samples;
+// - 4-point Gauss-Legendre (the length) agrees with Boole's rule on the
+//   samples to 1e-9 of the length;
+// - the quintic map from distance to parameter (quintic_guess) is within
+//   1e-6 of the interval's parameter span at its middle.
+// Four equal pieces first, each halved down to 1/512 of the segment; the
+// halves reuse the three samples their parent took. The cap of an interval
+// is that chord lowered by the most it rises above g, and g itself is taken
+// 1e-4 below the lateral limit, for what lies between the samples. Appends
+// to out, starting at distance at; returns the distance at the segment's end.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lateral, T at,
                    LargeBuffer<EnvelopeInterval<T>>& out) {
@@ -160,13 +184,28 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
       T length = T(0);
       if (!rough || !splits) {
         // 4-point Gauss-Legendre against Boole's rule on the samples (exact
-        // to degree 7 and 5): where they agree to 1e-10, Gauss-Legendre is
+        // to degree 7 and 5): where they agree to 1e-9, Gauss-Legendre is
         // better still.
         length = c.length(p.u0, p.u1);
         T const boole = (T(7) * (q[0].speed + q[4].speed) + T(32) * (q[1].speed + q[3].speed) +
                          T(12) * q[2].speed) *
                         (h / T(90));
         rough = std::fabs(length - boole) > T(1e-9) * length;
+      }
+      auto const du = [](EnvelopeSample<T> const& e) { return T(1) / e.speed; };
+      auto const ddu = [](EnvelopeSample<T> const& e) {
+        T const v2 = e.speed * e.speed;
+        return -e.along / (v2 * v2);
+      };
+      EnvelopeInterval<T> const made{at,           at + length, larger(q[0].cap - rise, T(0)),
+                                     larger(q[4].cap - rise, T(0)),
+                                     p.u0,         p.u1,        du(q[0]),
+                                     du(q[4]),     ddu(q[0]),   ddu(q[4]),
+                                     j};
+      if (!rough && length > T(0)) {
+        // The map's guess at the middle parameter, from its distance.
+        T const half = c.length(p.u0, mid);
+        rough = std::fabs(quintic_guess(made, half / length) - mid) > T(1e-6) * h;  // see envelope_parameter
       }
       if (rough && splits) {
         Pending& later = stack[depth++];
@@ -182,45 +221,33 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
       if (!(length > T(0))) {
         continue;  // a held key or a point: nothing to move along
       }
-      auto const du = [](EnvelopeSample<T> const& e) { return T(1) / e.speed; };
-      auto const ddu = [](EnvelopeSample<T> const& e) {
-        T const v2 = e.speed * e.speed;
-        return -e.along / (v2 * v2);
-      };
-      out.push_back({at, at + length, larger(q[0].cap - rise, T(0)), larger(q[4].cap - rise, T(0)),
-                     p.u0, p.u1, du(q[0]), du(q[4]), ddu(q[0]), ddu(q[4]), j});
+      out.push_back(made);
       at += length;
     }
   }
   return at;
 }
 
-// u(s) in interval e: the quintic Hermite guess from both ends' u, du/ds and
-// d^2u/ds^2, then one Newton step on the exact length from u0.
+// u(s) in interval e: the quintic guess, then Newton steps on the exact
+// length from u0. The envelope made the guess good to 1e-6 of the interval
+// at its middle, so one step is exact to rounding; a second one follows
+// where the first moved u further than that.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T envelope_parameter(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c,
                                    T s) noexcept {
-  T const h = e.s1 - e.s0;
-  T const x = clamp((s - e.s0) / h, T(0), T(1));
-  T const y = T(1) - x;
-  // The quintic Hermite basis on [0, 1] with its slopes and curvatures
-  // scaled by h and h^2.
-  T const x2 = x * x;
-  T const y2 = y * y;
-  T const x3 = x2 * x;
-  T const y3 = y2 * y;
-  T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
-  T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
-  T const h10 = y3 * x * (T(1) + T(3) * x);
-  T const h11 = -x3 * y * (T(1) + T(3) * y);
-  T const h20 = T(0.5) * y3 * x2;
-  T const h21 = T(0.5) * x3 * y2;
-  T u = h00 * e.u0 + h01 * e.u1 + h * (h10 * e.du0 + h11 * e.du1) +
-        (h * h) * (h20 * e.ddu0 + h21 * e.ddu1);
-  u = clamp(u, e.u0, e.u1);
-  T const speed = c.speed(u);
-  if (speed > T(0)) {
-    u = clamp(u - (c.length(e.u0, u) - (s - e.s0)) / speed, e.u0, e.u1);
+  T u = quintic_guess(e, clamp((s - e.s0) / (e.s1 - e.s0), T(0), T(1)));
+  T const d = s - e.s0;
+  for (int step = 0; step < 2; ++step) {
+    T const speed = c.speed(u);
+    if (!(speed > T(0))) {
+      break;
+    }
+    T const next = clamp(u - (c.length(e.u0, u) - d) / speed, e.u0, e.u1);
+    bool const settled = std::fabs(next - u) <= T(1e-6) * (e.u1 - e.u0);
+    u = next;
+    if (settled) {
+      break;
+    }
   }
   return u;
 }
