@@ -114,12 +114,49 @@ void check_limits_and_queries(TimedPath<Curve> const& path, MotionLimits<double>
       double const slope = (path.distance_at(t + h) - path.distance_at(t - h)) / (2 * h);
       CHECK(std::fabs(slope - st.speed) <= 1e-4 * (1 + st.speed));
       CHECK(std::fabs(glm::length(st.velocity) - st.speed) <= 1e-9 * (1 + st.speed));
+      // d v / d t is the acceleration, away from the pieces' ends.
+      double const dv = (path.state(t + h).speed - path.state(t - h).speed) / (2 * h);
+      double const a0 = path.state(t - h).acceleration;
+      double const a1 = path.state(t + h).acceleration;
+      if (std::fabs(a1 - a0) < 1e-9 && st.speed > 1e-3) {
+        CHECK(std::fabs(dv - st.acceleration) <= 1e-4 * (1 + std::fabs(st.acceleration)));
+      }
     }
   }
   INFO("largest v^2 kappa / lateral limit: " << worst_lateral);
   CHECK(worst_lateral <= 1 + 1e-3);
   CHECK(path.distance_at(T) == m.length());
   CHECK(path.distance_at(0) == 0);
+}
+
+// The jerk-free optimum's mean |d a / d t|: the total variation of its
+// acceleration (its jumps) over its duration.
+double mean_jerk(TimedPath<Curve> const& path) {
+  constexpr int samples = 200000;
+  double total = 0;
+  double last = path.state(0).acceleration;
+  for (int i = 1; i <= samples; ++i) {
+    double const a = path.state(path.duration() * i / samples).acceleration;
+    total += std::fabs(a - last);
+    last = a;
+  }
+  return total / path.duration();
+}
+
+// Under a jerk limit the acceleration changes by at most jerk dt between
+// any two samples dt apart (which also makes it continuous).
+void check_jerk(TimedPath<Curve> const& path, double jerk) {
+  constexpr int samples = 100000;
+  double const dt = path.duration() / samples;
+  double worst = 0;
+  double last = path.state(0).acceleration;
+  for (int i = 1; i <= samples; ++i) {
+    double const a = path.state(dt * i).acceleration;
+    worst = std::max(worst, std::fabs(a - last) / (jerk * dt));
+    last = a;
+  }
+  INFO("largest |d a / d t| / jerk limit: " << worst);
+  CHECK(worst <= 1 + 1e-3);
 }
 
 }  // namespace
@@ -157,6 +194,61 @@ TEST_CASE("TimedPath laps a closed curve periodically, within 0.2% of the refere
     CHECK(path.state(0).speed > 0);
     check_limits_and_queries(path, limits);
   }
+}
+
+TEST_CASE("TimedPath under a jerk limit: continuous acceleration, never faster than without, "
+          "at most 1.25x it",
+          "[timing][jerk]") {
+  std::mt19937 rng(53);
+  for (int c = 0; c < 4; ++c) {
+    bool const closed = c >= 2;
+    Measured<Curve> const m(random_curve(rng, 10, closed));
+    MotionLimits<double> limits{
+        .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5};
+    Boundary<double> const ends{.start_speed = c == 1 ? 0.5 : 0.0, .periodic = closed};
+    TimedPath const free(m, limits, ends);
+    double const reference = reference_duration(m, limits, ends);
+    // The issue's condition: at least twice the jerk-free optimum's mean
+    // |d a / d t| and at least acceleration^2 / speed.
+    double const least = std::max(2 * mean_jerk(free), limits.acceleration * limits.acceleration /
+                                                           limits.speed);
+    for (double const factor : {1.0, 3.0}) {
+      limits.jerk = least * factor;
+      TimedPath const path(m, limits, ends);
+      INFO("curve " << c << ", jerk " << limits.jerk << ": duration " << path.duration()
+                    << ", jerk-free " << free.duration() << ", reference " << reference);
+      CHECK(path.duration() >= reference * (1 - 2e-3));
+      CHECK(path.duration() >= free.duration());
+      CHECK(path.duration() <= 1.25 * reference);
+      if (!closed) {
+        CHECK(std::fabs(path.state(0).speed - ends.start_speed) <= 1e-9);
+        // A jerk-limited motion starts and ends without acceleration.
+        CHECK(std::fabs(path.state(0).acceleration) <= 1e-9);
+        CHECK(std::fabs(path.state(path.duration()).acceleration) <= 1e-9);
+      } else {
+        CHECK(std::fabs(path.state(0).acceleration - path.state(path.duration()).acceleration) <=
+              1e-6);
+        CHECK(std::fabs(path.state(0).speed - path.state(path.duration()).speed) <= 1e-9);
+      }
+      check_jerk(path, limits.jerk);
+      check_limits_and_queries(path, limits);
+    }
+  }
+}
+
+TEST_CASE("TimedPath: a jerk-limited straight line from rest to rest adds (a + d) / jerk",
+          "[timing][jerk]") {
+  // Straight, long enough to reach the speed limit: the jerk-free motion
+  // takes L / v + v / (2 a) + v / (2 d); an optimal jerk-limited one adds
+  // a / j + d / j (each ramp costs half its time twice), as does the moving
+  // average of width (a + d) / j.
+  std::vector<glm::dvec3> const line{{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 0, 0}};
+  Measured<Curve> const m{Curve(line)};
+  MotionLimits<double> const limits{.speed = 4, .acceleration = 2, .deceleration = 1, .jerk = 3};
+  TimedPath const path(m, limits);
+  double const free = 30.0 / 4 + 4.0 / (2 * 2) + 4.0 / (2 * 1);
+  CHECK(std::fabs(path.duration() - (free + (2.0 + 1.0) / 3)) <= 1e-9 * free);
+  check_jerk(path, limits.jerk);
 }
 
 TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
@@ -204,9 +296,19 @@ TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the
   CHECK(refused(l, {}));
   CHECK(crspline::test::contains(error.message(), "limits.lateral_acceleration = 0"));
   l = good;
-  l.jerk = 5;
+  l.jerk = 0;
   CHECK(refused(l, {}));
-  CHECK(error.code == crspline::ErrorCode::jerk_limit_not_supported);
+  CHECK(crspline::test::contains(error.message(), "limits.jerk = 0 must be positive"));
+  // Under a jerk limit of 0.01 the motion would have to cruise at its start
+  // speed for 100 s (half of (1 + 1) / 0.01) before accelerating: the path
+  // is 3.3 long.
+  l = good;
+  l.jerk = 0.01;
+  CHECK(refused(l, {.start_speed = 0.4}));
+  CHECK(error.code == crspline::ErrorCode::boundary_speed_too_high);
+  CHECK(crspline::test::contains(error.message(),
+                                 "boundary.start_speed = 0.4: under limits.jerk the motion starts "
+                                 "with no acceleration"));
   CHECK(refused(good, {.start_speed = -1}));
   CHECK(crspline::test::contains(error.message(), "boundary.start_speed = -1"));
   // The path bends at its start: the lateral limit allows 0.5 there, the speed limit 2.

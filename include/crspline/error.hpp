@@ -66,9 +66,11 @@ enum class ErrorCode {
                                  ///< not finite
   boundary_speed_too_high,       ///< `TimedPath`: start (0) or end (1) speed above upper, what
                                  ///< count allows: 0 the speed limit, 1 the lateral limit at the
-                                 ///< path's curvature there, 2 braking or accelerating in time
+                                 ///< path's curvature there, 2 braking or accelerating in time,
+                                 ///< 3 a jerk-limited start or end at that speed
   path_too_short,                ///< `TimedPath`: the path's length (value) is zero
-  jerk_limit_not_supported,      ///< `TimedPath`: a finite jerk limit (not built yet)
+  jerk_limit_not_met,            ///< `TimedPath`: no jerk-limited motion (limits.jerk, the
+                                 ///< value) keeps the lateral limit after 200 rounds
   periodic_on_open_path,         ///< `TimedPath`: boundary.periodic on a curve that is not closed
   weight_count_mismatch,         ///< `smoothing_spline`: not one weight per point
   weight_not_valid,              ///< `smoothing_spline`: weight index (value) is negative or
@@ -220,6 +222,15 @@ struct CurveError {
                       prefix, index == 0 ? "start_speed" : "end_speed", value);
         break;
       case ErrorCode::boundary_speed_too_high:
+        if (count == 3) {
+          std::snprintf(buffer, sizeof buffer,
+                        "%sboundary.%s = %g: under limits.jerk the motion %s with no "
+                        "acceleration, and the path's limits there leave no time to cruise at "
+                        "that speed for half a jerk window",
+                        prefix, index == 0 ? "start_speed" : "end_speed", value,
+                        index == 0 ? "starts" : "ends");
+          break;
+        }
         std::snprintf(buffer, sizeof buffer,
                       "%sboundary.%s = %g is %g above the %g that %s allows at that end", prefix,
                       index == 0 ? "start_speed" : "end_speed", value, value - upper, upper,
@@ -239,9 +250,10 @@ struct CurveError {
                       "start and end speeds instead)",
                       prefix);
         break;
-      case ErrorCode::jerk_limit_not_supported:
+      case ErrorCode::jerk_limit_not_met:
         std::snprintf(buffer, sizeof buffer,
-                      "%slimits.jerk = %g: jerk limits are not built yet; leave it infinite",
+                      "%slimits.jerk = %g: no jerk-limited motion below the path's lateral "
+                      "limit was found (raise limits.jerk or lower the other limits)",
                       prefix, value);
         break;
       case ErrorCode::channel_value_not_finite:

@@ -18,6 +18,7 @@
 #include "concepts.hpp"
 #include "config.hpp"
 #include "detail/algorithm.hpp"
+#include "detail/jerk_smoothing.hpp"
 #include "detail/motion_profile.hpp"
 #include "detail/speed_envelope.hpp"
 #include "error.hpp"
@@ -41,8 +42,8 @@ struct MotionLimits {
   /// @brief The largest lateral (centripetal) acceleration v^2 kappa: positive,
   /// infinity for none (the default).
   T lateral_acceleration = std::numeric_limits<T>::infinity();
-  /// @brief The largest tangential jerk: positive, infinity for none (the
-  /// default). Finite jerk limits are not built yet and are refused.
+  /// @brief The largest tangential jerk d a_t / dt: positive, infinity for
+  /// none (the default). With a finite jerk the acceleration is continuous.
   T jerk = std::numeric_limits<T>::infinity();
 };
 
@@ -315,9 +316,6 @@ class TimedPath {
         return refuse({ErrorCode::limit_not_valid, 3 + k, 0, static_cast<double>(optional[k])});
       }
     }
-    if (std::isfinite(l.jerk)) {
-      return refuse({ErrorCode::jerk_limit_not_supported, 4, 0, static_cast<double>(l.jerk)});
-    }
     T const ends[2] = {b.start_speed, b.end_speed};
     for (std::size_t k = 0; k < 2; ++k) {
       if (!(ends[k] >= T(0)) || !std::isfinite(ends[k])) {
@@ -366,22 +364,157 @@ class TimedPath {
     if (grid_.empty()) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
     }
+    interval_index_.build(grid_.size(), T(0), grid_.back().s1, interval_start());
     detail::LargeBuffer<T> w;
     detail::LargeBuffer<Piece> pieces;
-    if (auto const no = detail::fastest_profile<T>(grid_, {}, limits.acceleration,
+    auto const refused = [&](detail::ProfileRefusal<T> const& no) {
+      T const speed = no.end == 0 ? boundary.start_speed : boundary.end_speed;
+      return refuse(no.count == 2 ? too_slow(no.end, speed, no.upper)
+                                  : too_fast(no.end, speed, no.upper, limits));
+    };
+    if (auto const no = detail::fastest_profile<T>(grid_, {}, {}, limits.acceleration,
                                                    limits.deceleration, boundary.start_speed,
                                                    boundary.end_speed, boundary.periodic, w,
                                                    pieces)) {
-      T const speed = no->end == 0 ? boundary.start_speed : boundary.end_speed;
-      return refuse(no->count == 2 ? too_slow(no->end, speed, no->upper)
-                                   : too_fast(no->end, speed, no->upper, limits));
+      return refused(*no);
     }
     if (pieces.empty() || !std::isfinite(pieces.back().t1)) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
     }
+    if (std::isfinite(limits.jerk)) {
+      if (auto e = limit_jerk(limits, boundary, w, pieces)) {
+        return e;
+      }
+    }
     pieces_ = std::move(pieces);
     index();
     return std::nullopt;
+  }
+
+  // The jerk-limited motion: the moving average of the fastest profile over
+  // a window of (acceleration + deceleration) / jerk seconds
+  // (detail::smooth_profile), which keeps the speed and acceleration limits
+  // and holds the jerk limit. The average can run above the envelope where
+  // the profile turns from braking to accelerating (it averages a V): there
+  // the caps under the profile are lowered by 1.1 times the excess, across
+  // the window's reach, and the profile made again, until the average keeps
+  // every cap. At an open end with a moving boundary speed, the profile
+  // cruises at that speed for half a window, so that the average starts (or
+  // ends) at that speed with no acceleration. Replaces pieces with the
+  // average's; the first profile, in pieces, is the jerk-free optimum.
+  [[nodiscard]] std::optional<CurveError> limit_jerk(MotionLimits<T> const& limits,
+                                                     Boundary<T> const& boundary,
+                                                     detail::LargeBuffer<T>& w,
+                                                     detail::LargeBuffer<Piece>& pieces) {
+    T const window = (limits.acceleration + limits.deceleration) / limits.jerk;
+    T const total = grid_.back().s1;
+    bool const periodic = boundary.periodic;
+    std::size_t const m = grid_.size();
+    detail::LargeBuffer<T> lower(m, T(0));
+    detail::LargeBuffer<T> ceiling;
+    auto const cruise = [&](T speed, T from, T to) {
+      ceiling.resize(m, std::numeric_limits<T>::infinity());
+      for (std::size_t i = interval_index_.find(from, interval_start()); i < m; ++i) {
+        if (grid_[i].s0 > to) {
+          break;
+        }
+        ceiling[i] = speed;
+      }
+    };
+    if (!periodic) {
+      T const reach0 = boundary.start_speed * window / T(2);
+      T const reach1 = boundary.end_speed * window / T(2);
+      if (boundary.start_speed > T(0)) {
+        cruise(boundary.start_speed, T(0), reach0);
+      }
+      if (boundary.end_speed > T(0)) {
+        cruise(boundary.end_speed, total - reach1, total);
+      }
+    }
+    detail::LargeBuffer<T> raise(m, T(0));
+    detail::LargeBuffer<Piece> smooth;
+    // The jerk-free optimum in pieces serves the first round, unless it
+    // must cruise at an end.
+    bool first = periodic || (boundary.start_speed == T(0) && boundary.end_speed == T(0));
+    for (int round = 0; round < 200; ++round) {
+      if (!first) {
+        if (auto const no = detail::fastest_profile<T>(grid_, lower, ceiling, limits.acceleration,
+                                                       limits.deceleration, boundary.start_speed,
+                                                       boundary.end_speed, periodic, w, pieces)) {
+          return refuse(jerk_refusal(no->end, boundary));
+        }
+      }
+      first = false;
+      detail::ExtendedProfile<T> const profile(pieces, periodic, total);
+      typename detail::ExtendedProfile<T>::W start = 0;
+      if (!std::isfinite(pieces.back().t1) ||
+          !detail::smooth_profile<T>(profile, pieces, window, periodic, boundary.start_speed,
+                                     boundary.end_speed, total, smooth, start)) {
+        return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+      }
+      if (!periodic) {
+        for (std::size_t end = 0; end < 2; ++end) {
+          T const want = end == 0 ? boundary.start_speed : boundary.end_speed;
+          Piece const& p = end == 0 ? smooth.front() : smooth.back();
+          T const got = end == 0 ? p.v0 : p.speed(p.t1 - p.t0);
+          if (std::fabs(got - want) > T(1e-6) * (T(1) + want)) {
+            return refuse(jerk_refusal(end, boundary));
+          }
+        }
+      }
+      // Lower the caps the window reaches, by 1.1 times the excess (more
+      // each round after the tenth, so that it always ends).
+      T const gain = T(1.1) * (round < 10 ? T(1) : T(1) + T(round - 10) / T(10));
+      for (T& r : raise) {
+        r = T(0);
+      }
+      std::size_t const over = detail::cap_excess<T>(grid_, smooth, periodic, [&](T t, T excess) {
+        auto const a = profile.at(start + t - window / T(2));
+        auto const b = profile.at(start + t + window / T(2));
+        lower_reach(static_cast<T>(a.s), static_cast<T>(b.s), gain * excess, raise);
+      });
+      if (over == 0) {
+        pieces = std::move(smooth);
+        return std::nullopt;
+      }
+      // At most half the cap's speed a round: a cap never reaches zero.
+      for (std::size_t i = 0; i < m; ++i) {
+        T const left = std::sqrt(detail::smaller(grid_[i].c0, grid_[i].c1)) - lower[i];
+        lower[i] += detail::smaller(raise[i], T(0.5) * left);
+      }
+    }
+    return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+  }
+
+  // raise[i] = max(raise[i], by) for the intervals overlapping [from, to],
+  // wrapped round a lap where the range leaves [0, length].
+  void lower_reach(T from, T to, T by, detail::LargeBuffer<T>& raise) const {
+    T const total = grid_.back().s1;
+    auto const range = [&](T a, T b) {
+      a = detail::clamp(a, T(0), total);
+      b = detail::clamp(b, T(0), total);
+      for (std::size_t i = interval_index_.find(a, interval_start()); i < grid_.size(); ++i) {
+        if (grid_[i].s0 > b) {
+          break;
+        }
+        raise[i] = detail::larger(raise[i], by);
+      }
+    };
+    range(from, to);
+    if (from < T(0)) {
+      range(from + total, total);
+    }
+    if (to > total) {
+      range(T(0), to - total);
+    }
+  }
+
+  // A jerk-limited motion that cannot start or end at the boundary speed.
+  [[nodiscard]] static CurveError jerk_refusal(std::size_t end, Boundary<T> const& b) noexcept {
+    T const speed = end == 0 ? b.start_speed : b.end_speed;
+    CurveError e{ErrorCode::boundary_speed_too_high, end, 3, static_cast<double>(speed)};
+    e.upper = 0.0;
+    return e;
   }
 
   void index() {
@@ -389,7 +522,6 @@ class TimedPath {
                       [this](std::size_t i) { return pieces_[i].t0; });
     distance_index_.build(pieces_.size(), T(0), pieces_.back().s1,
                           [this](std::size_t i) { return pieces_[i].s0; });
-    interval_index_.build(grid_.size(), T(0), grid_.back().s1, interval_start());
   }
 
   // The boundary speed above the cap at its end: which limit sets the cap.

@@ -30,6 +30,9 @@ template <scalar T>
 struct MotionPiece {
   T t0, t1, s0, s1, v0, a0, j;
   [[nodiscard]] T distance(T tau) const noexcept {
+    if (!(tau < t1 - t0)) {
+      return s1;  // the end exactly: the next piece starts there
+    }
     return smaller(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))), s1);
   }
   [[nodiscard]] T speed(T tau) const noexcept {
@@ -120,22 +123,28 @@ struct ProfileRefusal {
   T upper;            // the largest speed allowed at that end
 };
 
-// The envelope's caps squared at both ends of each interval, as given or
-// lowered: each interval's cap speed minus lower[i] (lower empty: none).
+// The envelope's caps squared at both ends of interval i, as given or
+// lowered: the cap's speed minus lower[i], and at most ceiling[i] (either
+// span empty: none).
 template <scalar T>
 [[nodiscard]] std::array<T, 2> lowered_caps(EnvelopeInterval<T> const& e, std::span<T const> lower,
-                                            std::size_t i) noexcept {
-  if (lower.empty() || !(lower[i] > T(0))) {
-    return {e.c0, e.c1};
+                                            std::span<T const> ceiling, std::size_t i) noexcept {
+  std::array<T, 2> c{e.c0, e.c1};
+  if (!lower.empty() && lower[i] > T(0)) {
+    for (T& x : c) {
+      T const v = larger(std::sqrt(x) - lower[i], T(0));
+      x = v * v;
+    }
   }
-  auto const down = [&](T c) {
-    T const v = larger(std::sqrt(c) - lower[i], T(0));
-    return v * v;
-  };
-  return {down(e.c0), down(e.c1)};
+  if (!ceiling.empty()) {
+    for (T& x : c) {
+      x = smaller(x, ceiling[i] * ceiling[i]);
+    }
+  }
+  return c;
 }
 
-// The fastest profile under the envelope's caps (lowered by `lower`), the
+// The fastest profile under the envelope's caps (lowered_caps), the
 // tangential acceleration in [-deceleration, acceleration], from start_speed
 // to end_speed or, periodic, a lap that ends at the speed it starts with.
 // Node speeds squared first: at most the caps on both sides, then an
@@ -145,12 +154,13 @@ template <scalar T>
 // each of constant acceleration (half the line's slope).
 template <scalar T>
 [[nodiscard]] std::optional<ProfileRefusal<T>> fastest_profile(
-    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower, T acceleration,
+    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower,
+    std::span<T const> ceiling, T acceleration,
     T deceleration, T start_speed, T end_speed, bool periodic, LargeBuffer<T>& w,
     LargeBuffer<MotionPiece<T>>& pieces) {
   std::size_t const m = grid.size();
   w.resize(m + 1);
-  auto const caps = [&](std::size_t i) { return lowered_caps(grid[i], lower, i); };
+  auto const caps = [&](std::size_t i) { return lowered_caps(grid[i], lower, ceiling, i); };
   for (std::size_t j = 0; j <= m; ++j) {
     T const before = j > 0 ? caps(j - 1)[1] : (periodic ? caps(m - 1)[1] : caps(0)[0]);
     T const after = j < m ? caps(j)[0] : (periodic ? caps(0)[0] : caps(m - 1)[1]);
