@@ -1,7 +1,7 @@
 # Example programs: one .cpp each, built by default and run by ctest.
 
 set(CRSPLINE_EXAMPLES animation_channels camera_rail clip_player fit_points keyframe_camera
-                      resample_points svg_curves)
+                      racing_line resample_points svg_curves)
 
 foreach(example IN LISTS CRSPLINE_EXAMPLES)
   add_executable(${example} ${example}.cpp)
@@ -69,6 +69,12 @@ crspline_example_test(camera_rail_svg COMMAND $<TARGET_FILE:camera_rail> --svg E
 crspline_example_test(camera_rail_bad_argument COMMAND $<TARGET_FILE:camera_rail> --nope EXIT 2
                       EXPECT "unknown argument '--nope'")
 
+crspline_example_test(racing_line COMMAND $<TARGET_FILE:racing_line> EXIT 0
+                      EXPECT "Fastest lap of a [0-9]+ m track: [0-9.]+ s; with jerk at most 12")
+crspline_example_test(racing_line_csv COMMAND $<TARGET_FILE:racing_line> --csv --jerk 20 EXIT 0
+                      EXPECT "^time,distance,speed,acceleration,x,y,z\n0.0000,0.000,[0-9.]+,[-0-9.]+,0.000,0.000,0.000\n0.0167,")
+crspline_example_test(racing_line_bad_jerk COMMAND $<TARGET_FILE:racing_line> --jerk 0 EXIT 2
+                      EXPECT "--jerk takes a positive number, got '0'")
 crspline_example_test(fit_points COMMAND $<TARGET_FILE:fit_points> -o
                       ${CMAKE_CURRENT_BINARY_DIR}/fit_points.svg EXIT 0
                       EXPECT "^1500 points, [0-9]+ keys, largest distance 0\\.0[0-9]+ \\(tolerance 0\\.0[0-9]+\\)\n$")

@@ -175,12 +175,14 @@ float polyline_distance(std::vector<glm::vec2> const& line, glm::vec2 q) {
   expect(pose[0] == 1.0f && pose[1] == 0.0f, "STEP weights hold key 0");
 
 // Motion along a path.
-#define CRSPLINE_README_CHECK_6                                                                   \
-  expect(seconds > rail.length() / 6.0 && std::isfinite(seconds), "slower than the speed limit"); \
-  expect(now.speed <= 6.0 * (1 + 1e-9) && now.speed > 0.0, "within the speed limit");             \
-  expect(std::fabs(drive.distance_at(when) - 0.5 * rail.length()) < 1e-9,                         \
-         "time_at_distance inverts distance_at");                                                 \
-  expect(drive.state(0.0).speed == 0.0 && drive.state(seconds).speed < 1e-9, "from rest to rest");
+#define CRSPLINE_README_CHECK_6                                                                    \
+  expect(seconds > rail.length() / 6.0 && std::isfinite(seconds), "slower than the speed limit");  \
+  expect(now.speed <= 6.0 * (1 + 1e-9) && now.speed > 0.0, "within the speed limit");              \
+  expect(std::fabs(drive.distance_at(when) - 0.5 * rail.length()) < 1e-9,                          \
+         "time_at_distance inverts distance_at");                                                  \
+  expect(drive.state(0.0).speed == 0.0 && drive.state(seconds).speed < 1e-9, "from rest to rest"); \
+  expect(slower > 0.0 && slower < 0.25 * seconds, "the jerk limit costs a little time");           \
+  expect(std::fabs(smooth.state(0.0).acceleration) < 1e-9, "a jerk-limited start ramps up");
 
 // Curves from measured data.
 #define CRSPLINE_README_CHECK_7                                                                \

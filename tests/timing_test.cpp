@@ -196,9 +196,10 @@ TEST_CASE("TimedPath laps a closed curve periodically, within 0.2% of the refere
   }
 }
 
-TEST_CASE("TimedPath under a jerk limit: continuous acceleration, never faster than without, "
-          "at most 1.25x it",
-          "[timing][jerk]") {
+TEST_CASE(
+    "TimedPath under a jerk limit: continuous acceleration, never faster than without, "
+    "at most 1.25x it",
+    "[timing][jerk]") {
   std::mt19937 rng(53);
   for (int c = 0; c < 4; ++c) {
     bool const closed = c >= 2;
@@ -210,8 +211,8 @@ TEST_CASE("TimedPath under a jerk limit: continuous acceleration, never faster t
     double const reference = reference_duration(m, limits, ends);
     // The issue's condition: at least twice the jerk-free optimum's mean
     // |d a / d t| and at least acceleration^2 / speed.
-    double const least = std::max(2 * mean_jerk(free), limits.acceleration * limits.acceleration /
-                                                           limits.speed);
+    double const least =
+        std::max(2 * mean_jerk(free), limits.acceleration * limits.acceleration / limits.speed);
     for (double const factor : {1.0, 3.0}) {
       limits.jerk = least * factor;
       TimedPath const path(m, limits, ends);
@@ -340,4 +341,29 @@ TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the
   Measured<Curve> const point{Curve(still)};
   CHECK_FALSE(TimedPath<Curve>::try_create(point, good, {}, &error));
   CHECK(error.code == crspline::ErrorCode::path_too_short);
+}
+
+TEST_CASE("TimedPath in float and in 2-D, with and without a jerk limit", "[timing][jerk]") {
+  using Curve2 = CatmullRomCurve<2, float>;
+  std::vector<glm::vec2> const points{{0, 0}, {4, 1}, {6, 5}, {2, 7}, {-1, 4}};
+  Measured<Curve2> const m{Curve2(points, crspline::CurveOptions<float>{.alpha = 0.5f})};
+  MotionLimits<float> limits{
+      .speed = 3, .acceleration = 1.5f, .deceleration = 2, .lateral_acceleration = 1};
+  TimedPath const free(m, limits);
+  limits.jerk = 4;
+  TimedPath const smooth(m, limits);
+  CHECK(smooth.duration() >= free.duration());
+  CHECK(smooth.duration() <= 1.25f * free.duration());
+  CHECK(smooth.distance_at(smooth.duration()) == m.length());
+  float worst = 0;
+  float last = smooth.state(0).acceleration;
+  float const dt = smooth.duration() / 5000;
+  for (int i = 1; i <= 5000; ++i) {
+    auto const st = smooth.state(dt * static_cast<float>(i));
+    worst = std::max(worst, std::fabs(st.acceleration - last) / (limits.jerk * dt));
+    last = st.acceleration;
+    CHECK(st.speed * st.speed * crspline::curvature(m, st.parameter) <=
+          limits.lateral_acceleration * 1.001f);
+  }
+  CHECK(worst <= 1.001f);
 }

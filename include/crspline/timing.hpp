@@ -372,10 +372,9 @@ class TimedPath {
       return refuse(no.count == 2 ? too_slow(no.end, speed, no.upper)
                                   : too_fast(no.end, speed, no.upper, limits));
     };
-    if (auto const no = detail::fastest_profile<T>(grid_, {}, {}, limits.acceleration,
-                                                   limits.deceleration, boundary.start_speed,
-                                                   boundary.end_speed, boundary.periodic, w,
-                                                   pieces)) {
+    if (auto const no = detail::fastest_profile<T>(
+            grid_, {}, {}, limits.acceleration, limits.deceleration, boundary.start_speed,
+            boundary.end_speed, boundary.periodic, w, pieces)) {
       return refused(*no);
     }
     if (pieces.empty() || !std::isfinite(pieces.back().t1)) {
@@ -469,8 +468,9 @@ class TimedPath {
         r = T(0);
       }
       std::size_t const over = detail::cap_excess<T>(grid_, smooth, periodic, [&](T t, T excess) {
-        auto const a = profile.at(start + t - window / T(2));
-        auto const b = profile.at(start + t + window / T(2));
+        using W = typename detail::ExtendedProfile<T>::W;
+        auto const a = profile.at(start + W(t) - W(window) / W(2));
+        auto const b = profile.at(start + W(t) + W(window) / W(2));
         lower_reach(static_cast<T>(a.s), static_cast<T>(b.s), gain * excess, raise);
       });
       if (over == 0) {

@@ -118,8 +118,7 @@ template <scalar T>
   auto const average = [&](W t) {
     auto const a = p.at(t - h);
     auto const b = p.at(t + h);
-    return std::array<W, 3>{(b.integral - a.integral) / wid, (b.s - a.s) / wid,
-                            (b.v - a.v) / wid};
+    return std::array<W, 3>{(b.integral - a.integral) / wid, (b.s - a.s) / wid, (b.v - a.v) / wid};
   };
   // Where the average's distance reaches `target` in [lo, hi], by bisection
   // (the distance never falls).
@@ -185,8 +184,12 @@ template <scalar T>
     W const mid = at + (next - at) / W(2);
     W const jerk = (p.at(mid + h).a - p.at(mid - h).a) / wid;
     std::array<W, 3> const there = average(next);
-    MotionPiece<T> piece{T(at - start), T(next - start), T(clamp(here[0], W(0), l)),
-                         T(clamp(there[0], W(0), l)), T(larger(here[1], W(0))), T(here[2]),
+    MotionPiece<T> piece{T(at - start),
+                         T(next - start),
+                         T(clamp(here[0], W(0), l)),
+                         T(clamp(there[0], W(0), l)),
+                         T(larger(here[1], W(0))),
+                         T(here[2]),
                          T(jerk)};
     if (piece.s1 < piece.s0) {
       piece.s1 = piece.s0;
@@ -209,8 +212,8 @@ template <scalar T>
 // meets the first). Calls over(t, excess) with the time and the
 // excess in speed, and returns how many it found.
 template <scalar T, typename Over>
-std::size_t cap_excess(std::span<EnvelopeInterval<T> const> grid,
-                       std::span<MotionPiece<T> const> f, bool periodic, Over const& over) {
+std::size_t cap_excess(std::span<EnvelopeInterval<T> const> grid, std::span<MotionPiece<T> const> f,
+                       bool periodic, Over const& over) {
   std::size_t found = 0;
   std::size_t p = 0;
   auto const check = [&](T s, T cap) {

@@ -97,7 +97,8 @@ class BucketIndex {
   [[nodiscard]] std::size_t find(T x, Start const& start) const noexcept {
     std::size_t const n = first_.size() - 1;
     double const f = (static_cast<double>(x) - lo_) * scale_;
-    std::size_t const b = f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) : n) : 0;
+    std::size_t const b =
+        f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) : n) : 0;
     std::size_t lo = first_[b];
     std::size_t hi = b < n ? first_[b + 1] + 1 : n;  // one past the last candidate
     hi = smaller(hi, n);
@@ -154,9 +155,8 @@ template <scalar T>
 // each of constant acceleration (half the line's slope).
 template <scalar T>
 [[nodiscard]] std::optional<ProfileRefusal<T>> fastest_profile(
-    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower,
-    std::span<T const> ceiling, T acceleration,
-    T deceleration, T start_speed, T end_speed, bool periodic, LargeBuffer<T>& w,
+    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower, std::span<T const> ceiling,
+    T acceleration, T deceleration, T start_speed, T end_speed, bool periodic, LargeBuffer<T>& w,
     LargeBuffer<MotionPiece<T>>& pieces) {
   std::size_t const m = grid.size();
   w.resize(m + 1);

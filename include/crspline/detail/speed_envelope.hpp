@@ -14,8 +14,8 @@
 #include "../concepts.hpp"
 #include "../config.hpp"
 #include "algorithm.hpp"
-#include "memory.hpp"
 #include "differential.hpp"
+#include "memory.hpp"
 #include "vec_math.hpp"
 
 CRSPLINE_NAMESPACE_BEGIN
@@ -197,15 +197,22 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
         T const v2 = e.speed * e.speed;
         return -e.along / (v2 * v2);
       };
-      EnvelopeInterval<T> const made{at,           at + length, larger(q[0].cap - rise, T(0)),
+      EnvelopeInterval<T> const made{at,
+                                     at + length,
+                                     larger(q[0].cap - rise, T(0)),
                                      larger(q[4].cap - rise, T(0)),
-                                     p.u0,         p.u1,        du(q[0]),
-                                     du(q[4]),     ddu(q[0]),   ddu(q[4]),
+                                     p.u0,
+                                     p.u1,
+                                     du(q[0]),
+                                     du(q[4]),
+                                     ddu(q[0]),
+                                     ddu(q[4]),
                                      j};
       if (!rough && length > T(0)) {
         // The map's guess at the middle parameter, from its distance.
         T const half = c.length(p.u0, mid);
-        rough = std::fabs(quintic_guess(made, half / length) - mid) > T(1e-6) * h;  // see envelope_parameter
+        rough = std::fabs(quintic_guess(made, half / length) - mid) >
+                T(1e-6) * h;  // see envelope_parameter
       }
       if (rough && splits) {
         Pending& later = stack[depth++];
