@@ -59,6 +59,7 @@ target_sources(
             include/crspline/detail/hermite_build.hpp
             include/crspline/detail/hermite_evaluate.hpp
             include/crspline/detail/hermite_storage.hpp
+            include/crspline/detail/jerk_smoothing.hpp
             include/crspline/detail/key_fit.hpp
             include/crspline/detail/kochanek_bartels.hpp
             include/crspline/detail/local_edit.hpp
