@@ -48,6 +48,25 @@ void build_profile(benchmark::State& state) {
   }
 }
 
+// The same limits with the jerk at most 20 m/s^3 (more than twice the
+// jerk-free profile's mean |d a / d t| on these curves, and more than
+// acceleration^2 / speed = 1): the profile's moving average, with the caps
+// lowered where it runs above them. Reports the duration against the
+// jerk-free one as a counter.
+crspline::MotionLimits<double> const kJerkLimits{
+    .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5, .jerk = 20};
+
+void build_profile_jerk(benchmark::State& state) {
+  crspline::Measured<Curve> const m(make_curve(static_cast<std::size_t>(state.range(0))));
+  double duration = 0;
+  for (auto _ : state) {
+    crspline::TimedPath<Curve> path(m, kJerkLimits);
+    duration = path.duration();
+    benchmark::DoNotOptimize(&path);
+  }
+  state.counters["duration_ratio"] = duration / crspline::TimedPath<Curve>(m, kLimits).duration();
+}
+
 std::vector<double> random_fractions() {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
@@ -61,6 +80,18 @@ std::vector<double> random_fractions() {
 void state_random(benchmark::State& state) {
   crspline::Measured<Curve> const m(make_curve(static_cast<std::size_t>(state.range(0))));
   crspline::TimedPath<Curve> const path(m, kLimits);
+  std::vector<double> const f = random_fractions();
+  for (auto _ : state) {
+    for (double x : f) {
+      benchmark::DoNotOptimize(path.state(x * path.duration()));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.size()));
+}
+
+void state_random_jerk(benchmark::State& state) {
+  crspline::Measured<Curve> const m(make_curve(static_cast<std::size_t>(state.range(0))));
+  crspline::TimedPath<Curve> const path(m, kJerkLimits);
   std::vector<double> const f = random_fractions();
   for (auto _ : state) {
     for (double x : f) {
@@ -100,7 +131,9 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(build_measured)->Apply(sizes);
 BENCHMARK(build_profile)->Apply(sizes);
+BENCHMARK(build_profile_jerk)->Apply(sizes);
 BENCHMARK(state_random)->Apply(sizes);
+BENCHMARK(state_random_jerk)->Apply(sizes);
 BENCHMARK(position_at_length_random)->Apply(sizes);
 BENCHMARK(sample_frames)->Apply(sizes);
 

@@ -395,12 +395,11 @@ class TimedPath {
   // (detail::smooth_profile), which keeps the speed and acceleration limits
   // and holds the jerk limit. The average can run above the envelope where
   // the profile turns from braking to accelerating (it averages a V): there
-  // the caps under the profile are lowered by 1.1 times the excess, across
-  // the window's reach, and the profile made again, until the average keeps
-  // every cap. At an open end with a moving boundary speed, the profile
-  // cruises at that speed for half a window, so that the average starts (or
-  // ends) at that speed with no acceleration. Replaces pieces with the
-  // average's; the first profile, in pieces, is the jerk-free optimum.
+  // the caps under the profile are scaled down across the window's reach,
+  // and the profile made again, until the average keeps every cap. At an open end with a moving
+  // boundary speed, the profile cruises at that speed for half a window, so that the average starts
+  // (or ends) at that speed with no acceleration. Replaces pieces with the average's; the first
+  // profile, in pieces, is the jerk-free optimum.
   [[nodiscard]] std::optional<CurveError> limit_jerk(MotionLimits<T> const& limits,
                                                      Boundary<T> const& boundary,
                                                      detail::LargeBuffer<T>& w,
@@ -409,7 +408,7 @@ class TimedPath {
     T const total = grid_.back().s1;
     bool const periodic = boundary.periodic;
     std::size_t const m = grid_.size();
-    detail::LargeBuffer<T> lower(m, T(0));
+    detail::LargeBuffer<T> scale(m, T(1));
     detail::LargeBuffer<T> ceiling;
     auto const cruise = [&](T speed, T from, T to) {
       ceiling.resize(m, std::numeric_limits<T>::infinity());
@@ -430,14 +429,14 @@ class TimedPath {
         cruise(boundary.end_speed, total - reach1, total);
       }
     }
-    detail::LargeBuffer<T> raise(m, T(0));
+    detail::LargeBuffer<T> factor(m, T(1));
     detail::LargeBuffer<Piece> smooth;
     // The jerk-free optimum in pieces serves the first round, unless it
     // must cruise at an end.
     bool first = periodic || (boundary.start_speed == T(0) && boundary.end_speed == T(0));
     for (int round = 0; round < 200; ++round) {
       if (!first) {
-        if (auto const no = detail::fastest_profile<T>(grid_, lower, ceiling, limits.acceleration,
+        if (auto const no = detail::fastest_profile<T>(grid_, scale, ceiling, limits.acceleration,
                                                        limits.deceleration, boundary.start_speed,
                                                        boundary.end_speed, periodic, w, pieces)) {
           return refuse(jerk_refusal(no->end, boundary));
@@ -461,34 +460,39 @@ class TimedPath {
           }
         }
       }
-      // Lower the caps the window reaches, by 1.1 times the excess (more
-      // each round after the tenth, so that it always ends).
-      T const gain = T(1.1) * (round < 10 ? T(1) : T(1) + T(round - 10) / T(10));
-      for (T& r : raise) {
-        r = T(0);
+      // Scale the caps the window reaches by the cap over the speed, with
+      // 1.1 times the excess, by no less than a half a round. From the
+      // fourth round on, the few places left get a growing gain: the
+      // average follows its window's caps only in part, and without it
+      // each would take a round for a small step.
+      T const gain = T(1.1) * (round < 3 ? T(1) : T(1) + T(round - 2) / T(2));
+      for (T& r : factor) {
+        r = T(1);
       }
-      std::size_t const over = detail::cap_excess<T>(grid_, smooth, periodic, [&](T t, T excess) {
-        using W = typename detail::ExtendedProfile<T>::W;
-        auto const a = profile.at(start + W(t) - W(window) / W(2));
-        auto const b = profile.at(start + W(t) + W(window) / W(2));
-        lower_reach(static_cast<T>(a.s), static_cast<T>(b.s), gain * excess, raise);
-      });
+      std::size_t behind = 0;
+      std::size_t ahead = 0;
+      std::size_t const over =
+          detail::cap_excess<T>(grid_, smooth, periodic, [&](T t, T speed, T cap) {
+            using W = typename detail::ExtendedProfile<T>::W;
+            auto const a = profile.at(start + W(t) - W(window) / W(2), behind);
+            auto const b = profile.at(start + W(t) + W(window) / W(2), ahead);
+            T const by = detail::larger(T(1) - gain * (T(1) - cap / speed), T(0.5));
+            scale_reach(static_cast<T>(a.s), static_cast<T>(b.s), by, factor);
+          });
       if (over == 0) {
         pieces = std::move(smooth);
         return std::nullopt;
       }
-      // At most half the cap's speed a round: a cap never reaches zero.
       for (std::size_t i = 0; i < m; ++i) {
-        T const left = std::sqrt(detail::smaller(grid_[i].c0, grid_[i].c1)) - lower[i];
-        lower[i] += detail::smaller(raise[i], T(0.5) * left);
+        scale[i] *= factor[i];
       }
     }
     return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
   }
 
-  // raise[i] = max(raise[i], by) for the intervals overlapping [from, to],
+  // factor[i] = min(factor[i], by) for the intervals overlapping [from, to],
   // wrapped round a lap where the range leaves [0, length].
-  void lower_reach(T from, T to, T by, detail::LargeBuffer<T>& raise) const {
+  void scale_reach(T from, T to, T by, detail::LargeBuffer<T>& factor) const {
     T const total = grid_.back().s1;
     auto const range = [&](T a, T b) {
       a = detail::clamp(a, T(0), total);
@@ -497,7 +501,7 @@ class TimedPath {
         if (grid_[i].s0 > b) {
           break;
         }
-        raise[i] = detail::larger(raise[i], by);
+        factor[i] = detail::smaller(factor[i], by);
       }
     };
     range(from, to);

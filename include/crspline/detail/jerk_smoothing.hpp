@@ -44,7 +44,8 @@ class ExtendedProfile {
 
   [[nodiscard]] W duration() const noexcept { return duration_; }
 
-  [[nodiscard]] At at(W t) const noexcept {
+  // hint: the piece the last call found, for calls whose times mostly grow.
+  [[nodiscard]] At at(W t, std::size_t& hint) const noexcept {
     W const d = duration_;
     if (!periodic_) {
       if (t <= W(0)) {
@@ -57,11 +58,11 @@ class ExtendedProfile {
         W const r = t - d;
         return {W(length_) + v * r, v, W(0), integral_.back() + W(length_) * r + v * r * r / W(2)};
       }
-      return inside(t);
+      return inside(t, hint);
     }
     W const k = std::floor(t / d);
     W const r = clamp(t - k * d, W(0), d);
-    At const in = inside(r);
+    At const in = inside(r, hint);
     W const l = W(length_);
     return {in.s + k * l, in.v, in.a,
             k * integral_.back() + l * d * k * (k - W(1)) / W(2) + in.integral + k * l * r};
@@ -71,14 +72,25 @@ class ExtendedProfile {
   [[nodiscard]] static W piece_integral(MotionPiece<T> const& q, W tau) noexcept {
     return tau * (W(q.s0) + tau * (W(q.v0) / W(2) + tau * W(q.a0) / W(6)));
   }
-  [[nodiscard]] At inside(W t) const noexcept {
-    // The last piece starting at or before t.
-    std::size_t lo = 0;
-    std::size_t hi = p_.size();
-    while (hi - lo > 1) {
-      std::size_t const mid = lo + (hi - lo) / 2;
-      (W(p_[mid].t0) > t ? hi : lo) = mid;
+  [[nodiscard]] At inside(W t, std::size_t& hint) const noexcept {
+    // The last piece starting at or before t: the hint or a few after it,
+    // else a binary search.
+    std::size_t const n = p_.size();
+    std::size_t lo = hint < n ? hint : 0;
+    if (!(W(p_[lo].t0) <= t)) {
+      lo = 0;
     }
+    for (int step = 0; step < 4 && lo + 1 < n && !(W(p_[lo + 1].t0) > t); ++step) {
+      ++lo;
+    }
+    if (lo + 1 < n && !(W(p_[lo + 1].t0) > t)) {
+      std::size_t hi = n;
+      while (hi - lo > 1) {
+        std::size_t const mid = lo + (hi - lo) / 2;
+        (W(p_[mid].t0) > t ? hi : lo) = mid;
+      }
+    }
+    hint = lo;
     MotionPiece<T> const& q = p_[lo];
     W const tau = clamp(t - W(q.t0), W(0), W(q.t1) - W(q.t0));
     W const v = W(q.v0) + W(q.a0) * tau;
@@ -115,9 +127,13 @@ template <scalar T>
   W const wid = W(window);
   W const d = p.duration();
   W const l = W(length);
+  std::size_t behind = 0;  // hints for the window's two ends, and its middle's
+  std::size_t ahead = 0;
+  std::size_t mid_behind = 0;
+  std::size_t mid_ahead = 0;
   auto const average = [&](W t) {
-    auto const a = p.at(t - h);
-    auto const b = p.at(t + h);
+    auto const a = p.at(t - h, behind);
+    auto const b = p.at(t + h, ahead);
     return std::array<W, 3>{(b.integral - a.integral) / wid, (b.s - a.s) / wid, (b.v - a.v) / wid};
   };
   // Where the average's distance reaches `target` in [lo, hi], by bisection
@@ -182,7 +198,7 @@ template <scalar T>
       next = smaller(next, breakpoint(1, i1));
     }
     W const mid = at + (next - at) / W(2);
-    W const jerk = (p.at(mid + h).a - p.at(mid - h).a) / wid;
+    W const jerk = (p.at(mid + h, mid_ahead).a - p.at(mid - h, mid_behind).a) / wid;
     std::array<W, 3> const there = average(next);
     MotionPiece<T> piece{T(at - start),
                          T(next - start),
@@ -209,8 +225,8 @@ template <scalar T>
 // Where the motion `f` runs above the envelope's caps: at each interval's
 // start and middle and at the path's end, the speed against the cap there
 // (where two intervals meet, the lower of their caps; on a lap the last
-// meets the first). Calls over(t, excess) with the time and the
-// excess in speed, and returns how many it found.
+// meets the first). Calls over(t, speed, cap) with the time, the speed and
+// the cap's speed, and returns how many it found.
 template <scalar T, typename Over>
 std::size_t cap_excess(std::span<EnvelopeInterval<T> const> grid, std::span<MotionPiece<T> const> f,
                        bool periodic, Over const& over) {
@@ -226,7 +242,7 @@ std::size_t cap_excess(std::span<EnvelopeInterval<T> const> grid, std::span<Moti
     T const top = std::sqrt(larger(cap, T(0)));
     if (v > top * (T(1) + T(1e-7))) {
       ++found;
-      over(q.t0 + tau, v - top);
+      over(q.t0 + tau, v, top);
     }
   };
   std::size_t const m = grid.size();

@@ -48,21 +48,27 @@ struct MotionPiece {
       T const sum = v0 + v;
       return sum > T(0) ? smaller(T(2) * d / sum, span) : T(0);
     }
-    // Newton from the chord's guess, kept inside a shrinking bracket (the
-    // distance grows with tau: the speed is never negative).
+    // Newton from the guess without the jerk, kept inside a shrinking
+    // bracket (the distance grows with tau: the speed is never negative).
+    // The jerk of a piece changes its speed little, so two or three steps
+    // settle it.
     T lo = T(0);
     T hi = span;
-    T const whole = s1 - s0;
-    T tau = whole > T(0) ? span * (d / whole) : T(0);
-    for (int k = 0; k < 40; ++k) {
+    T const v = std::sqrt(larger(v0 * v0 + T(2) * a0 * d, T(0)));
+    T tau = v0 + v > T(0) ? clamp(T(2) * d / (v0 + v), lo, hi) : T(0.5) * span;
+    for (int k = 0; k < 30; ++k) {
       T const f = tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))) - d;
+      if (f == T(0)) {
+        return tau;
+      }
       (f > T(0) ? hi : lo) = tau;
-      T const v = v0 + tau * (a0 + T(0.5) * j * tau);
-      T next = v > T(0) ? tau - f / v : T(0.5) * (lo + hi);
+      T const speed = v0 + tau * (a0 + T(0.5) * j * tau);
+      T next = speed > T(0) ? tau - f / speed : T(0.5) * (lo + hi);
       if (!(next > lo && next < hi)) {
         next = T(0.5) * (lo + hi);
       }
-      if (std::fabs(next - tau) <= T(4) * std::numeric_limits<T>::epsilon() * span) {
+      if (std::fabs(next - tau) <= T(4) * std::numeric_limits<T>::epsilon() * (tau + span) ||
+          !(hi > lo)) {
         return next;
       }
       tau = next;
@@ -125,22 +131,21 @@ struct ProfileRefusal {
 };
 
 // The envelope's caps squared at both ends of interval i, as given or
-// lowered: the cap's speed minus lower[i], and at most ceiling[i] (either
+// lowered: the cap's speed times scale[i], and at most ceiling[i] (either
 // span empty: none).
 template <scalar T>
-[[nodiscard]] std::array<T, 2> lowered_caps(EnvelopeInterval<T> const& e, std::span<T const> lower,
+[[nodiscard]] std::array<T, 2> lowered_caps(EnvelopeInterval<T> const& e, std::span<T const> scale,
                                             std::span<T const> ceiling, std::size_t i) noexcept {
   std::array<T, 2> c{e.c0, e.c1};
-  if (!lower.empty() && lower[i] > T(0)) {
-    for (T& x : c) {
-      T const v = larger(std::sqrt(x) - lower[i], T(0));
-      x = v * v;
-    }
+  if (!scale.empty()) {
+    T const f = scale[i] * scale[i];
+    c[0] *= f;
+    c[1] *= f;
   }
   if (!ceiling.empty()) {
-    for (T& x : c) {
-      x = smaller(x, ceiling[i] * ceiling[i]);
-    }
+    T const top = ceiling[i] * ceiling[i];
+    c[0] = smaller(c[0], top);
+    c[1] = smaller(c[1], top);
   }
   return c;
 }
@@ -155,12 +160,12 @@ template <scalar T>
 // each of constant acceleration (half the line's slope).
 template <scalar T>
 [[nodiscard]] std::optional<ProfileRefusal<T>> fastest_profile(
-    std::span<EnvelopeInterval<T> const> grid, std::span<T const> lower, std::span<T const> ceiling,
+    std::span<EnvelopeInterval<T> const> grid, std::span<T const> scale, std::span<T const> ceiling,
     T acceleration, T deceleration, T start_speed, T end_speed, bool periodic, LargeBuffer<T>& w,
     LargeBuffer<MotionPiece<T>>& pieces) {
   std::size_t const m = grid.size();
   w.resize(m + 1);
-  auto const caps = [&](std::size_t i) { return lowered_caps(grid[i], lower, ceiling, i); };
+  auto const caps = [&](std::size_t i) { return lowered_caps(grid[i], scale, ceiling, i); };
   for (std::size_t j = 0; j <= m; ++j) {
     T const before = j > 0 ? caps(j - 1)[1] : (periodic ? caps(m - 1)[1] : caps(0)[0]);
     T const after = j < m ? caps(j)[0] : (periodic ? caps(0)[0] : caps(m - 1)[1]);
