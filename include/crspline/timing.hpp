@@ -338,10 +338,19 @@ class TimedPath {
       at = detail::envelope_segment(cubics_[j], static_cast<std::uint32_t>(j), top,
                                     limits.lateral_acceleration, at, grid_);
     }
-    // The grid's sum and the curve's length differ in the last digits: the
-    // last interval ends at the curve's length, so that the motion ends there.
-    if (!grid_.empty()) {
-      grid_.back().s1 = measured_.length();
+    // The grid's sum and the curve's length differ in the last digits (in
+    // float, by more than a short last interval): the distances are scaled
+    // to the curve's length, so that the motion ends there.
+    if (!grid_.empty() && at > T(0)) {
+      T const total = measured_.length();
+      T const f = total / at;
+      T last = T(0);
+      for (Interval& e : grid_) {
+        e.s0 = last;
+        e.s1 = detail::clamp(e.s1 * f, last, total);
+        last = e.s1;
+      }
+      grid_.back().s1 = total;
     }
   }
 
@@ -360,6 +369,22 @@ class TimedPath {
     if (measured_.segment_count() > std::numeric_limits<std::uint32_t>::max()) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
     }
+    // Limits so large that squares and products of them overflow change
+    // nothing a motion can show: the speed is held below sqrt(max) / 2048,
+    // and the accelerations below what reaches that speed in 1e-6 of the
+    // path (so that v^2 lines over the path stay finite).
+    MotionLimits<T> used = limits;
+    T const fastest = std::sqrt(std::numeric_limits<T>::max()) / T(2048);
+    used.speed = detail::smaller(used.speed, fastest);
+    T const hardest = used.speed * used.speed / (T(1e-6) * total);
+    used.acceleration = detail::smaller(used.acceleration, hardest);
+    used.deceleration = detail::smaller(used.deceleration, hardest);
+    return build_within(used, boundary);
+  }
+
+  [[nodiscard]] std::optional<CurveError> build_within(MotionLimits<T> const& limits,
+                                                       Boundary<T> const& boundary) {
+    T const total = measured_.length();
     make_grid(limits);
     if (grid_.empty()) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
@@ -405,6 +430,16 @@ class TimedPath {
                                                      detail::LargeBuffer<T>& w,
                                                      detail::LargeBuffer<Piece>& pieces) {
     T const window = (limits.acceleration + limits.deceleration) / limits.jerk;
+    if (!std::isfinite(window)) {
+      return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+    }
+    // A window the profile's times cannot resolve in T (within 10 bits of
+    // their rounding): the ramps are shorter than a time step the motion can
+    // express, and the jerk-free profile is the answer.
+    using W = typename detail::ExtendedProfile<T>::W;
+    if (window < T(1024) * std::numeric_limits<T>::epsilon() * pieces.back().t1) {
+      return std::nullopt;
+    }
     T const total = grid_.back().s1;
     bool const periodic = boundary.periodic;
     std::size_t const m = grid_.size();
@@ -447,7 +482,8 @@ class TimedPath {
       typename detail::ExtendedProfile<T>::W start = 0;
       if (!std::isfinite(pieces.back().t1) ||
           !detail::smooth_profile<T>(profile, pieces, window, periodic, boundary.start_speed,
-                                     boundary.end_speed, total, smooth, start)) {
+                                     boundary.end_speed, total, smooth, start) ||
+          !std::isfinite(smooth.back().t1)) {
         return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
       }
       if (!periodic) {
@@ -455,7 +491,9 @@ class TimedPath {
           T const want = end == 0 ? boundary.start_speed : boundary.end_speed;
           Piece const& p = end == 0 ? smooth.front() : smooth.back();
           T const got = end == 0 ? p.v0 : p.speed(p.t1 - p.t0);
-          if (std::fabs(got - want) > T(1e-6) * (T(1) + want)) {
+          // To rounding of the pieces' speeds (1e-6 in double).
+          T const tolerance = T(64) * std::sqrt(std::numeric_limits<T>::epsilon()) * (T(1) + want);
+          if (std::fabs(got - want) > tolerance) {
             return refuse(jerk_refusal(end, boundary));
           }
         }
@@ -473,7 +511,6 @@ class TimedPath {
       std::size_t ahead = 0;
       std::size_t const over =
           detail::cap_excess<T>(grid_, smooth, periodic, [&](T t, T speed, T cap) {
-            using W = typename detail::ExtendedProfile<T>::W;
             auto const a = profile.at(start + W(t) - W(window) / W(2), behind);
             auto const b = profile.at(start + W(t) + W(window) / W(2), ahead);
             T const by = detail::larger(T(1) - gain * (T(1) - cap / speed), T(0.5));

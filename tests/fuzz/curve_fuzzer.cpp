@@ -486,6 +486,99 @@ void exercise_fit(FuzzedDataProvider& in, std::vector<glm::vec<L, T>> const& poi
   }
 }
 
+// TimedPath over the Catmull-Rom curve, with limits, boundary speeds and a
+// jerk limit (or none) from the bytes left: after everything else, so that
+// the corpus recorded before it replays as it did. A refusal has a message;
+// a motion has a finite positive duration, covers the path, and keeps its
+// speed and acceleration limits at the times sampled.
+template <typename Curve>
+void exercise_timing(FuzzedDataProvider& in, Curve const& made) {
+  using T = typename Curve::value_type;
+  auto const measured = crspline::Measured<Curve>::try_create(made);
+  if (!measured || in.remaining_bytes() == 0) {
+    return;
+  }
+  auto const limit = [&in] {
+    return in.ConsumeBool() ? T(in.ConsumeIntegralInRange<int>(1, 8)) : std::fabs(any_value<T>(in));
+  };
+  crspline::MotionLimits<T> limits{
+      .speed = limit(), .acceleration = limit(), .deceleration = limit()};
+  if (in.ConsumeBool()) {
+    limits.lateral_acceleration = limit();
+  }
+  if (in.ConsumeBool()) {
+    limits.jerk = limit();
+  }
+  crspline::Boundary<T> ends;
+  ends.periodic = in.ConsumeBool();
+  if (in.ConsumeBool()) {
+    ends.start_speed = std::fabs(any_value<T>(in)) / T(16);
+    ends.end_speed = std::fabs(any_value<T>(in)) / T(16);
+  }
+  crspline::CurveError error{};
+  auto const path = crspline::TimedPath<Curve>::try_create(*measured, limits, ends, &error);
+  require(path.has_value() || !error.message().empty(), "a refused TimedPath has a message");
+  if (!path) {
+    return;
+  }
+  T const duration = path->duration();
+  if (!(std::isfinite(duration) && duration > T(0))) {
+    std::fprintf(stderr,
+                 "duration %.9g (limits %g %g %g %g %g, ends %g %g%s, %zu pieces, length %.9g, "
+                 "%zu-byte scalar)\n",
+                 double(duration), double(limits.speed), double(limits.acceleration),
+                 double(limits.deceleration), double(limits.lateral_acceleration),
+                 double(limits.jerk), double(ends.start_speed), double(ends.end_speed),
+                 ends.periodic ? " periodic" : "", path->piece_count(), double(measured->length()),
+                 sizeof(T));
+  }
+  require(std::isfinite(duration) && duration > T(0), "a motion's duration is finite and positive");
+  if (!(path->distance_at(duration) == measured->length())) {
+    std::fprintf(stderr,
+                 "ends at %.9g of %.9g after %.9g s (%zu pieces, jerk %g, %zu-byte scalar)\n",
+                 double(path->distance_at(duration)), double(measured->length()), double(duration),
+                 path->piece_count(), double(limits.jerk), sizeof(T));
+    std::fprintf(stderr, "  limits %g %g %g %g, ends %g %g%s; time at L %.9g, at L/2 %.9g\n",
+                 double(limits.speed), double(limits.acceleration), double(limits.deceleration),
+                 double(limits.lateral_acceleration), double(ends.start_speed),
+                 double(ends.end_speed), ends.periodic ? " periodic" : "",
+                 double(path->time_at_distance(measured->length())),
+                 double(path->time_at_distance(measured->length() / 2)));
+    for (int k = 0; k <= 8; ++k) {
+      std::fprintf(stderr, "  t %.9g: s %.9g\n", double(duration * T(k) / T(8)),
+                   double(path->distance_at(duration * T(k) / T(8))));
+    }
+  }
+  require(path->distance_at(duration) == measured->length(), "a motion ends at the path's end");
+  T last(0);
+  T const slack = T(1e-3);
+  for (int i = 0; i <= 16; ++i) {
+    auto const st = path->state(duration * T(i) / T(16));
+    bool const is_finite = std::isfinite(st.speed) && finite(st.position);
+    bool const keeps_speed = st.speed <= limits.speed * (T(1) + slack);
+    bool const keeps_acceleration =
+        st.acceleration <= limits.acceleration * (T(1) + slack) + slack * limits.speed &&
+        st.acceleration >= -limits.deceleration * (T(1) + slack) - slack * limits.speed;
+    if (!is_finite || !keeps_speed || !keeps_acceleration || st.distance < last) {
+      std::fprintf(stderr,
+                   "t %.9g of %.9g: s %.9g v %.9g a %.9g x %.9g (limits %g %g %g %g %g, ends %g "
+                   "%g%s, %zu pieces, length %.9g, %zu-byte scalar)\n",
+                   double(st.time), double(duration), double(st.distance), double(st.speed),
+                   double(st.acceleration), double(st.parameter), double(limits.speed),
+                   double(limits.acceleration), double(limits.deceleration),
+                   double(limits.lateral_acceleration), double(limits.jerk),
+                   double(ends.start_speed), double(ends.end_speed),
+                   ends.periodic ? " periodic" : "", path->piece_count(),
+                   double(measured->length()), sizeof(T));
+    }
+    require(is_finite, "a motion's states are finite");
+    require(st.distance >= last, "a motion never goes back");
+    require(keeps_speed, "a motion keeps its speed limit");
+    require(keeps_acceleration, "a motion keeps its acceleration limits");
+    last = st.distance;
+  }
+}
+
 // RotationCurve from the bytes left: keys (sometimes repeated, negated or
 // huge), knots, kappa. It must agree with its throwing form, pass exactly
 // through its (normalized) keys, and give unit quaternions and finite
@@ -611,6 +704,9 @@ void exercise(FuzzedDataProvider& in) {
   exercise_kinds<L, T>(in, points, knots);
   exercise_rotation<T>(in);
   exercise_fit<L, T>(in, points, knots);
+  if (made) {
+    exercise_timing(in, *made);
+  }
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ class ExtendedProfile {
   };
 
   ExtendedProfile(std::span<MotionPiece<T> const> p, bool periodic, T length)
-      : p_(p), periodic_(periodic), length_(length), duration_(p.back().t1) {
+      : p_(p), periodic_(periodic), length_(length), duration_(W(p.back().t1)) {
     integral_.resize(p.size() + 1);
     integral_[0] = W(0);
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -181,6 +181,7 @@ template <scalar T>
   out.reserve(2 * n + 8);
   W at = start;
   std::array<W, 3> here = average(at);
+  W travelled = W(0);
   std::size_t i0 = 0;
   std::size_t i1 = 0;
   while (at < end) {
@@ -200,16 +201,17 @@ template <scalar T>
     W const mid = at + (next - at) / W(2);
     W const jerk = (p.at(mid + h, mid_ahead).a - p.at(mid - h, mid_behind).a) / wid;
     std::array<W, 3> const there = average(next);
-    MotionPiece<T> piece{T(at - start),
-                         T(next - start),
-                         T(clamp(here[0], W(0), l)),
-                         T(clamp(there[0], W(0), l)),
-                         T(larger(here[1], W(0))),
-                         T(here[2]),
-                         T(jerk)};
-    if (piece.s1 < piece.s0) {
-      piece.s1 = piece.s0;
-    }
+    // The distance by integrating the average's speed over its own pieces
+    // from zero at the start: a window's mean of s would difference two
+    // integrals of s that grow with the motion's length and duration.
+    W const tau = next - at;
+    W const v0 = larger(here[1], W(0));
+    W const ahead_s =
+        smaller(travelled + tau * (v0 + tau * (here[2] / W(2) + tau * jerk / W(6))), l);
+    MotionPiece<T> const piece{
+        T(at - start), T(next - start), T(travelled), T(larger(ahead_s, travelled)),
+        T(v0),         T(here[2]),      T(jerk)};
+    travelled = larger(ahead_s, travelled);
     out.push_back(piece);
     here = there;
     at = next;

@@ -33,7 +33,9 @@ struct MotionPiece {
     if (!(tau < t1 - t0)) {
       return s1;  // the end exactly: the next piece starts there
     }
-    return smaller(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))), s1);
+    // Within [s0, s1]: the speed is never negative, and rounding must not
+    // make the distance fall.
+    return clamp(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))), s0, s1);
   }
   [[nodiscard]] T speed(T tau) const noexcept {
     return larger(v0 + tau * (a0 + T(0.5) * j * tau), T(0));
@@ -112,6 +114,14 @@ class BucketIndex {
     while (hi - lo > 1) {
       std::size_t const mid = lo + (hi - lo) / 2;
       (start(mid) > x ? hi : lo) = mid;
+    }
+    // x rounded into the bucket beside its own (at a bucket's edge, or
+    // among items that start together): a step or two either way.
+    while (lo + 1 < n && !(start(lo + 1) > x)) {
+      ++lo;
+    }
+    while (lo > 0 && start(lo) > x) {
+      --lo;
     }
     return lo;
   }
@@ -221,6 +231,10 @@ template <scalar T>
   pieces.clear();
   pieces.reserve(2 * m + 8);
   T t = T(0);
+  // A piece from v0^2 to v1^2 over [s0, s1]: its time from the mean speed,
+  // its acceleration the change of speed over that time, held within the
+  // limits (which the lines keep; distances far from zero lose digits in
+  // float, and the limits must not).
   auto const add = [&](T s0, T s1, T v0sq, T v1sq) {
     if (!(s1 > s0)) {
       return;
@@ -228,7 +242,7 @@ template <scalar T>
     T const v0 = std::sqrt(larger(v0sq, T(0)));
     T const v1 = std::sqrt(larger(v1sq, T(0)));
     T const dt = T(2) * (s1 - s0) / (v0 + v1);
-    T const a = (v1 - v0) / dt;
+    T const a = clamp((v1 - v0) / dt, -deceleration, acceleration);
     if (!pieces.empty() && pieces.back().a0 == a && pieces.back().s1 == s0) {
       pieces.back().t1 = t + dt;  // the same acceleration goes on
       pieces.back().s1 = s1;

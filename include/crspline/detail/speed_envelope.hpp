@@ -192,10 +192,16 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
                         (h / T(90));
         rough = std::fabs(length - boole) > T(1e-9) * length;
       }
-      auto const du = [](EnvelopeSample<T> const& e) { return T(1) / e.speed; };
+      // Where the speed vanishes (a cusp, a held key) u(s) has no finite
+      // slope: the guess does without, and Newton steps make up for it.
+      auto const du = [](EnvelopeSample<T> const& e) {
+        T const d = T(1) / e.speed;
+        return std::isfinite(d) ? d : T(0);
+      };
       auto const ddu = [](EnvelopeSample<T> const& e) {
         T const v2 = e.speed * e.speed;
-        return -e.along / (v2 * v2);
+        T const d = -e.along / (v2 * v2);
+        return std::isfinite(d) ? d : T(0);
       };
       EnvelopeInterval<T> const made{at,
                                      at + length,
@@ -242,6 +248,9 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T envelope_parameter(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c,
                                    T s) noexcept {
+  if (!(e.s1 > e.s0)) {
+    return e.u1;  // an interval rounded to no length: its end
+  }
   T u = quintic_guess(e, clamp((s - e.s0) / (e.s1 - e.s0), T(0), T(1)));
   T const d = s - e.s0;
   for (int step = 0; step < 2; ++step) {
