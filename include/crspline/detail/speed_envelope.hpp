@@ -101,8 +101,8 @@ struct EnvelopeSample {
 // Splits segment j into intervals on which
 // - the chord of the cap squared g(s) = min(top, lateral / kappa(s)) rises
 //   above g, or sags below it, by at most 2e-2 of g at five samples;
-// - 4-point Gauss-Legendre (the length) agrees with Boole's rule on the
-//   samples to 1e-9 of the length;
+// - 4-point Gauss-Legendre on each half (the length) agrees with Boole's
+//   rule on the samples to 1e-9 of the length;
 // - the quintic map from distance to parameter (quintic_guess) is within
 //   1e-6 of the interval's parameter span at its middle.
 // Four equal pieces first, each halved down to 1/512 of the segment; the
@@ -182,11 +182,13 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
       bool const splits = h > smallest * T(1.5);
       bool rough = larger(rise, sag) > T(2e-2) * lowest;
       T length = T(0);
+      T half = T(0);  // the length of the earlier half
       if (!rough || !splits) {
-        // 4-point Gauss-Legendre against Boole's rule on the samples (exact
-        // to degree 7 and 5): where they agree to 1e-9, Gauss-Legendre is
-        // better still.
-        length = c.length(p.u0, p.u1);
+        // 4-point Gauss-Legendre on each half against Boole's rule on the
+        // samples (exact to degree 7 and 5): where they agree to 1e-9,
+        // Gauss-Legendre is better still.
+        half = c.length(p.u0, mid);
+        length = half + c.length(mid, p.u1);
         T const boole = (T(7) * (q[0].speed + q[4].speed) + T(32) * (q[1].speed + q[3].speed) +
                          T(12) * q[2].speed) *
                         (h / T(90));
@@ -216,7 +218,6 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
                                      j};
       if (!rough && length > T(0)) {
         // The map's guess at the middle parameter, from its distance.
-        T const half = c.length(p.u0, mid);
         rough = std::fabs(quintic_guess(made, half / length) - mid) >
                 T(1e-6) * h;  // see envelope_parameter
       }
