@@ -206,7 +206,9 @@ TEST_CASE(
     Measured<Curve> const m(random_curve(rng, 10, closed));
     MotionLimits<double> limits{
         .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5};
-    Boundary<double> const ends{.start_speed = c == 1 ? 0.5 : 0.0, .periodic = closed};
+    Boundary<double> const ends{.start_speed = c == 1 ? 0.5 : 0.0,
+                                .end_speed = c == 1 ? 0.3 : 0.0,
+                                .periodic = closed};
     TimedPath const free(m, limits, ends);
     double const reference = reference_duration(m, limits, ends);
     // The condition: at least twice the jerk-free optimum's mean
@@ -223,6 +225,7 @@ TEST_CASE(
       CHECK(path.duration() <= 1.25 * reference);
       if (!closed) {
         CHECK(std::fabs(path.state(0).speed - ends.start_speed) <= 1e-9);
+        CHECK(std::fabs(path.state(path.duration()).speed - ends.end_speed) <= 1e-6);
         // A jerk-limited motion starts and ends without acceleration.
         CHECK(std::fabs(path.state(0).acceleration) <= 1e-9);
         CHECK(std::fabs(path.state(path.duration()).acceleration) <= 1e-9);

@@ -287,11 +287,13 @@ class TimedPath {
     vec_type const d1 = c.first(u);
     vec_type const d2 = c.second(u);
     T const speed = std::sqrt(glm::dot(d1, d1));
-    vec_type const tangent = speed > T(0) ? d1 / speed : vec_type(T(0));
+    // One division, not five; a speed below the smallest normal counts as
+    // none (its inverse would overflow).
+    T const inverse = speed >= std::numeric_limits<T>::min() ? T(1) / speed : T(0);
+    vec_type const tangent = d1 * inverse;
     // The curvature vector: d2 without its part along the tangent, over the
     // parameter speed squared.
-    vec_type const normal =
-        speed > T(0) ? (d2 - glm::dot(d2, tangent) * tangent) / (speed * speed) : vec_type(T(0));
+    vec_type const normal = ((d2 - glm::dot(d2, tangent) * tangent) * inverse) * inverse;
     out.velocity = out.speed * tangent;
     out.acceleration_vector = out.acceleration * tangent + (out.speed * out.speed) * normal;
     return out;

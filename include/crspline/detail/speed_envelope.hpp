@@ -57,8 +57,21 @@ struct SegmentCubic {
     constexpr T w1 = T(0.3478548451374538573730639);
     T const mid = T(0.5) * (u0 + u1);
     T const half = T(0.5) * (u1 - u0);
-    return half * (w0 * (speed(mid - half * x0) + speed(mid + half * x0)) +
-                   w1 * (speed(mid - half * x1) + speed(mid + half * x1)));
+    // The four nodes side by side, component by component: one loop the
+    // compiler can run in vector lanes.
+    std::array<T, 4> const u{mid - half * x1, mid - half * x0, mid + half * x0, mid + half * x1};
+    std::array<T, 4> squared{};
+    for (glm::length_t c = 0; c < L; ++c) {
+      T const b = a[1][c];
+      T const b2 = T(2) * a[2][c];
+      T const b3 = T(3) * a[3][c];
+      for (std::size_t k = 0; k < 4; ++k) {
+        T const d = b + u[k] * (b2 + u[k] * b3);
+        squared[k] += d * d;
+      }
+    }
+    return half * (w1 * (std::sqrt(squared[0]) + std::sqrt(squared[3])) +
+                   w0 * (std::sqrt(squared[1]) + std::sqrt(squared[2])));
   }
 };
 
