@@ -206,9 +206,8 @@ TEST_CASE(
     Measured<Curve> const m(random_curve(rng, 10, closed));
     MotionLimits<double> limits{
         .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5};
-    Boundary<double> const ends{.start_speed = c == 1 ? 0.5 : 0.0,
-                                .end_speed = c == 1 ? 0.3 : 0.0,
-                                .periodic = closed};
+    Boundary<double> const ends{
+        .start_speed = c == 1 ? 0.5 : 0.0, .end_speed = c == 1 ? 0.3 : 0.0, .periodic = closed};
     TimedPath const free(m, limits, ends);
     double const reference = reference_duration(m, limits, ends);
     // The condition: at least twice the jerk-free optimum's mean
