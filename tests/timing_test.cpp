@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "test_framework.hpp"
@@ -272,6 +273,18 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
   CHECK(path.state(path.duration() + 5).distance == m.length());
   // Without a lateral limit, straight up to the speed limit and down again.
   CHECK(path.duration() >= m.length() / 2);
+  // A moved-from motion answers NaN everywhere, and reads nothing.
+  TimedPath moved = path;
+  TimedPath const taken = std::move(moved);
+  CHECK(taken.duration() == path.duration());
+  // NOLINTBEGIN(bugprone-use-after-move,clang-analyzer-cplusplus.Move): what a moved-from one does
+  CHECK(std::isnan(moved.duration()));
+  CHECK(std::isnan(moved.state(1).speed));
+  moved.sample(std::span<glm::dvec3>(frames));
+  CHECK(std::isnan(frames[3].x));
+  moved.sample_states(std::span<crspline::MotionState<glm::dvec3>>(states));
+  CHECK(std::isnan(states[3].distance));
+  // NOLINTEND(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
 }
 
 TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the value",

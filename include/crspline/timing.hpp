@@ -92,6 +92,12 @@ struct MotionState {
 /// Each piece has constant acceleration, so every query is exact for the
 /// profile: s(t) = s0 + v0 tau + a tau^2 / 2.
 ///
+/// With a finite `limits.jerk` the motion is that profile's moving average
+/// over (acceleration + deceleration) / jerk seconds, with the caps lowered
+/// where the average would run above them: |d a / d t| <= jerk, the
+/// acceleration is continuous (zero at open ends), every other limit still
+/// holds, and each piece has constant jerk (s cubic in time).
+///
 /// Queries are `noexcept` and allocation-free; a time outside [0, duration()]
 /// is clamped; NaN gives NaN. The parameter at a distance comes from the
 /// interval's own map (a quintic guess and a Newton step on the exact length),
@@ -158,7 +164,8 @@ class TimedPath {
   }
   /// @brief The path's length.
   [[nodiscard]] T length() const noexcept { return measured_.length(); }
-  /// @brief How many pieces of constant acceleration the profile has.
+  /// @brief How many pieces (of constant acceleration, or of constant jerk
+  /// under a jerk limit) the profile has.
   [[nodiscard]] std::size_t piece_count() const noexcept { return pieces_.size(); }
 
   /// @brief The arc length travelled at time t.
@@ -203,6 +210,12 @@ class TimedPath {
   /// @brief Writes out.size() positions at times evenly spaced over [0,
   /// duration()], both ends included (one value: the start).
   void sample(std::span<vec_type> out) const noexcept {
+    if (pieces_.empty()) {  // moved from
+      for (vec_type& p : out) {
+        p = vec_type(quiet_nan());
+      }
+      return;
+    }
     Walk walk;
     for (std::size_t i = 0; i < out.size(); ++i) {
       T const s = walk_to(walk, time_of(i, out.size())).s;
@@ -214,6 +227,12 @@ class TimedPath {
 
   /// @brief Writes out.size() states at times evenly spaced over [0, duration()].
   void sample_states(std::span<state_type> out) const noexcept {
+    if (pieces_.empty()) {  // moved from
+      for (state_type& p : out) {
+        p = state(quiet_nan());
+      }
+      return;
+    }
     Walk walk;
     for (std::size_t i = 0; i < out.size(); ++i) {
       WalkPoint const at = walk_to(walk, time_of(i, out.size()));
