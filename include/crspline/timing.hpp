@@ -84,7 +84,7 @@ struct MotionState {
 /// Speed <= limits.speed, tangential acceleration in [-deceleration,
 /// acceleration] and v^2 kappa(s) <= lateral_acceleration hold at every time.
 /// The curvature envelope is taken on arc-length intervals, each refined
-/// until the cap sampled in it is within 1% of a chord, and the speed cap of
+/// until the cap sampled in it is within 2% of a chord, and the speed cap of
 /// an interval is that chord lowered to its samples. Within it, the profile is
 /// the fastest one for those caps: a forward pass under the acceleration limit
 /// and a backward pass under the deceleration limit over the intervals, then,
@@ -442,9 +442,10 @@ class TimedPath {
   // and holds the jerk limit. The average can run above the envelope where
   // the profile turns from braking to accelerating (it averages a V): there
   // the caps under the profile are scaled down across the window's reach,
-  // and the profile made again, until the average keeps every cap. At an open end with a moving
-  // boundary speed, the profile cruises at that speed for half a window, so that the average starts
-  // (or ends) at that speed with no acceleration. Replaces pieces with the average's; the first
+  // and the profile made again, until the average keeps every cap. At an
+  // open end with a moving boundary speed, the profile cruises at that speed
+  // for half a window, so that the average starts (or ends) at that speed
+  // with no acceleration. Replaces pieces with the average's; the first
   // profile, in pieces, is the jerk-free optimum.
   [[nodiscard]] std::optional<CurveError> limit_jerk(MotionLimits<T> const& limits,
                                                      Boundary<T> const& boundary,
@@ -452,7 +453,7 @@ class TimedPath {
                                                      detail::LargeBuffer<Piece>& pieces) {
     T const window = (limits.acceleration + limits.deceleration) / limits.jerk;
     if (!std::isfinite(window)) {
-      return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+      return refuse(jerk_not_met(limits));
     }
     // A window the profile's times cannot resolve in T (within 10 bits of
     // their rounding): the ramps are shorter than a time step the motion can
@@ -468,12 +469,7 @@ class TimedPath {
     detail::LargeBuffer<T> ceiling;
     auto const cruise = [&](T speed, T from, T to) {
       ceiling.resize(m, std::numeric_limits<T>::infinity());
-      for (std::size_t i = interval_index_.find(from, interval_start()); i < m; ++i) {
-        if (grid_[i].s0 > to) {
-          break;
-        }
-        ceiling[i] = speed;
-      }
+      for_intervals(from, to, [&](std::size_t i) { ceiling[i] = speed; });
     };
     if (!periodic) {
       T const reach0 = boundary.start_speed * window / T(2);
@@ -505,7 +501,7 @@ class TimedPath {
           !detail::smooth_profile<T>(profile, pieces, window, periodic, boundary.start_speed,
                                      boundary.end_speed, total, smooth, start) ||
           !std::isfinite(smooth.back().t1)) {
-        return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+        return refuse(jerk_not_met(limits));
       }
       if (!periodic) {
         for (std::size_t end = 0; end < 2; ++end) {
@@ -545,32 +541,42 @@ class TimedPath {
         scale[i] *= factor[i];
       }
     }
-    return refuse({ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)});
+    return refuse(jerk_not_met(limits));
   }
 
   // factor[i] = min(factor[i], by) for the intervals overlapping [from, to],
   // wrapped round a lap where the range leaves [0, length].
   void scale_reach(T from, T to, T by, detail::LargeBuffer<T>& factor) const {
     T const total = grid_.back().s1;
-    auto const range = [&](T a, T b) {
-      a = detail::clamp(a, T(0), total);
-      b = detail::clamp(b, T(0), total);
-      for (std::size_t i = interval_index_.find(a, interval_start()); i < grid_.size(); ++i) {
-        if (grid_[i].s0 > b) {
-          break;
-        }
-        factor[i] = detail::smaller(factor[i], by);
-      }
-    };
-    range(from, to);
+    auto const lower = [&](std::size_t i) { factor[i] = detail::smaller(factor[i], by); };
+    for_intervals(from, to, lower);
     if (from < T(0)) {
-      range(from + total, total);
+      for_intervals(from + total, total, lower);
     }
     if (to > total) {
-      range(T(0), to - total);
+      for_intervals(T(0), to - total, lower);
     }
   }
 
+  // Calls f(i) for each interval i overlapping [from, to], both clamped to
+  // [0, length].
+  template <typename F>
+  void for_intervals(T from, T to, F const& f) const {
+    T const total = grid_.back().s1;
+    T const a = detail::clamp(from, T(0), total);
+    T const b = detail::clamp(to, T(0), total);
+    for (std::size_t i = interval_index_.find(a, interval_start()); i < grid_.size(); ++i) {
+      if (grid_[i].s0 > b) {
+        break;
+      }
+      f(i);
+    }
+  }
+
+  // No jerk-limited motion for limits.jerk.
+  [[nodiscard]] static CurveError jerk_not_met(MotionLimits<T> const& limits) noexcept {
+    return {ErrorCode::jerk_limit_not_met, 4, 0, static_cast<double>(limits.jerk)};
+  }
   // A jerk-limited motion that cannot start or end at the boundary speed.
   [[nodiscard]] static CurveError jerk_refusal(std::size_t end, Boundary<T> const& b) noexcept {
     T const speed = end == 0 ? b.start_speed : b.end_speed;
