@@ -173,7 +173,7 @@ class TimedPath {
     if (pieces_.empty() || std::isnan(t)) {
       return quiet_nan();
     }
-    Piece const& p = piece_at_time(t);
+    Piece const& p = pieces_[piece_index_at_time(t)];
     return p.distance(detail::clamp(t, p.t0, p.t1) - p.t0);
   }
 
@@ -201,10 +201,11 @@ class TimedPath {
       T const nan = quiet_nan();
       return {nan, nan, nan, nan, nan, vec_type(nan), vec_type(nan), vec_type(nan)};
     }
-    Piece const& p = piece_at_time(t);
+    std::size_t const i = piece_index_at_time(t);
+    Piece const& p = pieces_[i];
     T const tau = detail::clamp(t, p.t0, p.t1) - p.t0;
     T const s = p.distance(tau);
-    return state_at(p, tau, s, grid_[interval_index_.find(s, interval_start())]);
+    return state_at(p, tau, s, grid_[interval_after(piece_interval_[i], s)]);
   }
 
   /// @brief Writes out.size() positions at times evenly spaced over [0,
@@ -216,12 +217,36 @@ class TimedPath {
       }
       return;
     }
-    Walk walk;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      T const s = walk_to(walk, time_of(i, out.size())).s;
-      Interval const& e = grid_[walk.interval];
-      Cubic const& c = cubics_[e.segment];
-      out[i] = c.position(detail::envelope_parameter(e, c, s));
+    // A block of frames at a time, in steps that each run across the
+    // block: the walk to each frame's piece (the only step that waits on the
+    // frame before), each frame's distance and interval, then the block's
+    // parameters side by side, then the positions.
+    constexpr std::size_t B = detail::parameter_block;
+    std::array<std::size_t, B> at{};
+    std::array<T, B> time{};
+    std::array<Interval const*, B> e{};
+    std::array<Cubic const*, B> c{};
+    std::array<T, B> s{};
+    std::array<T, B> u{};
+    FrameTimes const times(*this, out.size());
+    std::size_t piece = 0;
+    for (std::size_t first = 0; first < out.size(); first += B) {
+      std::size_t const n = detail::smaller(B, out.size() - first);
+      for (std::size_t k = 0; k < n; ++k) {
+        time[k] = times(first + k);
+        piece = detail::walk_keys(piece_starts_.data(), piece, pieces_.size() - 1, time[k]);
+        at[k] = piece;
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        Piece const& p = pieces_[at[k]];
+        s[k] = p.distance(detail::clamp(time[k], p.t0, p.t1) - p.t0);
+        e[k] = &grid_[interval_after(piece_interval_[at[k]], s[k])];
+        c[k] = &cubics_[e[k]->segment];
+      }
+      detail::envelope_parameters(e.data(), c.data(), s.data(), u.data(), n);
+      for (std::size_t k = 0; k < n; ++k) {
+        out[first + k] = c[k]->position(u[k]);
+      }
     }
   }
 
@@ -233,10 +258,11 @@ class TimedPath {
       }
       return;
     }
-    Walk walk;
+    FrameTimes const times(*this, out.size());
+    std::size_t piece = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      WalkPoint const at = walk_to(walk, time_of(i, out.size()));
-      out[i] = state_at(*at.piece, at.tau, at.s, grid_[walk.interval]);
+      WalkPoint const at = walk_to(piece, times(i));
+      out[i] = state_at(*at.piece, at.tau, at.s, grid_[at.interval]);
     }
   }
 
@@ -249,53 +275,67 @@ class TimedPath {
 
   static constexpr T quiet_nan() noexcept { return std::numeric_limits<T>::quiet_NaN(); }
 
-  [[nodiscard]] T time_of(std::size_t i, std::size_t n) const noexcept {
-    if (n < 2 || pieces_.empty()) {
-      return T(0);
+  // Frame i of n evenly spaced over [0, duration()]: its time.
+  class FrameTimes {
+   public:
+    FrameTimes(TimedPath const& path, std::size_t n) noexcept
+        : last_(n > 0 ? n - 1 : 0), end_(path.duration()), step_(n > 1 ? end_ / T(n - 1) : T(0)) {}
+    [[nodiscard]] T operator()(std::size_t i) const noexcept {
+      return i == last_ && i > 0 ? end_ : T(i) * step_;
     }
-    return i + 1 == n ? duration() : duration() * (T(i) / T(n - 1));
-  }
+
+   private:
+    std::size_t last_;
+    T end_;
+    T step_;
+  };
 
   [[nodiscard]] auto interval_start() const noexcept {
-    return [this](std::size_t i) { return grid_[i].s0; };
+    return [this](std::size_t i) { return interval_starts_[i]; };
   }
-  [[nodiscard]] Piece const& piece_at_time(T t) const noexcept {
-    return pieces_[time_index_.find(t, [this](std::size_t i) { return pieces_[i].t0; })];
+  [[nodiscard]] std::size_t piece_index_at_time(T t) const noexcept {
+    return time_index_.find(t, [this](std::size_t i) { return piece_starts_[i]; });
+  }
+  // The interval holding distance s, from interval k on, which starts at or
+  // before s: a few steps forward, the index beyond them.
+  [[nodiscard]] std::size_t interval_after(std::size_t k, T s) const noexcept {
+    for (int step = 0; step < 4; ++step) {
+      if (k + 1 >= grid_.size() || s < interval_starts_[k + 1]) {
+        return k;
+      }
+      ++k;
+    }
+    return interval_index_.find(s, interval_start());
   }
   [[nodiscard]] Piece const& piece_at_distance(T s) const noexcept {
     return pieces_[distance_index_.find(s, [this](std::size_t i) { return pieces_[i].s0; })];
   }
 
-  // A forward walk over the pieces and the intervals, for sampling at times
-  // that only grow.
-  struct Walk {
-    std::size_t piece = 0;
-    std::size_t interval = 0;
-  };
+  // A forward walk over the pieces, for sampling at times that only grow:
+  // from piece `piece` (which it moves on) to time t. The interval is found
+  // from the piece's own, so that one time's interval does not wait on the
+  // time before.
   struct WalkPoint {
     Piece const* piece;
     T tau;
     T s;
+    std::size_t interval;
   };
-  [[nodiscard]] WalkPoint walk_to(Walk& w, T t) const noexcept {
-    while (w.piece + 1 < pieces_.size() && !(t < pieces_[w.piece].t1)) {
-      ++w.piece;
-    }
-    Piece const& p = pieces_[w.piece];
+  [[nodiscard]] WalkPoint walk_to(std::size_t& piece, T t) const noexcept {
+    piece = detail::walk_keys(piece_starts_.data(), piece, pieces_.size() - 1, t);
+    Piece const& p = pieces_[piece];
     T const tau = detail::clamp(t, p.t0, p.t1) - p.t0;
     T const s = p.distance(tau);
-    while (w.interval + 1 < grid_.size() && !(s < grid_[w.interval].s1)) {
-      ++w.interval;
-    }
-    return {&p, tau, s};
+    return {&p, tau, s, interval_after(piece_interval_[piece], s)};
   }
 
   [[nodiscard]] state_type state_at(Piece const& p, T tau, T s, Interval const& e) const noexcept {
-    Cubic const& c = cubics_[e.segment];
+    std::size_t const j = e.segment;
+    Cubic const& c = cubics_[j];
     T const u = detail::envelope_parameter(e, c, s);
     std::span<T const> const knots = measured_.knots();
-    T const k0 = knots[e.segment];
-    T const k1 = knots[e.segment + 1];
+    T const k0 = knots[j];
+    T const k1 = knots[j + 1];
     state_type out;
     out.time = p.t0 + tau;
     out.distance = s;
@@ -410,6 +450,11 @@ class TimedPath {
     if (grid_.empty()) {
       return refuse({ErrorCode::path_too_short, 0, 0, static_cast<double>(total)});
     }
+    interval_starts_.resize(grid_.size() + 1);
+    for (std::size_t i = 0; i < grid_.size(); ++i) {
+      interval_starts_[i] = grid_[i].s0;
+    }
+    interval_starts_.back() = grid_.back().s1;
     interval_index_.build(grid_.size(), T(0), grid_.back().s1, interval_start());
     detail::LargeBuffer<T> w;
     detail::LargeBuffer<Piece> pieces;
@@ -586,8 +631,20 @@ class TimedPath {
   }
 
   void index() {
-    time_index_.build(pieces_.size(), T(0), pieces_.back().t1,
-                      [this](std::size_t i) { return pieces_[i].t0; });
+    std::size_t const n = pieces_.size();
+    piece_starts_.resize(n + 1);
+    piece_interval_.resize(n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      piece_starts_[i] = pieces_[i].t0;
+      while (k + 1 < grid_.size() && !(pieces_[i].s0 < interval_starts_[k + 1])) {
+        ++k;
+      }
+      piece_interval_[i] = static_cast<std::uint32_t>(k);
+    }
+    piece_starts_.back() = pieces_.back().t1;
+    time_index_.build(n, T(0), pieces_.back().t1,
+                      [this](std::size_t i) { return piece_starts_[i]; });
     distance_index_.build(pieces_.size(), T(0), pieces_.back().s1,
                           [this](std::size_t i) { return pieces_[i].s0; });
   }
@@ -612,6 +669,13 @@ class TimedPath {
   detail::LargeBuffer<Cubic> cubics_;
   detail::LargeBuffer<Interval> grid_;
   detail::LargeBuffer<Piece> pieces_;
+  // The keys the lookups and walks compare, apart from the records, so that
+  // they read 8 bytes an item: each piece's start time and each interval's
+  // start distance (and, last, the end), and the interval holding each
+  // piece's start.
+  detail::LargeBuffer<T> piece_starts_;
+  detail::LargeBuffer<T> interval_starts_;
+  detail::LargeBuffer<std::uint32_t> piece_interval_;
   detail::BucketIndex time_index_;
   detail::BucketIndex distance_index_;
   detail::BucketIndex interval_index_;

@@ -79,6 +79,30 @@ struct MotionPiece {
   }
 };
 
+// For a walk over sorted keys: the last i in [from, last] with keys[i] not
+// above x, where keys[from] is not. Counts eight keys at a time, without a
+// branch on each (a walk's steps vary in number, and a branch per step is
+// mispredicted at every stop).
+template <scalar T>
+[[nodiscard]] std::size_t walk_keys(T const* keys, std::size_t from, std::size_t last,
+                                    T x) noexcept {
+  constexpr std::size_t run = 8;
+  while (from + run <= last) {
+    std::size_t count = 0;
+    for (std::size_t k = 1; k <= run; ++k) {
+      count += !(x < keys[from + k]) ? 1 : 0;
+    }
+    from += count;
+    if (count < run) {
+      return from;
+    }
+  }
+  while (from < last && !(x < keys[from + 1])) {
+    ++from;
+  }
+  return from;
+}
+
 // O(1) lookup of the item holding x among items sorted by their start, item
 // i holding [start_i, start_{i+1}): as many buckets as items over [lo, hi],
 // each the first item that reaches into it, then a binary search between a
@@ -90,14 +114,18 @@ class BucketIndex {
     first_.assign(n + 1, 0);
     lo_ = static_cast<double>(lo);
     scale_ = hi > lo ? static_cast<double>(n) / static_cast<double>(hi - lo) : 0.0;
-    double const step = scale_ > 0.0 ? 1.0 / scale_ : 0.0;
-    std::size_t item = 0;
-    for (std::size_t b = 0; b <= n; ++b) {
-      double const x = lo_ + static_cast<double>(b) * step;
-      while (item + 1 < n && !(static_cast<double>(start(item + 1)) > x)) {
-        ++item;
-      }
-      first_[b] = static_cast<std::uint32_t>(item);
+    // Bucket b's first item is the number of items after the first that
+    // start before it: each item counted in the bucket after the one it
+    // starts in, then summed (no branch an item; a start on a bucket's edge
+    // is counted one bucket late, and find steps across).
+    for (std::size_t item = 1; item < n; ++item) {
+      double const f = (static_cast<double>(start(item)) - lo_) * scale_;
+      ++first_[f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) + 1 : n) : 1];
+    }
+    std::uint32_t sum = 0;
+    for (std::uint32_t& b : first_) {
+      sum += b;
+      b = sum;
     }
   }
   // The item holding x (the first or the last outside them).
@@ -231,6 +259,15 @@ template <scalar T>
   pieces.clear();
   pieces.reserve(2 * m + 8);
   T t = T(0);
+  T root_of = T(-1);  // the last square add took the root of, and its root
+  T root = T(0);
+  auto const speed_of = [&](T v2) {
+    if (v2 != root_of) {
+      root_of = v2;
+      root = std::sqrt(larger(v2, T(0)));
+    }
+    return root;
+  };
   // A piece from v0^2 to v1^2 over [s0, s1]: its time from the mean speed,
   // its acceleration the change of speed over that time, held within the
   // limits (which the lines keep; distances far from zero lose digits in
@@ -239,8 +276,8 @@ template <scalar T>
     if (!(s1 > s0)) {
       return;
     }
-    T const v0 = std::sqrt(larger(v0sq, T(0)));
-    T const v1 = std::sqrt(larger(v1sq, T(0)));
+    T const v0 = speed_of(v0sq);  // mostly the last piece's end
+    T const v1 = speed_of(v1sq);
     T const dt = T(2) * (s1 - s0) / (v0 + v1);
     T const a = clamp((v1 - v0) / dt, -deceleration, acceleration);
     if (!pieces.empty() && pieces.back().a0 == a && pieces.back().s1 == s0) {
@@ -260,6 +297,22 @@ template <scalar T>
         std::pair{w[j], a2}, std::pair{w[j + 1] + d2 * length, -d2},
         std::pair{c[0], length > T(0) ? (c[1] - c[0]) / length : T(0)}};
     auto const value = [&](std::size_t l, T u) { return lines[l].first + lines[l].second * u; };
+    // The lowest of lines is concave: where one line is lowest at both
+    // ends, it is lowest throughout, and the interval is one piece.
+    auto const lowest_at = [&](T u) {
+      std::size_t best = 0;
+      for (std::size_t l = 1; l < 3; ++l) {
+        if (value(l, u) < value(best, u)) {
+          best = l;
+        }
+      }
+      return best;
+    };
+    std::size_t const at_start = lowest_at(T(0));
+    if (at_start == lowest_at(length) && value(at_start, T(0)) == w[j]) {
+      add(in.s0, in.s1, w[j], w[j + 1]);
+      continue;
+    }
     std::array<T, 5> cut{T(0), length, length, length, length};
     std::size_t cuts = 1;
     for (std::size_t p = 0; p < 3; ++p) {

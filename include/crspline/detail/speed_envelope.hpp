@@ -70,8 +70,8 @@ struct SegmentCubic {
         squared[k] += d * d;
       }
     }
-    return half * (w1 * (std::sqrt(squared[0]) + std::sqrt(squared[3])) +
-                   w0 * (std::sqrt(squared[1]) + std::sqrt(squared[2])));
+    sqrt_each(squared.data(), squared.size());
+    return half * (w1 * (squared[0] + squared[3]) + w0 * (squared[1] + squared[2]));
   }
 };
 
@@ -126,23 +126,46 @@ struct EnvelopeSample {
 template <glm::length_t L, scalar T, glm::qualifier Q>
 T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lateral, T at,
                    LargeBuffer<EnvelopeInterval<T>>& out) {
-  using V = glm::vec<L, T, Q>;
   T const margin = lateral * T(0.9999);
+  // Four samples at once, component by component, so that the compiler can
+  // take them in vector lanes, and their eight roots together.
   // kappa = |d1 x d2| / |d1|^3, with |d1 x d2|^2 = |d1|^2 |d2|^2 - (d1 . d2)^2
   // (nearly parallel d1 and d2 round it to zero or below: straight, no cap).
-  auto const sample = [&](T u) {
-    V const d1 = c.first(u);
-    V const d2 = c.second(u);
-    T const v2 = glm::dot(d1, d1);
-    T const along = glm::dot(d1, d2);
-    T const cross2 = v2 * glm::dot(d2, d2) - along * along;
-    T const v = std::sqrt(v2);
-    T g = top;
-    if (cross2 > T(0)) {
-      T const lateral_cap = margin * (v2 * v) / std::sqrt(cross2);
-      g = lateral_cap < top ? lateral_cap : top;
+  using Samples = std::array<EnvelopeSample<T>, 4>;
+  auto const samples = [&](std::array<T, 4> const& u) {
+    std::array<T, 4> v2{};
+    std::array<T, 4> dd{};
+    std::array<T, 4> along{};
+    for (glm::length_t a = 0; a < L; ++a) {
+      T const b1 = c.a[1][a];
+      T const b2 = T(2) * c.a[2][a];
+      T const b3 = T(3) * c.a[3][a];
+      T const e3 = T(6) * c.a[3][a];
+      for (std::size_t k = 0; k < 4; ++k) {
+        T const d1 = b1 + u[k] * (b2 + u[k] * b3);
+        T const d2 = b2 + u[k] * e3;
+        v2[k] += d1 * d1;
+        dd[k] += d2 * d2;
+        along[k] += d1 * d2;
+      }
     }
-    return EnvelopeSample<T>{g, v, along};
+    std::array<T, 8> root{};
+    for (std::size_t k = 0; k < 4; ++k) {
+      root[k] = v2[k];
+      root[4 + k] = v2[k] * dd[k] - along[k] * along[k];
+    }
+    std::array<T, 8> const cross2 = root;
+    sqrt_each(root.data(), root.size());
+    Samples taken{};
+    for (std::size_t k = 0; k < 4; ++k) {
+      T g = top;
+      if (cross2[4 + k] > T(0)) {
+        T const lateral_cap = margin * (v2[k] * root[k]) / root[4 + k];
+        g = lateral_cap < top ? lateral_cap : top;
+      }
+      taken[k] = EnvelopeSample<T>{g, root[k], along[k]};
+    }
+    return taken;
   };
   constexpr int start = 4;
   constexpr T smallest = T(1) / T(512);
@@ -153,7 +176,7 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
     std::array<EnvelopeSample<T>, 5> q;
   };
   std::array<Pending, 16> stack{};  // depth <= log2(512 / 8) + 1 per start piece
-  EnvelopeSample<T> left = sample(T(0));
+  EnvelopeSample<T> left = samples({T(0), T(0), T(0), T(0)})[0];
   for (int k = 0; k < start; ++k) {
     T const u0 = T(k) / T(start);
     T const u1 = k + 1 == start ? T(1) : T(k + 1) / T(start);
@@ -162,8 +185,10 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
     first.u0 = u0;
     first.u1 = u1;
     first.q[0] = left;
+    Samples const inside = samples({u0 + (u1 - u0) * (T(1) / T(4)), u0 + (u1 - u0) * (T(2) / T(4)),
+                                    u0 + (u1 - u0) * (T(3) / T(4)), u1});
     for (std::size_t i = 1; i < 5; ++i) {
-      first.q[i] = sample(u0 + (u1 - u0) * (T(i) / T(4)));
+      first.q[i] = inside[i - 1];
     }
     left = first.q[4];
     while (depth > 0) {
@@ -235,14 +260,16 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
                 T(1e-6) * h;  // see envelope_parameter
       }
       if (rough && splits) {
+        Samples const more = samples(
+            {p.u0 + h / T(8), p.u0 + T(3) * h / T(8), mid + h / T(8), mid + T(3) * h / T(8)});
         Pending& later = stack[depth++];
         later.u0 = mid;
         later.u1 = p.u1;
-        later.q = {q[2], sample(mid + h / T(8)), q[3], sample(mid + T(3) * h / T(8)), q[4]};
+        later.q = {q[2], more[2], q[3], more[3], q[4]};
         Pending& earlier = stack[depth++];
         earlier.u0 = p.u0;
         earlier.u1 = mid;
-        earlier.q = {q[0], sample(p.u0 + h / T(8)), q[1], sample(p.u0 + T(3) * h / T(8)), q[2]};
+        earlier.q = {q[0], more[0], q[1], more[1], q[2]};
         continue;
       }
       if (!(length > T(0))) {
@@ -253,6 +280,22 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
     }
   }
   return at;
+}
+
+// The Newton step that envelope_parameter takes from u, towards distance d
+// from the interval's start; says whether it settled (moved u by at most
+// 1e-6 of the interval's span, or could not move it).
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] bool envelope_step(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c, T d,
+                                 T& u) noexcept {
+  T const speed = c.speed(u);
+  if (!(speed > T(0))) {
+    return true;
+  }
+  T const next = clamp(u - (c.length(e.u0, u) - d) / speed, e.u0, e.u1);
+  bool const settled = std::fabs(next - u) <= T(1e-6) * (e.u1 - e.u0);
+  u = next;
+  return settled;
 }
 
 // u(s) in interval e: the quintic guess, then Newton steps on the exact
@@ -266,20 +309,108 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     return e.u1;  // an interval rounded to no length: its end
   }
   T u = quintic_guess(e, clamp((s - e.s0) / (e.s1 - e.s0), T(0), T(1)));
-  T const d = s - e.s0;
-  for (int step = 0; step < 2; ++step) {
-    T const speed = c.speed(u);
-    if (!(speed > T(0))) {
-      break;
-    }
-    T const next = clamp(u - (c.length(e.u0, u) - d) / speed, e.u0, e.u1);
-    bool const settled = std::fabs(next - u) <= T(1e-6) * (e.u1 - e.u0);
-    u = next;
-    if (settled) {
-      break;
-    }
+  if (!envelope_step(e, c, s - e.s0, u)) {
+    (void)envelope_step(e, c, s - e.s0, u);
   }
   return u;
+}
+
+// How many distances envelope_parameters takes at once.
+inline constexpr std::size_t parameter_block = 8;
+
+// envelope_parameter for n <= parameter_block distances s[k] in intervals
+// *e[k] of segments *c[k], into u[k], the distances side by side: one
+// distance's guess and step wait on each other, a block's distances do not,
+// so the block's first steps run as loops across it (in vector lanes where
+// the compiler can), and only a step that did not settle is taken again
+// one distance at a time.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T, Q> const* const* c,
+                         T const* s, T* u, std::size_t n) noexcept {
+  constexpr std::size_t B = parameter_block;
+  constexpr T x0 = T(0.3399810435848562648026658);
+  constexpr T x1 = T(0.8611363115940525752239465);
+  constexpr T w0 = T(0.6521451548625461426269361);
+  constexpr T w1 = T(0.3478548451374538573730639);
+  // The block's data, lane by lane; lanes past n repeat the first.
+  std::array<T, B> d{}, h{}, u0{}, u1{}, du0{}, du1{}, ddu0{}, ddu1{};
+  constexpr auto dims = static_cast<std::size_t>(L);
+  std::array<std::array<T, B>, dims> b1{}, b2{}, b3{};
+  for (std::size_t k = 0; k < B; ++k) {
+    std::size_t const from = k < n ? k : 0;
+    EnvelopeInterval<T> const& i = *e[from];
+    d[k] = s[from] - i.s0;
+    h[k] = i.s1 - i.s0;
+    u0[k] = i.u0;
+    u1[k] = i.u1;
+    du0[k] = i.du0;
+    du1[k] = i.du1;
+    ddu0[k] = i.ddu0;
+    ddu1[k] = i.ddu1;
+    for (std::size_t a = 0; a < dims; ++a) {
+      auto const at = static_cast<glm::length_t>(a);
+      b1[a][k] = c[from]->a[1][at];
+      b2[a][k] = T(2) * c[from]->a[2][at];
+      b3[a][k] = T(3) * c[from]->a[3][at];
+    }
+  }
+  // The guesses (quintic_guess, lane by lane).
+  std::array<T, B> g{};
+  for (std::size_t k = 0; k < B; ++k) {
+    T const x = clamp(d[k] / h[k], T(0), T(1));
+    T const y = T(1) - x;
+    T const x2 = x * x;
+    T const y2 = y * y;
+    T const x3 = x2 * x;
+    T const y3 = y2 * y;
+    T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
+    T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
+    T const h10 = y3 * x * (T(1) + T(3) * x);
+    T const h11 = -x3 * y * (T(1) + T(3) * y);
+    T const h20 = T(0.5) * y3 * x2;
+    T const h21 = T(0.5) * x3 * y2;
+    g[k] = clamp(h00 * u0[k] + h01 * u1[k] + h[k] * (h10 * du0[k] + h11 * du1[k]) +
+                     (h[k] * h[k]) * (h20 * ddu0[k] + h21 * ddu1[k]),
+                 u0[k], u1[k]);
+  }
+  // One Newton step (envelope_step): the squared speeds at the four
+  // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step.
+  std::array<T, 5 * B> root{};
+  for (std::size_t k = 0; k < B; ++k) {
+    T const mid = T(0.5) * (u0[k] + g[k]);
+    T const half = T(0.5) * (g[k] - u0[k]);
+    std::array<T, 5> const at{mid - half * x1, mid - half * x0, mid + half * x0, mid + half * x1,
+                              g[k]};
+    for (std::size_t q = 0; q < 5; ++q) {
+      T sum = T(0);
+      for (std::size_t a = 0; a < dims; ++a) {
+        T const v = b1[a][k] + at[q] * (b2[a][k] + at[q] * b3[a][k]);
+        sum += v * v;
+      }
+      root[q * B + k] = sum;
+    }
+  }
+  sqrt_each(root.data(), root.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(h[k] > T(0))) {
+      u[k] = u1[k];  // an interval rounded to no length: its end
+      continue;
+    }
+    T const speed = root[4 * B + k];
+    if (!(speed > T(0))) {
+      u[k] = g[k];
+      continue;
+    }
+    T const half = T(0.5) * (g[k] - u0[k]);
+    T const length =
+        half * (w1 * (root[k] + root[3 * B + k]) + w0 * (root[B + k] + root[2 * B + k]));
+    T const next = clamp(g[k] - (length - d[k]) / speed, u0[k], u1[k]);
+    bool const settled = std::fabs(next - g[k]) <= T(1e-6) * (u1[k] - u0[k]);
+    u[k] = next;
+    if (!settled) {
+      (void)envelope_step(*e[k], *c[k], d[k], u[k]);
+    }
+  }
 }
 
 }  // namespace detail
