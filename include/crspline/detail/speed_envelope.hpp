@@ -86,7 +86,7 @@ struct cubic_of<glm::vec<L, T, Q>> {
 // u at the fraction x of interval e's length: the quintic Hermite
 // interpolant of both ends' u, du/ds and d^2u/ds^2.
 template <scalar T>
-[[nodiscard]] T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
+[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
   T const h = e.s1 - e.s0;
   T const y = T(1) - x;
   T const x2 = x * x;
