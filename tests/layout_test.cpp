@@ -174,78 +174,90 @@ TEST_CASE("Curves take the compact layout from compact_from_points points on, wi
           "[layout]") {
   constexpr std::size_t limit = crspline::detail::compact_from_points;
   std::mt19937 rng(82);
-  for (std::size_t n : {limit - 1, limit}) {
-    auto const p = crspline::test::random_points<3, float>(rng, n);
-    HermiteCurve<3, float> const curve =
-        CatmullRomCurve<3, float>(p, CurveOptions<float>{.alpha = 0.5F}).to_hermite();
-    INFO("n " << n);
-    CHECK((layout_of(curve) == Layout::compact) == (n >= limit));
-    check_all_orders(curve, rng, 4000);
-    // Scattered batches on a curve this large go through the prefetching
-    // pipeline: parameters outside the domain and NaN among them give what
-    // single calls give.
-    std::vector<float> xs;
-    std::uniform_real_distribution<float> wide(curve.t_min() - 50.0F, curve.t_max() + 50.0F);
-    for (int i = 0; i < 3000; ++i) {
-      xs.push_back(i % 97 == 0 ? NAN : wide(rng));
+  // Centripetal knots, and uniform ones open and closed, whose compact
+  // layout makes the tangents from the points (the uniform rule's).
+  struct Kind {
+    float alpha;
+    bool closed;
+  };
+  for (Kind const kind : {Kind{0.5F, false}, Kind{0.0F, false}, Kind{0.0F, true}})
+    for (std::size_t n : {limit - 1, limit}) {
+      auto const p = crspline::test::random_points<3, float>(rng, n);
+      HermiteCurve<3, float> const curve =
+          CatmullRomCurve<3, float>(p,
+                                    CurveOptions<float>{.alpha = kind.alpha, .closed = kind.closed})
+              .to_hermite();
+      INFO("n " << n << " alpha " << kind.alpha << " closed " << kind.closed);
+      CHECK((layout_of(curve) == Layout::compact) == (n >= limit));
+      check_all_orders(curve, rng, 4000);
+      // Scattered batches on a curve this large go through the prefetching
+      // pipeline: parameters outside the domain and NaN among them give what
+      // single calls give.
+      std::vector<float> xs;
+      std::uniform_real_distribution<float> wide(curve.t_min() - 50.0F, curve.t_max() + 50.0F);
+      for (int i = 0; i < 3000; ++i) {
+        xs.push_back(i % 97 == 0 ? NAN : wide(rng));
+      }
+      std::vector<glm::vec3> batch(xs.size());
+      curve.evaluate(xs, batch);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        glm::vec3 const single = curve.position(xs[i]);
+        bool const same =
+            crspline::test::is_nan(single) ? crspline::test::is_nan(batch[i]) : single == batch[i];
+        differ += same ? 0 : 1;
+      }
+      CHECK(differ == 0);
+      // The other layout of the same curve agrees with it to the batch bound.
+      HermiteCurve<3, float> const other =
+          crspline::detail::with_layout(curve, n >= limit ? Layout::in_cache : Layout::compact);
+      std::uniform_real_distribution<float> u(curve.t_min(), curve.t_max());
+      for (int i = 0; i < 4000; ++i) {
+        float const x = u(rng);
+        CHECK(near(curve.position(x), other.position(x), bound<0>(curve, x)));
+      }
     }
-    std::vector<glm::vec3> batch(xs.size());
-    curve.evaluate(xs, batch);
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      glm::vec3 const single = curve.position(xs[i]);
-      bool const same =
-          crspline::test::is_nan(single) ? crspline::test::is_nan(batch[i]) : single == batch[i];
-      differ += same ? 0 : 1;
-    }
-    CHECK(differ == 0);
-    // The other layout of the same curve agrees with it to the batch bound.
-    HermiteCurve<3, float> const other =
-        crspline::detail::with_layout(curve, n >= limit ? Layout::in_cache : Layout::compact);
-    std::uniform_real_distribution<float> u(curve.t_min(), curve.t_max());
-    for (int i = 0; i < 4000; ++i) {
-      float const x = u(rng);
-      CHECK(near(curve.position(x), other.position(x), bound<0>(curve, x)));
-    }
-  }
 }
 
 TEST_CASE("Edits of a compact curve equal a fresh build, and a refused edit changes nothing",
           "[layout]") {
   std::mt19937 rng(83);
   std::size_t const n = crspline::detail::compact_from_points + 10;
-  auto points = crspline::test::random_points<3, double>(rng, n);
-  CurveOptions<double> const options{.alpha = 0.5};
-  CatmullRomCurve<3, double> curve(points, options);
-  REQUIRE(layout_of(curve.to_hermite()) == Layout::compact);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 20);
-  auto const p = crspline::test::random_points<3, double>(rng, 30);
-  for (std::size_t e = 0; e < 30; ++e) {
-    std::size_t const i = pick(rng);
-    if (e % 3 == 0) {
-      curve.insert_point(i, p[e]);
-      points.insert(points.begin() + static_cast<std::ptrdiff_t>(i), p[e]);
-    } else if (e % 3 == 1) {
-      curve.erase_point(i);
-      points.erase(points.begin() + static_cast<std::ptrdiff_t>(i));
-    } else {
-      curve.set_point(i, p[e]);
-      points[i] = p[e];
+  for (double const alpha : {0.5, 0.0}) {
+    auto points = crspline::test::random_points<3, double>(rng, n);
+    CurveOptions<double> const options{.alpha = alpha};
+    CatmullRomCurve<3, double> curve(points, options);
+    INFO("alpha " << alpha);
+    REQUIRE(layout_of(curve.to_hermite()) == Layout::compact);
+    std::uniform_int_distribution<std::size_t> pick(0, n - 20);
+    auto const p = crspline::test::random_points<3, double>(rng, 30);
+    for (std::size_t e = 0; e < 30; ++e) {
+      std::size_t const i = pick(rng);
+      if (e % 3 == 0) {
+        curve.insert_point(i, p[e]);
+        points.insert(points.begin() + static_cast<std::ptrdiff_t>(i), p[e]);
+      } else if (e % 3 == 1) {
+        curve.erase_point(i);
+        points.erase(points.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        curve.set_point(i, p[e]);
+        points[i] = p[e];
+      }
+      // A refused edit (a NaN point) leaves every value as it was.
+      auto const before = curve.position(curve.knots()[i] + 0.25);
+      CHECK_THROWS_AS(curve.set_point(i, glm::dvec3(std::numeric_limits<double>::quiet_NaN())),
+                      crspline::InvalidCurveError);
+      CHECK(curve.position(curve.knots()[i] + 0.25) == before);
+      CatmullRomCurve<3, double> const fresh(points, options);
+      std::uniform_real_distribution<double> u(fresh.t_min(), fresh.t_max());
+      for (int q = 0; q < 200; ++q) {
+        double const x = u(rng);
+        INFO("edit " << e << " x " << x);
+        CHECK(near(curve.position(x), fresh.position(x), 1e-9));
+      }
     }
-    // A refused edit (a NaN point) leaves every value as it was.
-    auto const before = curve.position(curve.knots()[i] + 0.25);
-    CHECK_THROWS_AS(curve.set_point(i, glm::dvec3(std::numeric_limits<double>::quiet_NaN())),
-                    crspline::InvalidCurveError);
-    CHECK(curve.position(curve.knots()[i] + 0.25) == before);
-    CatmullRomCurve<3, double> const fresh(points, options);
-    std::uniform_real_distribution<double> u(fresh.t_min(), fresh.t_max());
-    for (int q = 0; q < 200; ++q) {
-      double const x = u(rng);
-      INFO("edit " << e << " x " << x);
-      CHECK(near(curve.position(x), fresh.position(x), 1e-9));
-    }
+    // A copy of the edited curve evaluates as it does.
+    CatmullRomCurve<3, double> const copy = curve;
+    CHECK(copy.position(1234.5) == curve.position(1234.5));
   }
-  // A copy of the edited curve evaluates as it does.
-  CatmullRomCurve<3, double> const copy = curve;
-  CHECK(copy.position(1234.5) == curve.position(1234.5));
 }

@@ -226,6 +226,7 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
                                             tangent_rule(options), built.core);
     }
     built.core.set_extrapolation(options.before, options.after);
+    built.core.set_neighbour_rule(neighbour_kappa(options));
     return built;
   }
 
@@ -255,6 +256,13 @@ class CatmullRomCurve : public HermiteCurve<L, T, Q> {
     if (auto e = detail::edit_point(core, kind, i, p, keyed_, knot, options.alpha, tangent)) {
       detail::raise(*e);
     }
+    core.set_neighbour_rule(keyed_ ? detail::quiet_nan<T>() : neighbour_kappa(options));
+  }
+
+  // The kappa of the uniform rule a points-only curve's tangents follow
+  // (alpha 0), NaN for the other knots.
+  [[nodiscard]] static T neighbour_kappa(options_type const& options) noexcept {
+    return options.alpha == T(0) ? options.kappa : detail::quiet_nan<T>();
   }
 
   options_type options_;

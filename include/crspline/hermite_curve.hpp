@@ -726,6 +726,13 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     raise(*e);
   }
   core.set_extrapolation(curve.before(), curve.after());
+  // The tangent rule the curve's evaluation may use, read through the core
+  // a derived curve may see.
+  struct Rule : HermiteCurve<L, T, Q> {
+    explicit Rule(HermiteCurve<L, T, Q> const& c) : HermiteCurve<L, T, Q>(c) {}
+    [[nodiscard]] T kappa() noexcept { return this->core().view().neighbour_kappa; }
+  };
+  core.set_neighbour_rule(Rule(curve).kappa());
   return HermiteCurve<L, T, Q>(std::move(core));
 }
 

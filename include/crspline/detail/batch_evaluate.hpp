@@ -55,12 +55,20 @@ CRSPLINE_DETAIL_INLINE void with_power(HermiteView<L, T, Q> const& v, std::size_
 }
 
 // Asks for the lines segment j's value reads: its point and the next, and
-// either its power coefficients or both tangents, and its knots. Inlined,
+// either its power coefficients, or both tangents, or (where the view's rule
+// makes the tangents) the points either side too; and its knots. Inlined,
 // as prefetch is (memory.hpp), or GCC drops it.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void prefetch_segment(HermiteView<L, T, Q> const& v,
                                              std::size_t j) noexcept {
   // The first and the last byte of each: a record may straddle two lines.
+  if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+    std::size_t const first = j > 0 ? j - 1 : 0;
+    std::size_t const end = smaller(j + 3, v.points.size());
+    prefetch(&v.points[first]);
+    prefetch(reinterpret_cast<char const*>(v.points.data() + end) - 1);
+    return;
+  }
   prefetch(&v.points[j]);
   prefetch(reinterpret_cast<char const*>(&v.points[j] + 2) - 1);
   if (!v.power.empty()) {
@@ -259,6 +267,37 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
   j = j_end;
 }
 
+// Positions at parameters begin..end-1, in any order, on a compact curve
+// whose tangents are the uniform rule's (neighbour_kappa): the knots are 0,
+// 1, 2, ..., so a parameter's segment is its integer part, and its four
+// points are asked for Ahead parameters early. A parameter in [1, n - 2)
+// (n points; no end segment, no seam) takes neighbour_position directly,
+// any other the single call's path; both are evaluate_in's values.
+template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
+                                  std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+  glm::vec<L, T, Q> const* const p = v.points.data();
+  std::size_t const count = v.points.size();
+  T const top = T(count) - T(2);  // the first parameter past the interior segments
+  T const last = T(count - 1);
+  for (std::size_t i = begin; i < end; ++i) {
+    if (i + Ahead < n) {
+      // The points of the segment ahead, first and last byte (NaN falls to 0).
+      T const ahead = xs[i + Ahead] >= T(1) ? detail::smaller(xs[i + Ahead], last) : T(1);
+      glm::vec<L, T, Q> const* const q = p + static_cast<std::size_t>(ahead) - 1;
+      prefetch(q);
+      prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
+    }
+    T const x = xs[i];
+    if (x >= T(1) && x < top) [[likely]] {
+      auto const j = static_cast<std::size_t>(x);
+      out[i] = neighbour_position(v, j, x - T(j));
+    } else {
+      out[i] = derivative<0>(v, x);
+    }
+  }
+}
+
 // Parameters begin..end-1, in any order, through the prefetching pipeline,
 // whose three stages never wait on one another: the bucket of parameter
 // i + BucketAhead is asked for; from the bucket of i + SegmentAhead (asked
@@ -271,6 +310,12 @@ template <int Order, std::size_t BucketAhead = bucket_ahead,
 void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   static_assert(BucketAhead >= SegmentAhead);
+  if constexpr (Order == 0) {
+    if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+      evaluate_neighbour_scattered<SegmentAhead>(v, xs, begin, end, n, out);
+      return;
+    }
+  }
   T const lo = v.knots.front();
   T const hi = v.knots.back();
   bool const buckets = !v.index.unit();

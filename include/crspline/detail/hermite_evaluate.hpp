@@ -45,6 +45,12 @@ struct HermiteView {
   bool closed = false;
   Extrapolation before = Extrapolation::clamp;  // open curves only: a loop wraps
   Extrapolation after = Extrapolation::clamp;
+  // Where the tangents are the uniform Catmull-Rom rule's on the knots 0, 1,
+  // 2, ... (kappa (p(i+1) - p(i-1)), and kappa (p1 - p0) at an open curve's
+  // ends), its kappa: the compact layout then makes a segment's tangents from
+  // its four points (rule_tangent) instead of reading them, which is the same
+  // value and half the bytes. NaN: the tangents are read.
+  T neighbour_kappa = std::numeric_limits<T>::quiet_NaN();
 
   [[nodiscard]] std::size_t segment_count() const noexcept {
     return knots.empty() ? 0 : knots.size() - 1;
@@ -64,6 +70,35 @@ struct HermiteView {
 template <scalar T>
 [[nodiscard]] constexpr T quiet_nan() noexcept {
   return std::numeric_limits<T>::quiet_NaN();
+}
+
+// Tangent i by the rule neighbour_kappa names, written as the rule writes it
+// on the knots 0, 1, 2, ... (2 kappa / 2 and kappa / 1 are kappa exactly), so
+// that it is the stored tangent, bit for bit.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> rule_tangent(HermiteView<L, T, Q> const& v,
+                                                                    std::size_t i) noexcept {
+  std::span<glm::vec<L, T, Q> const> const p = v.points;
+  std::size_t const n = p.size();
+  T const kappa = v.neighbour_kappa;
+  if (!v.closed && i == 0) {
+    return kappa * (p[1] - p[0]);
+  }
+  if (!v.closed && i + 1 == n) {
+    return kappa * (p[n - 1] - p[n - 2]);
+  }
+  return kappa * (p[i + 1 == n ? 0 : i + 1] - p[i == 0 ? n - 1 : i - 1]);
+}
+
+// The tangents leaving point j and arriving at point next: read, or made by
+// the view's rule.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<glm::vec<L, T, Q>, 2> segment_tangents(
+    HermiteView<L, T, Q> const& v, std::size_t j, std::size_t next) noexcept {
+  if (!std::isnan(v.neighbour_kappa)) {
+    return {rule_tangent(v, j), rule_tangent(v, next)};
+  }
+  return {v.tangents[j], v.in_tangents[next]};
 }
 
 // Segment j's Hermite controls on its unit parameter, p0, m0, p1, m1: the
@@ -118,8 +153,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
     return moded_power(v, v.points, j);
   }
   std::size_t const next = v.next(j);
-  PowerSegment<L, T, Q> const a =
-      hermite_to_power(v.points[j], h * v.tangents[j], v.points[next], h * v.in_tangents[next]);
+  std::array<glm::vec<L, T, Q>, 2> const m = segment_tangents(v, j, next);
+  PowerSegment<L, T, Q> const a = hermite_to_power(v.points[j], h * m[0], v.points[next], h * m[1]);
   return {a[1], a[2], a[3]};
 }
 
@@ -137,14 +172,38 @@ CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std
   }
   using axis = glm::vec<1, T, Q>;
   std::size_t const next = v.next(j);
+  std::array<glm::vec<L, T, Q>, 2> const m = segment_tangents(v, j, next);
   for (glm::length_t c = 0; c < L; ++c) {
-    PowerSegment<1, T, Q> const a =
-        hermite_to_power(axis(v.points[j][c]), axis(h * v.tangents[j][c]), axis(v.points[next][c]),
-                         axis(h * v.in_tangents[next][c]));
+    PowerSegment<1, T, Q> const a = hermite_to_power(axis(v.points[j][c]), axis(h * m[0][c]),
+                                                     axis(v.points[next][c]), axis(h * m[1][c]));
     for (std::size_t k = 0; k < 3; ++k) {
       upper[k][c] = a[k + 1].x;
     }
   }
+}
+
+// The position at t in [0, 1) on segment j of a compact curve whose tangents
+// are the uniform rule's (neighbour_kappa), j not at an open curve's end:
+// the Hermite basis on the segment's four points, each point weighted once
+// (the tangents kappa (p2 - p0) and kappa (p3 - p1) folded in), which reads
+// those 48 bytes and no more.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> neighbour_position(
+    HermiteView<L, T, Q> const& v, std::size_t j, T t) noexcept {
+  std::span<glm::vec<L, T, Q> const> const p = v.points;
+  std::size_t const n = p.size();
+  std::size_t const i0 = j == 0 ? n - 1 : j - 1;
+  std::size_t const i2 = j + 1 == n ? 0 : j + 1;
+  std::size_t const i3 = i2 + 1 == n ? 0 : i2 + 1;
+  T const kappa = v.neighbour_kappa;
+  T const t2 = t * t;
+  T const t3 = t2 * t;
+  T const h00 = T(2) * t3 - T(3) * t2 + T(1);
+  T const h10 = t3 - T(2) * t2 + t;
+  T const h01 = T(3) * t2 - T(2) * t3;
+  T const h11 = t3 - t2;
+  return (-kappa * h10) * p[i0] + (h00 - kappa * h11) * p[j] + (h01 + kappa * h10) * p[i2] +
+         (kappa * h11) * p[i3];
 }
 
 // Segment j's value at parameter x (already in the domain): the unit
@@ -163,6 +222,10 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
   if constexpr (Order == 0) {
     if (x == k1) [[unlikely]] {
       return v.points[v.next(j)];
+    }
+    if (v.power.empty() && !std::isnan(v.neighbour_kappa) &&
+        (v.closed || (j > 0 && j + 2 < v.points.size()))) {
+      return neighbour_position(v, j, x - k0);
     }
   }
   if constexpr (Order == 3) {

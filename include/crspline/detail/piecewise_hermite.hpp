@@ -141,6 +141,14 @@ class PiecewiseHermite {
     view_.after = after;
   }
 
+  // Says that the tangents are the uniform Catmull-Rom rule's with this
+  // kappa (HermiteView::neighbour_kappa), where the knots are 0, 1, 2, ...
+  // and the curve has neither broken tangents nor modes; NaN says nothing.
+  void set_neighbour_rule(T kappa) noexcept {
+    bool const applies = view_.index.unit() && !broken() && view_.modes.empty();
+    view_.neighbour_kappa = applies ? kappa : quiet_nan<T>();
+  }
+
   // Segment j's power coefficients from the points `from` (equal to the
   // curve's, or about to be copied into it), its tangents and knots, into u.
   // Axis by axis, each value stored as it is made: from whole vectors GCC
