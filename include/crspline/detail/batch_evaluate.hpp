@@ -37,6 +37,8 @@ namespace detail {
 // by measurement (bench/README.md, "The core").
 inline constexpr std::size_t bucket_ahead = 32;
 inline constexpr std::size_t segment_ahead = 16;
+// The same for a curve evaluated from its points alone (evaluate_neighbour_scattered).
+inline constexpr std::size_t points_ahead = 32;
 inline constexpr std::size_t pipeline_from_points = 16384;
 inline constexpr std::size_t sorted_block = 64;
 
@@ -270,28 +272,88 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
 // Positions at parameters begin..end-1, in any order, on a compact curve
 // whose tangents are the uniform rule's (neighbour_kappa): the knots are 0,
 // 1, 2, ..., so a parameter's segment is its integer part, and its four
-// points are asked for Ahead parameters early. A parameter in [1, n - 2)
-// (n points; no end segment, no seam) takes neighbour_position directly,
-// any other the single call's path; both are evaluate_in's values.
+// points are asked for Ahead parameters early. Eight parameters at a time:
+// their segments, and the basis weights (neighbour_position's, with the
+// tangents folded in) side by side in vector lanes, then each value from
+// its four points. A parameter outside [1, n - 2) (n points: an end
+// segment, the seam of a loop, outside the domain, NaN) takes the single
+// call's path instead; both are evaluate_in's values.
 template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                                   std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+  constexpr std::size_t B = 8;
   glm::vec<L, T, Q> const* const p = v.points.data();
   std::size_t const count = v.points.size();
   T const top = T(count) - T(2);  // the first parameter past the interior segments
   T const last = T(count - 1);
-  for (std::size_t i = begin; i < end; ++i) {
-    if (i + Ahead < n) {
-      // The points of the segment ahead, first and last byte (NaN falls to 0).
-      T const ahead = xs[i + Ahead] >= T(1) ? detail::smaller(xs[i + Ahead], last) : T(1);
+  T const kappa = v.neighbour_kappa;
+  for (std::size_t i = begin; i < end; i += B) {
+    std::size_t const m = detail::smaller(B, end - i);
+    for (std::size_t k = 0; k < m && i + k + Ahead < n; ++k) {
+      // The points of the segment ahead, first and last byte (NaN falls to 1).
+      T const x = xs[i + k + Ahead];
+      T const ahead = x >= T(1) ? detail::smaller(x, last) : T(1);
       glm::vec<L, T, Q> const* const q = p + static_cast<std::size_t>(ahead) - 1;
       prefetch(q);
       prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
     }
+    std::array<std::size_t, B> j{};
+    std::array<T, B> w0{}, w1{}, w2{}, w3{};
+    std::uint32_t inside = 0;  // one bit a parameter
+    for (std::size_t k = 0; k < B; ++k) {
+      T const x = k < m ? xs[i + k] : T(1);
+      bool const interior = x >= T(1) && x < top;
+      inside |= static_cast<std::uint32_t>(interior) << k;
+      T const whole = interior ? std::floor(x) : T(1);
+      j[k] = static_cast<std::size_t>(whole);
+      T const t = interior ? x - whole : T(0);
+      T const t2 = t * t;
+      T const t3 = t2 * t;
+      T const h00 = T(2) * t3 - T(3) * t2 + T(1);
+      T const h10 = t3 - T(2) * t2 + t;
+      T const h01 = T(3) * t2 - T(2) * t3;
+      T const h11 = t3 - t2;
+      w0[k] = -kappa * h10;
+      w1[k] = h00 - kappa * h11;
+      w2[k] = h01 + kappa * h10;
+      w3[k] = kappa * h11;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if ((inside >> k & 1U) != 0) [[likely]] {
+        glm::vec<L, T, Q> const* const q = p + j[k] - 1;
+        out[i + k] = w0[k] * q[0] + w1[k] * q[1] + w2[k] * q[2] + w3[k] * q[3];
+      } else {
+        out[i + k] = derivative<0>(v, xs[i + k]);
+      }
+    }
+  }
+}
+
+// Positions at parameters begin..end-1, in any order, on a curve in the
+// caches with its power form stored: each parameter's segment from the
+// lookup (on the knots 0, 1, 2, ... its integer part), its value one Horner
+// pass on the stored coefficients, with the view's fields held in registers
+// (a loop of single calls reloads them); parameters outside [t_min, t_max)
+// take the single call's path. Both are evaluate_in's values.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void evaluate_in_cache(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
+                       std::size_t end, glm::vec<L, T, Q>* out) noexcept {
+  glm::vec<L, T, Q> const* const p = v.points.data();
+  auto const* const a = v.power.data();
+  std::span<T const> const k = v.knots;
+  T const lo = k.front();
+  T const hi = k.back();
+  bool const unit = v.index.unit();
+  for (std::size_t i = begin; i < end; ++i) {
     T const x = xs[i];
-    if (x >= T(1) && x < top) [[likely]] {
-      auto const j = static_cast<std::size_t>(x);
-      out[i] = neighbour_position(v, j, x - T(j));
+    if (x >= lo && x < hi) [[likely]] {
+      if (unit) {
+        auto const j = static_cast<std::size_t>(x);
+        out[i] = evaluate_power<0>(p[j], a[j], x - T(j));
+      } else {
+        std::size_t const j = v.index.find(k, x);
+        out[i] = evaluate_power<0>(p[j], a[j], (x - k[j]) / (k[j + 1] - k[j]));
+      }
     } else {
       out[i] = derivative<0>(v, x);
     }
@@ -312,7 +374,7 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
   static_assert(BucketAhead >= SegmentAhead);
   if constexpr (Order == 0) {
     if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
-      evaluate_neighbour_scattered<SegmentAhead>(v, xs, begin, end, n, out);
+      evaluate_neighbour_scattered<points_ahead>(v, xs, begin, end, n, out);
       return;
     }
   }
@@ -376,6 +438,8 @@ void evaluate(HermiteView<L, T, Q> const& view, std::span<T const> xs,
     }
     if (v.points.size() >= pipeline_from_points) {
       evaluate_scattered<Order>(v, x, i, e, n, out.data());
+    } else if (Order == 0 && !v.power.empty()) {
+      evaluate_in_cache(v, x, i, e, out.data());
     } else {
       for (; i < e; ++i) {
         out[i] = derivative<Order>(v, x[i]);
