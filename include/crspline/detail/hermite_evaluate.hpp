@@ -332,6 +332,15 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
   if (v.knots.empty()) {
     return glm::vec<L, T, Q>(quiet_nan<T>());
   }
+  if constexpr (Order == 0) {
+    // A compact curve made from its points alone: an interior segment's
+    // value at once (the knots are 0, 1, 2, ...; evaluate_in's value).
+    if (!std::isnan(v.neighbour_kappa) && v.power.empty() && x >= T(1) &&
+        x < T(v.points.size()) - T(2)) {
+      auto const j = static_cast<std::size_t>(x);
+      return neighbour_position(v, j, x - T(j));
+    }
+  }
   if (x >= v.knots.front() && x <= v.knots.back()) [[likely]] {
     if (v.power.empty() && !v.index.unit()) {
       // The compact lookup reads a knot before it knows the segment: the
