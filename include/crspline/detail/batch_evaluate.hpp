@@ -7,12 +7,15 @@
 ///   average, one sample at a time from a cursor instead).
 /// - `evaluate`, block by block of 64 parameters: a block in order inside the domain streams
 ///   (each run inside one segment through the kernel, the cursor carried on); any other block
-///   is scattered. Scattered parameters on a curve in the caches (fewer than
-///   `pipeline_from_points` points) are evaluated one by one, as single calls; on a larger
-///   curve a software pipeline keeps many lookups in flight: the bucket of the parameter
-///   `bucket_ahead` places on is prefetched, the data of the segment the one `segment_ahead`
-///   places on can fall in is prefetched, and the value of the current one is computed from
-///   data already asked for.
+///   is scattered. Scattered positions on a curve in the caches (fewer than
+///   `pipeline_from_points` points) go through one loop with the view's fields in registers
+///   (other orders: one by one, as single calls). On a larger curve a software pipeline keeps
+///   many lookups in flight: the bucket of the parameter `bucket_ahead` places on is
+///   prefetched, the data of the segment the one `segment_ahead` places on can fall in is
+///   prefetched, and the value of the current one is computed from data already asked for. A
+///   compact curve evaluated from its points alone (HermiteView::neighbour_kappa) needs no
+///   bucket: its positions are taken eight at a time, the points of the parameter
+///   `bucket_ahead` places on prefetched.
 #pragma once
 
 #include <array>
@@ -37,8 +40,6 @@ namespace detail {
 // by measurement (bench/README.md, "The core").
 inline constexpr std::size_t bucket_ahead = 32;
 inline constexpr std::size_t segment_ahead = 16;
-// The same for a curve evaluated from its points alone (evaluate_neighbour_scattered).
-inline constexpr std::size_t points_ahead = 32;
 inline constexpr std::size_t pipeline_from_points = 16384;
 inline constexpr std::size_t sorted_block = 64;
 
@@ -271,8 +272,8 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
 
 // Positions at parameters begin..end-1, in any order, on a compact curve
 // whose tangents are the uniform rule's (neighbour_kappa): the knots are 0,
-// 1, 2, ..., so a parameter's segment is its integer part, and its four
-// points are asked for Ahead parameters early. Eight parameters at a time:
+// 1, 2, ..., so a parameter's segment is its integer part (no bucket to
+// wait for), and its four points are asked for Ahead parameters early. Eight parameters at a time:
 // their segments, and the basis weights (neighbour_position's, with the
 // tangents folded in) side by side in vector lanes, then each value from
 // its four points. A parameter outside [1, n - 2) (n points: an end
@@ -374,7 +375,7 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
   static_assert(BucketAhead >= SegmentAhead);
   if constexpr (Order == 0) {
     if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
-      evaluate_neighbour_scattered<points_ahead>(v, xs, begin, end, n, out);
+      evaluate_neighbour_scattered<BucketAhead>(v, xs, begin, end, n, out);
       return;
     }
   }

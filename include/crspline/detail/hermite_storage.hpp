@@ -33,10 +33,12 @@ namespace detail {
 enum class Layout : std::uint8_t { in_cache, compact };
 
 // Curves of this many points and more take the compact layout. Chosen by
-// measurement (bench/README.md, "The core"): on the machines measured, the
-// in-cache layout is as fast or faster at every size for single calls, and
-// the compact one as fast for batches past the caches, so the threshold is
-// the size from which a curve holds at most 32 bytes a point.
+// measurement (bench/README.md, "The core"): where the tangents must be
+// read, the in-cache layout is as fast or faster at every size for single
+// calls, and the compact one as fast for batches past the caches, so the
+// threshold is the size from which a curve holds at most 32 bytes a point.
+// (A uniform curve that evaluates from its points alone is faster compact
+// from 65,536 points on.)
 inline constexpr std::size_t compact_from_points = 65536;
 
 [[nodiscard]] constexpr Layout layout_for(std::size_t points) noexcept {
