@@ -299,7 +299,7 @@ void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, st
       prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
     }
     std::array<std::size_t, B> j{};
-    std::array<T, B> w0{}, w1{}, w2{}, w3{};
+    std::array<std::array<T, 4>, B> w{};
     std::uint32_t inside = 0;  // one bit a parameter
     for (std::size_t k = 0; k < B; ++k) {
       T const x = k < m ? xs[i + k] : T(1);
@@ -307,22 +307,12 @@ void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, st
       inside |= static_cast<std::uint32_t>(interior) << k;
       T const whole = interior ? std::floor(x) : T(1);
       j[k] = static_cast<std::size_t>(whole);
-      T const t = interior ? x - whole : T(0);
-      T const t2 = t * t;
-      T const t3 = t2 * t;
-      T const h00 = T(2) * t3 - T(3) * t2 + T(1);
-      T const h10 = t3 - T(2) * t2 + t;
-      T const h01 = T(3) * t2 - T(2) * t3;
-      T const h11 = t3 - t2;
-      w0[k] = -kappa * h10;
-      w1[k] = h00 - kappa * h11;
-      w2[k] = h01 + kappa * h10;
-      w3[k] = kappa * h11;
+      w[k] = neighbour_weights(interior ? x - whole : T(0), kappa);
     }
     for (std::size_t k = 0; k < m; ++k) {
       if ((inside >> k & 1U) != 0) [[likely]] {
         glm::vec<L, T, Q> const* const q = p + j[k] - 1;
-        out[i + k] = w0[k] * q[0] + w1[k] * q[1] + w2[k] * q[2] + w3[k] * q[3];
+        out[i + k] = w[k][0] * q[0] + w[k][1] * q[1] + w[k][2] * q[2] + w[k][3] * q[3];
       } else {
         out[i + k] = derivative<0>(v, xs[i + k]);
       }

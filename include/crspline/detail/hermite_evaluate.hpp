@@ -187,6 +187,18 @@ CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std
 // the Hermite basis on the segment's four points, each point weighted once
 // (the tangents kappa (p2 - p0) and kappa (p3 - p1) folded in), which reads
 // those 48 bytes and no more.
+// The weights of the four points at t (neighbour_position's).
+template <scalar T>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<T, 4> neighbour_weights(T t, T kappa) noexcept {
+  T const t2 = t * t;
+  T const t3 = t2 * t;
+  T const h00 = T(2) * t3 - T(3) * t2 + T(1);
+  T const h10 = t3 - T(2) * t2 + t;
+  T const h01 = T(3) * t2 - T(2) * t3;
+  T const h11 = t3 - t2;
+  return {-kappa * h10, h00 - kappa * h11, h01 + kappa * h10, kappa * h11};
+}
+
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> neighbour_position(
     HermiteView<L, T, Q> const& v, std::size_t j, T t) noexcept {
@@ -195,15 +207,8 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   std::size_t const i0 = j == 0 ? n - 1 : j - 1;
   std::size_t const i2 = j + 1 == n ? 0 : j + 1;
   std::size_t const i3 = i2 + 1 == n ? 0 : i2 + 1;
-  T const kappa = v.neighbour_kappa;
-  T const t2 = t * t;
-  T const t3 = t2 * t;
-  T const h00 = T(2) * t3 - T(3) * t2 + T(1);
-  T const h10 = t3 - T(2) * t2 + t;
-  T const h01 = T(3) * t2 - T(2) * t3;
-  T const h11 = t3 - t2;
-  return (-kappa * h10) * p[i0] + (h00 - kappa * h11) * p[j] + (h01 + kappa * h10) * p[i2] +
-         (kappa * h11) * p[i3];
+  std::array<T, 4> const w = neighbour_weights(t, v.neighbour_kappa);
+  return w[0] * p[i0] + w[1] * p[j] + w[2] * p[i2] + w[3] * p[i3];
 }
 
 // Segment j's value at parameter x (already in the domain): the unit

@@ -83,11 +83,11 @@ struct cubic_of<glm::vec<L, T, Q>> {
   using type = SegmentCubic<L, T, Q>;
 };
 
-// u at the fraction x of interval e's length: the quintic Hermite
-// interpolant of both ends' u, du/ds and d^2u/ds^2.
+// The quintic Hermite interpolant at the fraction x of an interval of
+// length h, from both ends' u, du/ds and d^2u/ds^2, held to [u0, u1].
 template <scalar T>
-[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
-  T const h = e.s1 - e.s0;
+[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_map(T x, T h, T u0, T u1, T du0, T du1, T ddu0,
+                                                   T ddu1) noexcept {
   T const y = T(1) - x;
   T const x2 = x * x;
   T const y2 = y * y;
@@ -99,9 +99,15 @@ template <scalar T>
   T const h11 = -x3 * y * (T(1) + T(3) * y);
   T const h20 = T(0.5) * y3 * x2;
   T const h21 = T(0.5) * x3 * y2;
-  return clamp(h00 * e.u0 + h01 * e.u1 + h * (h10 * e.du0 + h11 * e.du1) +
-                   (h * h) * (h20 * e.ddu0 + h21 * e.ddu1),
-               e.u0, e.u1);
+  return clamp(
+      h00 * u0 + h01 * u1 + h * (h10 * du0 + h11 * du1) + (h * h) * (h20 * ddu0 + h21 * ddu1), u0,
+      u1);
+}
+
+// u at the fraction x of interval e's length.
+template <scalar T>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
+  return quintic_map(x, e.s1 - e.s0, e.u0, e.u1, e.du0, e.du1, e.ddu0, e.ddu1);
 }
 
 // What the envelope samples at one parameter: the cap squared, the speed
@@ -357,21 +363,8 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   // The guesses (quintic_guess, lane by lane).
   std::array<T, B> g{};
   for (std::size_t k = 0; k < B; ++k) {
-    T const x = clamp(d[k] / h[k], T(0), T(1));
-    T const y = T(1) - x;
-    T const x2 = x * x;
-    T const y2 = y * y;
-    T const x3 = x2 * x;
-    T const y3 = y2 * y;
-    T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
-    T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
-    T const h10 = y3 * x * (T(1) + T(3) * x);
-    T const h11 = -x3 * y * (T(1) + T(3) * y);
-    T const h20 = T(0.5) * y3 * x2;
-    T const h21 = T(0.5) * x3 * y2;
-    g[k] = clamp(h00 * u0[k] + h01 * u1[k] + h[k] * (h10 * du0[k] + h11 * du1[k]) +
-                     (h[k] * h[k]) * (h20 * ddu0[k] + h21 * ddu1[k]),
-                 u0[k], u1[k]);
+    g[k] = quintic_map(clamp(d[k] / h[k], T(0), T(1)), h[k], u0[k], u1[k], du0[k], du1[k], ddu0[k],
+                       ddu1[k]);
   }
   // One Newton step (envelope_step): the squared speeds at the four
   // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step.
