@@ -201,6 +201,11 @@ class TimedPath {
       T const nan = quiet_nan();
       return {nan, nan, nan, nan, nan, vec_type(nan), vec_type(nan), vec_type(nan)};
     }
+    // The records the answer most likely has, asked for while the keys are
+    // searched: the bucket's first piece and the interval its start lies in.
+    std::size_t const guess = time_index_.first_candidate(t);
+    detail::prefetch(&pieces_[guess]);
+    detail::prefetch(&grid_[piece_interval_[guess]]);
     std::size_t const i = piece_index_at_time(t);
     Piece const& p = pieces_[i];
     T const tau = detail::clamp(t, p.t0, p.t1) - p.t0;

@@ -128,13 +128,17 @@ class BucketIndex {
       b = sum;
     }
   }
+  // The first item x's bucket holds: the answer, or one just before it
+  // (for a caller to ask for its record while find searches the keys).
+  template <typename T>
+  [[nodiscard]] std::size_t first_candidate(T x) const noexcept {
+    return first_[bucket(x)];
+  }
   // The item holding x (the first or the last outside them).
   template <typename T, typename Start>
   [[nodiscard]] std::size_t find(T x, Start const& start) const noexcept {
     std::size_t const n = first_.size() - 1;
-    double const f = (static_cast<double>(x) - lo_) * scale_;
-    std::size_t const b =
-        f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) : n) : 0;
+    std::size_t const b = bucket(x);
     std::size_t lo = first_[b];
     std::size_t hi = b < n ? first_[b + 1] + 1 : n;  // one past the last candidate
     hi = smaller(hi, n);
@@ -155,6 +159,13 @@ class BucketIndex {
   }
 
  private:
+  template <typename T>
+  [[nodiscard]] std::size_t bucket(T x) const noexcept {
+    std::size_t const n = first_.size() - 1;
+    double const f = (static_cast<double>(x) - lo_) * scale_;
+    return f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) : n) : 0;
+  }
+
   LargeBuffer<std::uint32_t> first_;
   double lo_ = 0.0;
   double scale_ = 0.0;
