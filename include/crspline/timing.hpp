@@ -222,13 +222,9 @@ class TimedPath {
       }
       return;
     }
-    // A block of frames at a time, in steps that each run across the
-    // block: the walk to each frame's piece (the only step that waits on the
-    // frame before), each frame's distance and interval, then the block's
-    // parameters side by side, then the positions.
+    // A block of frames at a time: the walk finds each frame's distance and
+    // interval, then the block's parameters are found side by side.
     constexpr std::size_t B = detail::parameter_block;
-    std::array<std::size_t, B> at{};
-    std::array<T, B> time{};
     std::array<Interval const*, B> e{};
     std::array<Cubic const*, B> c{};
     std::array<T, B> s{};
@@ -238,14 +234,9 @@ class TimedPath {
     for (std::size_t first = 0; first < out.size(); first += B) {
       std::size_t const n = detail::smaller(B, out.size() - first);
       for (std::size_t k = 0; k < n; ++k) {
-        time[k] = times(first + k);
-        piece = detail::walk_keys(piece_starts_.data(), piece, pieces_.size() - 1, time[k]);
-        at[k] = piece;
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        Piece const& p = pieces_[at[k]];
-        s[k] = p.distance(detail::clamp(time[k], p.t0, p.t1) - p.t0);
-        e[k] = &grid_[interval_after(piece_interval_[at[k]], s[k])];
+        WalkPoint const at = walk_to(piece, times(first + k));
+        s[k] = at.s;
+        e[k] = &grid_[at.interval];
         c[k] = &cubics_[e[k]->segment];
       }
       detail::envelope_parameters(e.data(), c.data(), s.data(), u.data(), n);
@@ -642,9 +633,7 @@ class TimedPath {
     std::size_t k = 0;
     for (std::size_t i = 0; i < n; ++i) {
       piece_starts_[i] = pieces_[i].t0;
-      while (k + 1 < grid_.size() && !(pieces_[i].s0 < interval_starts_[k + 1])) {
-        ++k;
-      }
+      k = detail::walk_keys(interval_starts_.data(), k, grid_.size() - 1, pieces_[i].s0);
       piece_interval_[i] = static_cast<std::uint32_t>(k);
     }
     piece_starts_.back() = pieces_.back().t1;

@@ -273,12 +273,12 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
 // Positions at parameters begin..end-1, in any order, on a compact curve
 // whose tangents are the uniform rule's (neighbour_kappa): the knots are 0,
 // 1, 2, ..., so a parameter's segment is its integer part (no bucket to
-// wait for), and its four points are asked for Ahead parameters early. Eight parameters at a time:
-// their segments, and the basis weights (neighbour_position's, with the
-// tangents folded in) side by side in vector lanes, then each value from
-// its four points. A parameter outside [1, n - 2) (n points: an end
-// segment, the seam of a loop, outside the domain, NaN) takes the single
-// call's path instead; both are evaluate_in's values.
+// wait for), and its four points are asked for Ahead parameters early.
+// Eight parameters at a time: their segments, and the basis weights
+// (neighbour_position's, with the tangents folded in) side by side in
+// vector lanes, then each value from its four points. A parameter outside [1, n - 2) (n points: an
+// end segment, the seam of a loop, outside the domain, NaN) takes the single call's path instead;
+// both are evaluate_in's values.
 template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q>
 void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                                   std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {

@@ -182,11 +182,6 @@ CRSPLINE_DETAIL_INLINE void write_upper_power(HermiteView<L, T, Q> const& v, std
   }
 }
 
-// The position at t in [0, 1) on segment j of a compact curve whose tangents
-// are the uniform rule's (neighbour_kappa), j not at an open curve's end:
-// the Hermite basis on the segment's four points, each point weighted once
-// (the tangents kappa (p2 - p0) and kappa (p3 - p1) folded in), which reads
-// those 48 bytes and no more.
 // The weights of the four points at t (neighbour_position's).
 template <scalar T>
 [[nodiscard]] CRSPLINE_DETAIL_INLINE std::array<T, 4> neighbour_weights(T t, T kappa) noexcept {
@@ -199,6 +194,11 @@ template <scalar T>
   return {-kappa * h10, h00 - kappa * h11, h01 + kappa * h10, kappa * h11};
 }
 
+// The position at t in [0, 1) on segment j of a compact curve whose tangents
+// are the uniform rule's (neighbour_kappa), j not at an open curve's end:
+// the Hermite basis on the segment's four points, each point weighted once
+// (the tangents kappa (p2 - p0) and kappa (p3 - p1) folded in), which reads
+// those 48 bytes and no more.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] CRSPLINE_DETAIL_INLINE glm::vec<L, T, Q> neighbour_position(
     HermiteView<L, T, Q> const& v, std::size_t j, T t) noexcept {

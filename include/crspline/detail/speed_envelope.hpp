@@ -35,6 +35,16 @@ struct EnvelopeInterval {
   std::uint32_t segment;
 };
 
+// 4-point Gauss-Legendre on [-1, 1]: nodes -x1, -x0, x0, x1 with weights
+// w1, w0, w0, w1 (exact for degree 7).
+template <scalar T>
+struct GaussLegendre4 {
+  static constexpr T x0 = T(0.3399810435848562648026658);
+  static constexpr T x1 = T(0.8611363115940525752239465);
+  static constexpr T w0 = T(0.6521451548625461426269361);
+  static constexpr T w1 = T(0.3478548451374538573730639);
+};
+
 // A segment's power form a0 + a1 u + a2 u^2 + a3 u^3 on u in [0, 1], with its
 // derivatives.
 template <glm::length_t L, scalar T, glm::qualifier Q>
@@ -51,10 +61,11 @@ struct SegmentCubic {
   // The length of [u0, u1] by 4-point Gauss-Legendre (exact for degree 7),
   // for pieces of the envelope's intervals, on which the speed is smooth.
   [[nodiscard]] T length(T u0, T u1) const noexcept {
-    constexpr T x0 = T(0.3399810435848562648026658);
-    constexpr T x1 = T(0.8611363115940525752239465);
-    constexpr T w0 = T(0.6521451548625461426269361);
-    constexpr T w1 = T(0.3478548451374538573730639);
+    using G = GaussLegendre4<T>;
+    constexpr T x0 = G::x0;
+    constexpr T x1 = G::x1;
+    constexpr T w0 = G::w0;
+    constexpr T w1 = G::w1;
     T const mid = T(0.5) * (u0 + u1);
     T const half = T(0.5) * (u1 - u0);
     // The four nodes side by side, component by component: one loop the
@@ -334,10 +345,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T, Q> const* const* c,
                          T const* s, T* u, std::size_t n) noexcept {
   constexpr std::size_t B = parameter_block;
-  constexpr T x0 = T(0.3399810435848562648026658);
-  constexpr T x1 = T(0.8611363115940525752239465);
-  constexpr T w0 = T(0.6521451548625461426269361);
-  constexpr T w1 = T(0.3478548451374538573730639);
+  using G = GaussLegendre4<T>;
+  constexpr T x0 = G::x0;
+  constexpr T x1 = G::x1;
+  constexpr T w0 = G::w0;
+  constexpr T w1 = G::w1;
   // The block's data, lane by lane; lanes past n repeat the first.
   std::array<T, B> d{}, h{}, u0{}, u1{}, du0{}, du1{}, ddu0{}, ddu1{};
   constexpr auto dims = static_cast<std::size_t>(L);
