@@ -332,8 +332,10 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return u;
 }
 
-// How many distances envelope_parameters takes at once.
-inline constexpr std::size_t parameter_block = 8;
+// How many distances envelope_parameters takes at once: a block's lanes are
+// staged through memory, and 32 (against 8 and 16) hides the wait of the
+// vector loads on the staging stores (bench/README.md, "Time laws").
+inline constexpr std::size_t parameter_block = 32;
 
 // envelope_parameter for n <= parameter_block distances s[k] in intervals
 // *e[k] of segments *c[k], into u[k], the distances side by side: one
