@@ -15,6 +15,7 @@
 #include <crspline/measured.hpp>
 #include <crspline/pchip.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -74,6 +75,35 @@ std::atomic<std::int64_t> heap_bytes{0};
 
 [[gnu::noinline]] void operator delete(void* p, std::size_t /*size*/) noexcept {
   operator delete(p);
+}
+
+// The aligned forms (a large curve's storage starts on a huge page): the
+// header takes a whole alignment, so that the block after it keeps it.
+[[gnu::noinline]] void* operator new(std::size_t size, std::align_val_t align) {
+  auto const a = static_cast<std::size_t>(align);
+  std::size_t const header = std::max(a, alignof(std::max_align_t));
+  void* const block = std::aligned_alloc(header, (size + 2 * header - 1) / header * header);
+  if (block == nullptr) {
+    throw std::bad_alloc();
+  }
+  *static_cast<std::size_t*>(block) = size;
+  heap_bytes += static_cast<std::int64_t>(size);
+  return static_cast<char*>(block) + header;
+}
+
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t align) noexcept {
+  if (p == nullptr) {
+    return;
+  }
+  std::size_t const header = std::max(static_cast<std::size_t>(align), alignof(std::max_align_t));
+  void* const block = static_cast<char*>(p) - header;
+  heap_bytes -= static_cast<std::int64_t>(*static_cast<std::size_t*>(block));
+  std::free(block);
+}
+
+[[gnu::noinline]] void operator delete(void* p, std::size_t /*size*/,
+                                       std::align_val_t align) noexcept {
+  operator delete(p, align);
 }
 
 namespace {

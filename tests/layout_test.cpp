@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <span>
@@ -259,5 +260,46 @@ TEST_CASE("Edits of a compact curve equal a fresh build, and a refused edit chan
     // A copy of the edited curve evaluates as it does.
     CatmullRomCurve<3, double> const copy = curve;
     CHECK(copy.position(1234.5) == curve.position(1234.5));
+  }
+}
+
+TEST_CASE("A curve whose storage starts on a huge page keeps its values through copies, moves "
+          "and edits",
+          "[layout]") {
+  // 32 bytes a point from 65,536 points on: this curve's block passes
+  // huge_page_bytes, so it is allocated on a huge page (detail/memory.hpp).
+  std::size_t const n = crspline::detail::huge_page_bytes / 32 + 1000;
+  std::mt19937 rng(84);
+  auto points = crspline::test::random_points<3, float>(rng, n);
+  CatmullRomCurve<3, float> curve(points, CurveOptions<float>{.alpha = 0.5F});
+  auto const start = reinterpret_cast<std::uintptr_t>(curve.points().data());
+  CHECK(start % crspline::detail::huge_page == 0);
+  std::uniform_real_distribution<float> u(curve.t_min(), curve.t_max());
+  std::vector<float> xs(2000);
+  for (float& x : xs) {
+    x = u(rng);
+  }
+  auto const values = [&](CatmullRomCurve<3, float> const& c) {
+    std::vector<glm::vec3> out(xs.size());
+    c.evaluate(xs, out);
+    return out;
+  };
+  std::vector<glm::vec3> const want = values(curve);
+  CatmullRomCurve<3, float> copy = curve;
+  CHECK(values(copy) == want);
+  CatmullRomCurve<3, float> moved = std::move(copy);
+  CHECK(values(moved) == want);
+  copy = moved;  // assigned to after the move
+  CHECK(values(copy) == want);
+  // An edit that grows the block, against a fresh build of the same points.
+  glm::vec3 const extra(0.25F, -0.5F, 2.0F);
+  moved.insert_point(n / 2, extra);
+  points.insert(points.begin() + static_cast<std::ptrdiff_t>(n / 2), extra);
+  CatmullRomCurve<3, float> const fresh(points, CurveOptions<float>{.alpha = 0.5F});
+  HermiteCurve<3, float> const hermite = fresh.to_hermite();
+  std::uniform_real_distribution<float> v(fresh.t_min(), fresh.t_max());
+  for (int i = 0; i < 2000; ++i) {
+    float const x = v(rng);
+    CHECK(near(moved.position(x), fresh.position(x), bound<0>(hermite, x)));
   }
 }

@@ -128,10 +128,13 @@ class HermiteStorage {
       align = line;
       total = lay_out(align);
     }
-    block_ = ByteBlock(total + align - least);
-    std::byte* const base =
-        block_.get() + (align - reinterpret_cast<std::uintptr_t>(block_.get()) % align) % align;
-    advise_huge_pages(base, total);
+    // A block that huge pages back starts on one.
+    bool const huge = total >= huge_page_bytes;
+    block_ = ByteBlock(total, huge ? huge_page : align);
+    std::byte* const base = block_.get();
+    if (huge) {
+      advise_huge_block(base, total);
+    }
     for_each_section([&](auto section) {
       constexpr Section S = decltype(section)::value;
       if (present(S)) {

@@ -33,29 +33,46 @@ CRSPLINE_DETAIL_INLINE void prefetch([[maybe_unused]] void const* p) noexcept {
 #endif
 }
 
-// An owned block of uninitialized bytes (new std::byte[]), move-only: what a
-// curve's storage is carved from, without all of <memory> for a unique_ptr.
+// An owned block of uninitialized bytes, move-only, aligned to `align` (a
+// power of two; new std::byte[] where that is no more than operator new
+// gives anyway): what a curve's storage is carved from, without all of
+// <memory> for a unique_ptr.
 class ByteBlock {
  public:
   ByteBlock() noexcept = default;
-  explicit ByteBlock(std::size_t bytes) : bytes_(new std::byte[bytes]) {}
+  explicit ByteBlock(std::size_t bytes, std::size_t align = __STDCPP_DEFAULT_NEW_ALIGNMENT__)
+      : bytes_(align > __STDCPP_DEFAULT_NEW_ALIGNMENT__
+                   ? static_cast<std::byte*>(::operator new(bytes, std::align_val_t(align)))
+                   : new std::byte[bytes]),
+        align_(align) {}
   ByteBlock(ByteBlock const&) = delete;
   ByteBlock& operator=(ByteBlock const&) = delete;
-  ByteBlock(ByteBlock&& other) noexcept : bytes_(std::exchange(other.bytes_, nullptr)) {}
+  ByteBlock(ByteBlock&& other) noexcept
+      : bytes_(std::exchange(other.bytes_, nullptr)), align_(other.align_) {}
   ByteBlock& operator=(ByteBlock&& other) noexcept {
     if (this != &other) {
-      delete[] bytes_;
+      release();
       bytes_ = std::exchange(other.bytes_, nullptr);
+      align_ = other.align_;
     }
     return *this;
   }
-  ~ByteBlock() { delete[] bytes_; }
+  ~ByteBlock() { release(); }
 
   [[nodiscard]] std::byte* get() const noexcept { return bytes_; }
   explicit operator bool() const noexcept { return bytes_ != nullptr; }
 
  private:
+  void release() noexcept {
+    if (align_ > __STDCPP_DEFAULT_NEW_ALIGNMENT__) {
+      ::operator delete(bytes_, std::align_val_t(align_));
+    } else {
+      delete[] bytes_;
+    }
+  }
+
   std::byte* bytes_ = nullptr;
+  std::size_t align_ = __STDCPP_DEFAULT_NEW_ALIGNMENT__;
 };
 
 // The allocator of crspline's own std::vectors: std::allocator's work under a
@@ -191,32 +208,47 @@ inline void stream_fence() noexcept {
 }
 
 // Blocks this many bytes and more are asked to be backed by huge pages
-// (advise_huge_pages): at 32 MiB and more glibc's malloc maps every block
-// afresh (the largest threshold it adapts to), so a build's first touch of
-// each 4 KiB page was a page fault, and together they cost more than the build.
-inline constexpr std::size_t huge_page_bytes = std::size_t(32) << 20;
+// (advise_huge_pages, advise_huge_block). Each 4 KiB page a program touches
+// first is a page fault, and on a virtual machine a fault can cost several
+// microseconds: filling 32 MiB of fresh 4 KiB pages took longer than a
+// build of a million points (bench/README.md, "Construction").
+inline constexpr std::size_t huge_page_bytes = std::size_t(4) << 20;
 
-// Asks Linux to back the whole 2 MiB pages inside [block, block + bytes)
-// with transparent huge pages, where the system leaves that to the program
-// (the "madvise" setting): one page fault for 2 MiB instead of 512. Only
-// blocks of huge_page_bytes and more, which glibc maps apart and unmaps
-// when they are freed, so that the advice goes with them. Does nothing
-// elsewhere, where it fails, or with CRSPLINE_NO_HUGE_PAGES defined.
-inline void advise_huge_pages([[maybe_unused]] void* block,
-                              [[maybe_unused]] std::size_t bytes) noexcept {
+// The size and alignment of a huge page on x86-64 and AArch64 Linux.
+inline constexpr std::size_t huge_page = std::size_t(2) << 20;
+
+// Asks Linux to back the pages in [from, to) with transparent huge pages,
+// where the system leaves that to the program (the "madvise" setting): one
+// page fault for 2 MiB instead of 512. Only for ranges of huge_page_bytes
+// and more; nothing elsewhere, where it fails, or with
+// CRSPLINE_NO_HUGE_PAGES defined. An advice, not a request: memory outside
+// a mapping, or a system that says no, changes nothing but the speed.
+inline void advise_huge_range([[maybe_unused]] std::uintptr_t from,
+                              [[maybe_unused]] std::uintptr_t to) noexcept {
 #if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
-  if (bytes < huge_page_bytes) {
-    return;
-  }
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  auto const at = reinterpret_cast<std::uintptr_t>(block);
-  std::uintptr_t const from = (at + huge - 1) / huge * huge;
-  std::uintptr_t const to = (at + bytes) / huge * huge;
-  if (to > from) {
-    static_cast<void>(
-        madvise(static_cast<std::byte*>(block) + (from - at), to - from, MADV_HUGEPAGE));
+  if (to > from && to - from >= huge_page_bytes) {
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): the address is the block's own
+    static_cast<void>(madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE));
   }
 #endif
+}
+
+// The whole 2 MiB pages inside [block, block + bytes), for blocks of any
+// alignment.
+inline void advise_huge_pages(void* block, std::size_t bytes) noexcept {
+  auto const at = reinterpret_cast<std::uintptr_t>(block);
+  advise_huge_range((at + huge_page - 1) / huge_page * huge_page,
+                    (at + bytes) / huge_page * huge_page);
+}
+
+// A block aligned to huge_page (ByteBlock(bytes, huge_page)): every 2 MiB
+// page it touches, the last one too, which the allocator's mapping holds
+// (glibc maps an aligned block with the alignment to spare). A block that
+// ends inside a huge page, as a curve of a million points ends 464 bytes
+// short of 32 MiB, would otherwise fill up to 511 small pages there.
+inline void advise_huge_block(std::byte* block, std::size_t bytes) noexcept {
+  auto const at = reinterpret_cast<std::uintptr_t>(block);
+  advise_huge_range(at, (at + bytes + huge_page - 1) / huge_page * huge_page);
 }
 
 }  // namespace detail
