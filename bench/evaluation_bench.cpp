@@ -177,6 +177,31 @@ void glm_catmull_rom_random(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// GLM's random loop with the four points of the parameter Ahead places on
+// asked for first: a points-only evaluator that keeps lookups in flight,
+// without crspline's handling of the ends, the domain and NaN.
+template <typename V, std::size_t Ahead>
+void glm_catmull_rom_random_prefetched(benchmark::State& state) {
+  using T = typename V::value_type;
+  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
+  auto const xs = random_parameters<T>(T(0), T(points.size() - 1), false);
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      if (i + Ahead < kSamples) {
+        auto const [a, b, c, d, u] = neighbours(points, xs[i + Ahead]);
+        __builtin_prefetch(&a);
+        __builtin_prefetch(reinterpret_cast<char const*>(&d + 1) - 1);
+      }
+      auto const [a, b, c, d, u] = neighbours(points, xs[i]);
+      out[i] = glm::catmullRom(a, b, c, d, u);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 // ---- Floors: the bytes evaluation reads, and nothing done with them --------
 
 // Arrays laid out as a curve of n points holds what evaluation reads, with
@@ -446,6 +471,100 @@ void pchip_single_point_random(benchmark::State& state) {
   position_loop(state, curve, xs, out);
 }
 
+// What a random position on a compact centripetal curve must read, and
+// nothing done with it but a sum: the lookup's entry (4 bytes a segment:
+// the first segment of each of n - 1 buckets over the domain, as
+// KnotIndex's compact form), the knot after it (which tells the segment),
+// then the segment's two knots, points and tangents, through the scattered
+// pipeline's two stages (the entry asked for BucketAhead parameters early;
+// from it, the knots, points and tangents SegmentAhead early; 0 and 0: a
+// loop of single calls, nothing asked for ahead). Separate: the curve's own
+// arrays (points(), tangents() and knots() are spans). Interleaved: one
+// 28-byte record a point holding all three, which the spans rule out: the
+// bytes a layout without them would read. Longer distances (64 and 32 to 256
+// and 128) measured no faster.
+template <bool Interleaved, std::size_t BucketAhead = crspline::detail::bucket_ahead,
+          std::size_t SegmentAhead = crspline::detail::segment_ahead>
+void centripetal_read_floor(benchmark::State& state) {
+  using V = glm::vec3;
+  auto const n = static_cast<std::size_t>(state.range(0));
+  auto const curve = make_curve<V>(n, 0.5F);
+  std::vector<float> const knots(curve.knots().begin(), curve.knots().end());
+  std::vector<V> const points(curve.points().begin(), curve.points().end());
+  std::vector<V> const tangents(curve.tangents().begin(), curve.tangents().end());
+  struct Record {
+    V point;
+    V tangent;
+    float knot;
+  };
+  std::vector<Record> records(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    records[j] = {points[j], tangents[j], knots[j]};
+  }
+  std::size_t const segments = n - 1;
+  float const lo = knots.front();
+  float const scale = float(segments) / (knots.back() - lo);
+  std::vector<std::uint32_t> starts(segments + 1);
+  for (std::size_t b = 0, j = 0; b <= segments; ++b) {
+    while (j + 1 < segments && (knots[j + 1] - lo) * scale < float(b)) {
+      ++j;
+    }
+    starts[b] = static_cast<std::uint32_t>(j);
+  }
+  auto const knot = [&](std::size_t j) { return Interleaved ? records[j].knot : knots[j]; };
+  auto const bucket = [&](float x) {
+    return std::min(static_cast<std::size_t>((x - lo) * scale), segments - 1);
+  };
+  auto const xs = random_parameters<float>(lo, knots.back(), false);
+  constexpr std::size_t bucket_ahead = BucketAhead;
+  constexpr std::size_t segment_ahead = SegmentAhead;
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      if (bucket_ahead > 0 && i + bucket_ahead < kSamples) {
+        __builtin_prefetch(&starts[bucket(xs[i + bucket_ahead])]);
+      }
+      if (segment_ahead > 0 && i + segment_ahead < kSamples) {
+        std::size_t const f = starts[bucket(xs[i + segment_ahead])];
+        if constexpr (Interleaved) {
+          __builtin_prefetch(&records[f]);
+          __builtin_prefetch(reinterpret_cast<char const*>(&records[f] + 3) - 1);
+        } else {
+          __builtin_prefetch(&knots[f]);
+          __builtin_prefetch(&points[f]);
+          __builtin_prefetch(reinterpret_cast<char const*>(&points[f] + 2) - 1);
+          __builtin_prefetch(&tangents[f]);
+          __builtin_prefetch(reinterpret_cast<char const*>(&tangents[f] + 2) - 1);
+        }
+      }
+      float const x = xs[i];
+      std::size_t const b = bucket(x);
+      // As the compact lookup: one comparison without a branch where the
+      // bucket holds one knot or none, a walk over the few where it holds more.
+      std::size_t j = starts[b];
+      std::size_t const held = starts[b + 1] - j;
+      if (held <= 1) [[likely]] {
+        j = std::min(j + static_cast<std::size_t>(x >= knot(j + 1)), segments - 1);
+      } else {
+        std::size_t const last = std::min(j + held, segments - 1);
+        while (j < last && x >= knot(j + 1)) {
+          ++j;
+        }
+      }
+      float const k = knot(j) + knot(j + 1);
+      if constexpr (Interleaved) {
+        out[i] = records[j].point + records[j + 1].point + records[j].tangent +
+                 records[j + 1].tangent + V(k);
+      } else {
+        out[i] = points[j] + points[j + 1] + tangents[j] + tangents[j + 1] + V(k);
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 // Forward playback: kSamples frames from t_min to t_max in order, each by
 // position(x, cursor) or by position(x): what a player calls every frame.
 void playback_forward(benchmark::State& state, bool with_cursor) {
@@ -485,6 +604,17 @@ void register_layouts() {
           }));
     }
   }
+  auto const floors = [](benchmark::internal::Benchmark* b) {
+    b->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
+  };
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/separate",
+                                      centripetal_read_floor<false>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/separate_unprefetched",
+                                      centripetal_read_floor<false, 0, 0>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/interleaved",
+                                      centripetal_read_floor<true>));
+  floors(benchmark::RegisterBenchmark("glm_catmull_rom_random_prefetched/vec3",
+                                      glm_catmull_rom_random_prefetched<glm::vec3, 16>));
   for (bool with_cursor : {true, false}) {
     benchmark::RegisterBenchmark(
         with_cursor ? "playback_forward/cursor" : "playback_forward/lookup",

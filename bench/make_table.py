@@ -267,6 +267,18 @@ def print_core(results, construction):
              "≤ 1.5x", growth <= 1.5)
     print()
     core = table.get("core", {})
+    floors = sorted(k for k in core if k.startswith("centripetal_read_floor"))
+    if floors and "glm_catmull_rom_random_prefetched" in rows:
+        # The floors under the targets, and the measured rows they bound.
+        sizes = sorted(core[floors[0]])
+        print("| ÷ GLM's random loop | " + " | ".join(f"{n:,}" for n in sizes) + " |")
+        print("| --- |" + " ---: |" * len(sizes))
+        named = [(k, core[k]) for k in floors] + [
+            (k, rows[k]) for k in ["evaluate_random_centripetal", "single_point_random_centripetal",
+                                   "glm_catmull_rom_random_prefetched", "evaluate_random_uniform"]]
+        for k, r in named:
+            print(f"| {k} | " + " | ".join(f"{r[n] / glm[n]:.2f}" for n in sizes) + " |")
+        print()
     layouts = sorted(k for k in core if k.startswith("layout_single"))
     if layouts:
         sizes = sorted(next(iter(core[layouts[0]].values())) and core[layouts[0]])

@@ -263,9 +263,10 @@ TEST_CASE("Edits of a compact curve equal a fresh build, and a refused edit chan
   }
 }
 
-TEST_CASE("A curve whose storage starts on a huge page keeps its values through copies, moves "
-          "and edits",
-          "[layout]") {
+TEST_CASE(
+    "A curve whose storage starts on a huge page keeps its values through copies, moves "
+    "and edits",
+    "[layout]") {
   // 32 bytes a point from 65,536 points on: this curve's block passes
   // huge_page_bytes, so it is allocated on a huge page (detail/memory.hpp).
   std::size_t const n = crspline::detail::huge_page_bytes / 32 + 1000;
