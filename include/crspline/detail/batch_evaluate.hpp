@@ -386,7 +386,11 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
       T const ahead = detail::clamp(xs[i + SegmentAhead], lo, hi);
       prefetch_segment(v, v.index.first_candidate(ahead));
     }
-    out[i] = derivative<Order>(v, xs[i]);
+    // Inside the domain, derivative's value without its own prefetch
+    // (asked for above, long before).
+    T const x = xs[i];
+    out[i] = x >= lo && x <= hi ? evaluate_in<Order>(v, v.index.find(v.knots, x), x)
+                                : derivative<Order>(v, x);
   }
 }
 
