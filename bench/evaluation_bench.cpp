@@ -159,8 +159,11 @@ void glm_catmull_rom(benchmark::State& state) {
 
 // The same at random parameters (those of the random single-point and
 // evaluate benchmarks, on the uniform curve's domain [0, n - 1]): the loop a
-// GLM user writes for random access, the index given by the parameter.
-template <typename V>
+// GLM user writes for random access, the index given by the parameter. With
+// Ahead > 0, the four points of the parameter Ahead places on are asked for
+// first: a points-only evaluator that keeps lookups in flight, without
+// crspline's handling of the ends, the domain and NaN.
+template <typename V, std::size_t Ahead = 0>
 void glm_catmull_rom_random(benchmark::State& state) {
   using T = typename V::value_type;
   auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
@@ -168,27 +171,7 @@ void glm_catmull_rom_random(benchmark::State& state) {
   std::vector<V> out(kSamples);
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      auto const [a, b, c, d, u] = neighbours(points, xs[i]);
-      out[i] = glm::catmullRom(a, b, c, d, u);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state, kSamples);
-}
-
-// GLM's random loop with the four points of the parameter Ahead places on
-// asked for first: a points-only evaluator that keeps lookups in flight,
-// without crspline's handling of the ends, the domain and NaN.
-template <typename V, std::size_t Ahead>
-void glm_catmull_rom_random_prefetched(benchmark::State& state) {
-  using T = typename V::value_type;
-  auto const points = make_points<V>(static_cast<std::size_t>(state.range(0)));
-  auto const xs = random_parameters<T>(T(0), T(points.size() - 1), false);
-  std::vector<V> out(kSamples);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kSamples; ++i) {
-      if (i + Ahead < kSamples) {
+      if (Ahead > 0 && i + Ahead < kSamples) {
         auto const [a, b, c, d, u] = neighbours(points, xs[i + Ahead]);
         __builtin_prefetch(&a);
         __builtin_prefetch(reinterpret_cast<char const*>(&d + 1) - 1);
@@ -614,7 +597,7 @@ void register_layouts() {
   floors(benchmark::RegisterBenchmark("centripetal_read_floor/interleaved",
                                       centripetal_read_floor<true>));
   floors(benchmark::RegisterBenchmark("glm_catmull_rom_random_prefetched/vec3",
-                                      glm_catmull_rom_random_prefetched<glm::vec3, 16>));
+                                      glm_catmull_rom_random<glm::vec3, 16>));
   for (bool with_cursor : {true, false}) {
     benchmark::RegisterBenchmark(
         with_cursor ? "playback_forward/cursor" : "playback_forward/lookup",
