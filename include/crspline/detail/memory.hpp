@@ -241,14 +241,19 @@ inline void advise_huge_pages(void* block, std::size_t bytes) noexcept {
                     (at + bytes) / huge_page * huge_page);
 }
 
-// A block aligned to huge_page (ByteBlock(bytes, huge_page)): every 2 MiB
-// page it touches, the last one too, which the allocator's mapping holds
-// (glibc maps an aligned block with the alignment to spare). A block that
-// ends inside a huge page, as a curve of a million points ends 464 bytes
-// short of 32 MiB, would otherwise fill up to 511 small pages there.
+// A block aligned to huge_page (ByteBlock(bytes, huge_page)): its whole 2
+// MiB pages, and the page it ends in where it fills at least half of it. That
+// page's rest lies in the allocator's mapping (glibc maps an aligned block
+// with the alignment to spare) and is held once the page is, so a huge page
+// there holds at most 1 MiB more than the block; a block that fills less of
+// it leaves those bytes to small pages (at most 256 faults). A block that
+// ends inside a huge page, as a curve of a million vec3 float points ends
+// 464 bytes short of 32 MiB, would otherwise fill up to 511 small pages there.
 inline void advise_huge_block(std::byte* block, std::size_t bytes) noexcept {
   auto const at = reinterpret_cast<std::uintptr_t>(block);
-  advise_huge_range(at, (at + bytes + huge_page - 1) / huge_page * huge_page);
+  std::size_t const tail = bytes % huge_page;
+  std::size_t const covered = bytes - tail + (tail >= huge_page / 2 ? huge_page : 0);
+  advise_huge_range(at, at + covered);
 }
 
 }  // namespace detail
