@@ -115,6 +115,24 @@ struct Allocator {
 template <typename T>
 using Buffer = std::vector<T, Allocator<T>>;
 
+// The size and alignment of a huge page on x86-64 and AArch64 Linux.
+inline constexpr std::size_t huge_page = std::size_t(2) << 20;
+
+// Asks Linux to back the pages in [from, to) with transparent huge pages,
+// where the system leaves that to the program (the "madvise" setting): one
+// page fault for 2 MiB instead of 512. Nothing elsewhere, where it fails, or
+// with CRSPLINE_NO_HUGE_PAGES defined. An advice, not a request: memory
+// outside a mapping, or a system that says no, changes nothing but the speed.
+inline void advise_huge_range([[maybe_unused]] std::uintptr_t from,
+                              [[maybe_unused]] std::uintptr_t to) noexcept {
+#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
+  if (to > from) {
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): the address is the block's own
+    static_cast<void>(madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE));
+  }
+#endif
+}
+
 // The allocator of buffers that a build fills once and queries then read,
 // which grow large with the input (a motion profile's intervals and pieces):
 // from 1 MiB on, a block of whole 2 MiB pages, aligned to them and advised
@@ -126,7 +144,6 @@ template <typename T>
 struct LargeBlockAllocator {
   using value_type = T;
   static constexpr std::size_t large = std::size_t(1) << 20;
-  static constexpr std::size_t huge = std::size_t(2) << 20;
 
   LargeBlockAllocator() noexcept = default;
   template <typename U>
@@ -138,18 +155,17 @@ struct LargeBlockAllocator {
       return Allocator<T>().allocate(n);
     }
     // Whole huge pages: the last one too.
-    std::size_t const whole = (bytes + huge - 1) / huge * huge;
-    void* const block = ::operator new(whole, std::align_val_t(huge));
-#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
-    static_cast<void>(madvise(block, whole, MADV_HUGEPAGE));
-#endif
+    std::size_t const whole = (bytes + huge_page - 1) / huge_page * huge_page;
+    void* const block = ::operator new(whole, std::align_val_t(huge_page));
+    auto const at = reinterpret_cast<std::uintptr_t>(block);
+    advise_huge_range(at, at + whole);
     return static_cast<T*>(block);
   }
   void deallocate(T* p, std::size_t n) noexcept {
     if (n * sizeof(T) < large) {
       Allocator<T>().deallocate(p, n);
     } else {
-      ::operator delete(p, std::align_val_t(huge));
+      ::operator delete(p, std::align_val_t(huge_page));
     }
   }
 
@@ -208,34 +224,19 @@ inline void stream_fence() noexcept {
 }
 
 // Blocks this many bytes and more are asked to be backed by huge pages
-// (advise_huge_pages, advise_huge_block). Each 4 KiB page a program touches
-// first is a page fault, and on a virtual machine a fault can cost several
-// microseconds: filling 32 MiB of fresh 4 KiB pages took longer than a
-// build of a million points (bench/README.md, "Construction").
+// (advise_huge_pages; advise_huge_block, whose caller checks). Each 4 KiB
+// page a program touches first is a page fault, and on a virtual machine a
+// fault can cost several microseconds: filling 32 MiB of fresh 4 KiB pages
+// took longer than a build of a million points (bench/README.md,
+// "Construction").
 inline constexpr std::size_t huge_page_bytes = std::size_t(4) << 20;
 
-// The size and alignment of a huge page on x86-64 and AArch64 Linux.
-inline constexpr std::size_t huge_page = std::size_t(2) << 20;
-
-// Asks Linux to back the pages in [from, to) with transparent huge pages,
-// where the system leaves that to the program (the "madvise" setting): one
-// page fault for 2 MiB instead of 512. Only for ranges of huge_page_bytes
-// and more; nothing elsewhere, where it fails, or with
-// CRSPLINE_NO_HUGE_PAGES defined. An advice, not a request: memory outside
-// a mapping, or a system that says no, changes nothing but the speed.
-inline void advise_huge_range([[maybe_unused]] std::uintptr_t from,
-                              [[maybe_unused]] std::uintptr_t to) noexcept {
-#if defined(__linux__) && !defined(CRSPLINE_NO_HUGE_PAGES) && defined(MADV_HUGEPAGE)
-  if (to > from && to - from >= huge_page_bytes) {
-    // NOLINTNEXTLINE(performance-no-int-to-ptr): the address is the block's own
-    static_cast<void>(madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE));
-  }
-#endif
-}
-
 // The whole 2 MiB pages inside [block, block + bytes), for blocks of any
-// alignment.
+// alignment and of huge_page_bytes or more.
 inline void advise_huge_pages(void* block, std::size_t bytes) noexcept {
+  if (bytes < huge_page_bytes) {
+    return;
+  }
   auto const at = reinterpret_cast<std::uintptr_t>(block);
   advise_huge_range((at + huge_page - 1) / huge_page * huge_page,
                     (at + bytes) / huge_page * huge_page);
