@@ -113,7 +113,10 @@ class Vec3Kernel {
   template <glm::qualifier Q>
   Vec3Kernel(glm::vec<3, T, Q> const& a0, std::array<glm::vec<3, T, Q>, 3> const& upper, T k0,
              T k1) noexcept
-      : k0_(splat(k0)), inv_h_(splat(T(1) / (k1 - k0))) {
+      : k0_(splat(k0)),
+        inv_h_(splat(T(1) / (k1 - k0))),
+        k0_scalar_(k0),
+        inv_h_scalar_(T(1) / (k1 - k0)) {
     V const inverse = splat(T(1) / (k1 - k0));
     for (std::size_t p = 0; p <= top; ++p) {
       std::size_t const q = p + Order;  // the power whose coefficient this is
@@ -129,21 +132,35 @@ class Vec3Kernel {
   }
 
   // Samples begin..end-1 at lo + i step into out, the components of vec3s.
+  // The segment's parameter of sample i is (lo + i step - k0) / h, taken as
+  // i (step / h) + (lo - k0) / h. A step's first phase makes it with one
+  // fused multiply-add, the lanes' offsets from i folded into the constant
+  // term once a segment; the other two phases add their lanes' distance
+  // from the first's. The kernel runs at the rate of its multiply-adds
+  // (three a vector for the cubic), and additions take other ports.
   void run(T lo, T step, std::int32_t begin, std::int32_t end, T* out) const noexcept {
-    V const lo_v = splat(lo);
-    V const step_v = splat(step);
-    auto const x_at = [&](std::int32_t i, std::size_t r) {
-      return fmadd(index_values(i, r), step_v, lo_v);
+    T const scaled = step * inv_h_scalar_;
+    T const start = (lo - k0_scalar_) * inv_h_scalar_;
+    V const scaled_v = splat(scaled);
+    V const first = fmadd(index_values(0, 0), scaled_v, splat(start));
+    V const apart1 = mul(sub(index_values(0, 1), index_values(0, 0)), scaled_v);
+    V const apart2 = mul(sub(index_values(0, 2), index_values(0, 0)), scaled_v);
+    auto const phases = [&](std::int32_t i, auto&& use) {
+      V const t = fmadd(splat(static_cast<T>(i)), scaled_v, first);
+      use(0, t);
+      use(1, add(t, apart1));
+      use(2, add(t, apart2));
     };
     std::int32_t i = begin;
     for (; i + step_samples <= end; i += step_samples) {
-      for (std::size_t r = 0; r < 3; ++r) {
-        store(out + 3 * static_cast<std::ptrdiff_t>(i) + step_samples * r, value(x_at(i, r), r));
-      }
+      T* const at = out + 3 * static_cast<std::ptrdiff_t>(i);
+      phases(i, [&](std::size_t r, V t) { store(at + step_samples * r, horner(t, r)); });
     }
     if (i < end) {
-      tail(end - i, out + 3 * static_cast<std::ptrdiff_t>(i),
-           [&](std::size_t r) { return x_at(i, r); });
+      T* const at = out + 3 * static_cast<std::ptrdiff_t>(i);
+      std::int32_t const m = end - i;
+      phases(i,
+             [&](std::size_t r, V t) { masked_store(at + step_samples * r, m, r, horner(t, r)); });
     }
   }
 
@@ -179,6 +196,13 @@ class Vec3Kernel {
       return _mm256_mul_ps(a, b);
     } else {
       return _mm256_mul_pd(a, b);
+    }
+  }
+  static V add(V a, V b) noexcept {
+    if constexpr (single) {
+      return _mm256_add_ps(a, b);
+    } else {
+      return _mm256_add_pd(a, b);
     }
   }
   static V sub(V a, V b) noexcept {
@@ -284,7 +308,9 @@ class Vec3Kernel {
   }
 
   [[nodiscard]] V value(V x, std::size_t r) const noexcept {
-    V const t = mul(sub(x, k0_), inv_h_);
+    return horner(mul(sub(x, k0_), inv_h_), r);
+  }
+  [[nodiscard]] V horner(V t, std::size_t r) const noexcept {
     V v = c_[top][r];
     for (std::size_t p = top; p-- > 0;) {
       v = fmadd(v, t, c_[p][r]);
@@ -297,18 +323,24 @@ class Vec3Kernel {
   template <typename X>
   void tail(std::int32_t m, T* out, X&& x_of) const noexcept {
     for (std::size_t r = 0; r < 3; ++r) {
-      __m256i const mask = below(3 * m, step_samples * static_cast<std::int32_t>(r));
-      if constexpr (single) {
-        _mm256_maskstore_ps(out + step_samples * r, mask, value(x_of(r), r));
-      } else {
-        _mm256_maskstore_pd(out + step_samples * r, mask, value(x_of(r), r));
-      }
+      masked_store(out + step_samples * r, m, r, value(x_of(r), r));
+    }
+  }
+  // Phase r of a step of which only the first m samples are written.
+  static void masked_store(T* p, std::int32_t m, std::size_t r, V v) noexcept {
+    __m256i const mask = below(3 * m, step_samples * static_cast<std::int32_t>(r));
+    if constexpr (single) {
+      _mm256_maskstore_ps(p, mask, v);
+    } else {
+      _mm256_maskstore_pd(p, mask, v);
     }
   }
 
   V c_[4][3]{};
   V k0_;
   V inv_h_;
+  T k0_scalar_;
+  T inv_h_scalar_;
 };
 #endif
 
