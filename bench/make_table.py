@@ -4,6 +4,7 @@
     python3 bench/make_table.py bench/results/latest.json
     python3 bench/make_table.py --construction bench/results/construction.json
     python3 bench/make_table.py --core bench/results/latest.json bench/results/construction.json
+    python3 bench/make_table.py --sample bench/results/sample_2026-12-23.json
 
 Uses the median of the repetitions of every benchmark and divides it by the
 store-only kernel, by GLM's per-segment loop and by Boost.Math's catmull_rom
@@ -309,7 +310,28 @@ def print_core(results, construction):
         print()
 
 
+def print_sample(path):
+    """sample on vec3 and dvec3 against its layout's read floor and the store-only kernel."""
+    _, table = load(path)
+    for vector in ["vec3", "dvec3"]:
+        rows = table[vector]
+        store = rows["store_only"][0]
+        sizes = sorted(rows["sample_read_floor"])
+        print(f"| {vector} | " + " | ".join(f"{n:,}" for n in sizes) + " |")
+        print("| --- |" + " ---: |" * len(sizes))
+        for kind in ["sample_uniform", "sample_centripetal"]:
+            print(f"| `{kind}`, M/s | " + " | ".join(f"{rows[kind][n] / 1e6:,.0f}" for n in sizes) + " |")
+            print(f"| `{kind}` ÷ its layout's read floor | "
+                  + " | ".join(f"{rows[kind][n] / rows['sample_read_floor'][n]:.2f}" for n in sizes) + " |")
+            print(f"| `{kind}` ÷ store-only | "
+                  + " | ".join(f"{rows[kind][n] / store:.2f}" for n in sizes) + " |")
+        print()
+
+
 def main():
+    if sys.argv[1] == "--sample":
+        print_sample(sys.argv[2])
+        return
     if sys.argv[1] == "--construction":
         print_construction(sys.argv[2])
         return
