@@ -25,6 +25,9 @@
 #if CRSPLINE_BENCH_BOOST
 #  include <boost/math/interpolators/catmull_rom.hpp>
 #endif
+#if defined(__AVX2__) && defined(__FMA__)
+#  include <immintrin.h>
+#endif
 
 namespace {
 
@@ -93,6 +96,69 @@ void store_only(benchmark::State& state) {
   }
   finish(state, kSamples);
 }
+
+#if defined(__AVX2__) && defined(__FMA__)
+// The least arithmetic of a cubic sampled by Horner in the vec3 kernel's
+// layout: three vectors a step holding the components in memory order, each
+// three multiply-adds on coefficients already in registers, the parameters
+// advanced by one addition a vector (no conversion of an index, no segment
+// set-up), and three stores. What any Horner sampling of vec3 must compute,
+// written to the same array as store_only; the coefficients are a fixed
+// cubic, so the values mean nothing.
+inline __m256 fmadd(__m256 a, __m256 b, __m256 c) { return _mm256_fmadd_ps(a, b, c); }
+inline __m256d fmadd(__m256d a, __m256d b, __m256d c) { return _mm256_fmadd_pd(a, b, c); }
+inline __m256 add(__m256 a, __m256 b) { return _mm256_add_ps(a, b); }
+inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
+inline void store(float* p, __m256 v) { _mm256_storeu_ps(p, v); }
+inline void store(double* p, __m256d v) { _mm256_storeu_pd(p, v); }
+template <typename W, typename T>
+W splat(T x) {
+  if constexpr (sizeof(T) == 4) {
+    return _mm256_set1_ps(x);
+  } else {
+    return _mm256_set1_pd(x);
+  }
+}
+
+// The 256-bit register of T (std::conditional_t drops its attributes).
+template <typename T>
+struct Wide {
+  using type = __m256d;
+};
+template <>
+struct Wide<float> {
+  using type = __m256;
+};
+
+template <typename V>
+void cubic_floor(benchmark::State& state) {
+  using T = typename V::value_type;
+  using W = typename Wide<T>::type;
+  constexpr std::size_t step = 32 / sizeof(T);  // vec3 samples a step
+  std::vector<V> out(kSamples + step);
+  for (auto _ : state) {
+    W t[3];
+    for (std::size_t r = 0; r < 3; ++r) {
+      t[r] = splat<W>(T(1e-3) * T(r));
+    }
+    W const dt = splat<W>(T(1) / T(kSamples));
+    W const c0 = splat<W>(T(1));
+    W const c1 = splat<W>(T(0.5));
+    W const c2 = splat<W>(T(-0.25));
+    W const c3 = splat<W>(T(0.125));
+    T* p = &out[0][0];
+    for (std::size_t i = 0; i < kSamples; i += step, p += 3 * step) {
+      for (std::size_t r = 0; r < 3; ++r) {
+        store(p + step * r, fmadd(fmadd(fmadd(c3, t[r], c2), t[r], c1), t[r], c0));
+        t[r] = add(t[r], dt);
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+#endif
 
 // What the callers of per-segment functions write: the segment from the
 // parameter of a uniform curve, and its four points with the ends clamped.
@@ -641,6 +707,13 @@ void register_all(char const* name) {
   sizes(benchmark::RegisterBenchmark(("random_read_floor_prefetched" + suffix).c_str(),
                                      random_read_floor<V, 16>));
   sizes(benchmark::RegisterBenchmark(("sample_read_floor" + suffix).c_str(), sample_read_floor<V>));
+#if defined(__AVX2__) && defined(__FMA__)
+  if constexpr (V::length() == 3) {
+    benchmark::RegisterBenchmark(("cubic_floor" + suffix).c_str(), cubic_floor<V>)
+        ->Arg(0)
+        ->Unit(benchmark::kMillisecond);
+  }
+#endif
   sizes(benchmark::RegisterBenchmark(("plain_loop" + suffix).c_str(), plain_loop<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom" + suffix).c_str(), glm_catmull_rom<V>));
   sizes(benchmark::RegisterBenchmark(("glm_catmull_rom_random" + suffix).c_str(),

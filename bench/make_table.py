@@ -326,6 +326,20 @@ def print_sample(path):
             print(f"| `{kind}` ÷ store-only | "
                   + " | ".join(f"{rows[kind][n] / store:.2f}" for n in sizes) + " |")
         print()
+    # The arithmetic floor in the caches: Horner's multiply-adds and the stores.
+    if all("cubic_floor" in table[v] for v in ["vec3", "dvec3"]):
+        print("| in the caches | vec3 | dvec3 |")
+        print("| --- | ---: | ---: |")
+        floor = {v: table[v]["cubic_floor"][0] for v in ["vec3", "dvec3"]}
+        store = {v: table[v]["store_only"][0] for v in ["vec3", "dvec3"]}
+        print("| `cubic_floor` ÷ store-only | "
+              + " | ".join(f"{floor[v] / store[v]:.2f}" for v in ["vec3", "dvec3"]) + " |")
+        for kind in ["sample_uniform", "sample_centripetal"]:
+            for n in [16, 1024]:
+                print(f"| `{kind}` ÷ `cubic_floor`, N = {n:,} | "
+                      + " | ".join(f"{table[v][kind][n] / floor[v]:.2f}" for v in ["vec3", "dvec3"])
+                      + " |")
+        print()
 
 
 def main():
