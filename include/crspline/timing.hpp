@@ -206,11 +206,8 @@ class TimedPath {
     std::size_t const guess = time_index_.first_candidate(t);
     detail::prefetch(&pieces_[guess]);
     detail::prefetch(&grid_[piece_interval_[guess]]);
-    std::size_t const i = piece_index_at_time(t);
-    Piece const& p = pieces_[i];
-    T const tau = detail::clamp(t, p.t0, p.t1) - p.t0;
-    T const s = p.distance(tau);
-    return state_at(p, tau, s, grid_[interval_after(piece_interval_[i], s)]);
+    PathPoint const at = point_at(t);
+    return state_at(*at.piece, at.tau, at.s, grid_[at.interval]);
   }
 
   /// @brief Writes out.size() positions at times evenly spaced over [0,
@@ -222,19 +219,18 @@ class TimedPath {
       }
       return;
     }
-    // A block of frames at a time: the walk finds each frame's distance and
-    // interval, then the block's parameters are found side by side.
+    // A block of frames at a time: each frame's distance and interval, then
+    // the block's parameters side by side.
     constexpr std::size_t B = detail::parameter_block;
     std::array<Interval const*, B> e{};
     std::array<Cubic const*, B> c{};
     std::array<T, B> s{};
     std::array<T, B> u{};
     FrameTimes const times(*this, out.size());
-    std::size_t piece = 0;
     for (std::size_t first = 0; first < out.size(); first += B) {
       std::size_t const n = detail::smaller(B, out.size() - first);
       for (std::size_t k = 0; k < n; ++k) {
-        WalkPoint const at = walk_to(piece, times(first + k));
+        PathPoint const at = point_at(times(first + k));
         s[k] = at.s;
         e[k] = &grid_[at.interval];
         c[k] = &cubics_[e[k]->segment];
@@ -255,9 +251,8 @@ class TimedPath {
       return;
     }
     FrameTimes const times(*this, out.size());
-    std::size_t piece = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      WalkPoint const at = walk_to(piece, times(i));
+      PathPoint const at = point_at(times(i));
       out[i] = state_at(*at.piece, at.tau, at.s, grid_[at.interval]);
     }
   }
@@ -307,18 +302,18 @@ class TimedPath {
     return pieces_[distance_index_.find(s, [this](std::size_t i) { return pieces_[i].s0; })];
   }
 
-  // A forward walk over the pieces, for sampling at times that only grow:
-  // from piece `piece` (which it moves on) to time t. The interval is found
-  // from the piece's own, so that one time's interval does not wait on the
-  // time before.
-  struct WalkPoint {
+  // Where the motion is at time t: its piece, found through the time index
+  // (sampled frames cross many pieces each on a long curve, and a walk over
+  // the piece keys grew with them: bench/README.md, "Time laws"), and the
+  // interval, found from the piece's own.
+  struct PathPoint {
     Piece const* piece;
     T tau;
     T s;
     std::size_t interval;
   };
-  [[nodiscard]] WalkPoint walk_to(std::size_t& piece, T t) const noexcept {
-    piece = detail::walk_keys(piece_starts_.data(), piece, pieces_.size() - 1, t);
+  [[nodiscard]] PathPoint point_at(T t) const noexcept {
+    std::size_t const piece = piece_index_at_time(t);
     Piece const& p = pieces_[piece];
     T const tau = detail::clamp(t, p.t0, p.t1) - p.t0;
     T const s = p.distance(tau);

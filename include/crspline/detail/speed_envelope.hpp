@@ -352,10 +352,12 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   constexpr T x1 = G::x1;
   constexpr T w0 = G::w0;
   constexpr T w1 = G::w1;
-  // The block's data, lane by lane; lanes past n repeat the first.
-  std::array<T, B> d{}, h{}, u0{}, u1{}, du0{}, du1{}, ddu0{}, ddu1{};
+  // The block's data, lane by lane; lanes past n repeat the first. Every
+  // lane is written below: the arrays are left unset here (setting them
+  // took a twentieth of sample's instructions).
+  std::array<T, B> d, h, u0, u1, du0, du1, ddu0, ddu1;
   constexpr auto dims = static_cast<std::size_t>(L);
-  std::array<std::array<T, B>, dims> b1{}, b2{}, b3{};
+  std::array<std::array<T, B>, dims> b1, b2, b3;
   for (std::size_t k = 0; k < B; ++k) {
     std::size_t const from = k < n ? k : 0;
     EnvelopeInterval<T> const& i = *e[from];
@@ -375,14 +377,14 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
     }
   }
   // The guesses (quintic_guess, lane by lane).
-  std::array<T, B> g{};
+  std::array<T, B> g;
   for (std::size_t k = 0; k < B; ++k) {
     g[k] = quintic_map(clamp(d[k] / h[k], T(0), T(1)), h[k], u0[k], u1[k], du0[k], du1[k], ddu0[k],
                        ddu1[k]);
   }
   // One Newton step (envelope_step): the squared speeds at the four
   // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step.
-  std::array<T, 5 * B> root{};
+  std::array<T, 5 * B> root;
   for (std::size_t k = 0; k < B; ++k) {
     T const mid = T(0.5) * (u0[k] + g[k]);
     T const half = T(0.5) * (g[k] - u0[k]);
