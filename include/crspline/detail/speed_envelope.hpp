@@ -135,8 +135,10 @@ struct EnvelopeSample {
 //   rule on the samples to 1e-9 of the length;
 // - the quintic map from distance to parameter (quintic_guess) is within
 //   1e-6 of the interval's parameter span at its middle.
-// Four equal pieces first, each halved down to 1/512 of the segment; the
-// halves reuse the three samples their parent took. The cap of an interval
+// Sixteen equal pieces first (from four, most were halved twice anyway, and
+// each halving is a piece evaluated for nothing: bench/README.md, "Time
+// laws"), each halved down to 1/512 of the segment; the halves reuse the
+// three samples their parent took. The cap of an interval
 // is that chord lowered by the most it rises above g, and g itself is taken
 // 1e-4 below the lateral limit, for what lies between the samples. Appends
 // to out, starting at distance at; returns the distance at the segment's end.
@@ -184,7 +186,7 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
     }
     return taken;
   };
-  constexpr int start = 4;
+  constexpr int start = 16;
   constexpr T smallest = T(1) / T(512);
   // Depth-first over each start piece, earlier length first; the samples of a
   // pending piece are kept beside its ends.
@@ -192,7 +194,9 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
     T u0, u1;
     std::array<EnvelopeSample<T>, 5> q;
   };
-  std::array<Pending, 16> stack{};  // depth <= log2(512 / 8) + 1 per start piece
+  // depth <= log2(512 / start) + 1 per start piece. Left unset: each entry
+  // is written before it is read, and zeroing it is work in every segment.
+  std::array<Pending, 16> stack;
   EnvelopeSample<T> left = samples({T(0), T(0), T(0), T(0)})[0];
   for (int k = 0; k < start; ++k) {
     T const u0 = T(k) / T(start);
@@ -352,9 +356,9 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   constexpr T x1 = G::x1;
   constexpr T w0 = G::w0;
   constexpr T w1 = G::w1;
-  // The block's data, lane by lane; lanes past n repeat the first. Every
-  // lane is written below: the arrays are left unset here (setting them
-  // took a twentieth of sample's instructions).
+  // The block's data, lane by lane; lanes past n repeat the first. Left
+  // unset: every lane is written below, and zeroing them is work in every
+  // block.
   std::array<T, B> d, h, u0, u1, du0, du1, ddu0, ddu1;
   constexpr auto dims = static_cast<std::size_t>(L);
   std::array<std::array<T, B>, dims> b1, b2, b3;
