@@ -48,8 +48,9 @@ std::vector<CatmullRomCurve<L, T>> every_kind(std::mt19937& rng, std::size_t n) 
 // end point, zero derivatives); the segment by a linear scan of the knots;
 // the seed's Hermite basis on its points and their tangents times the
 // interval; the chain rule.
-template <int Order, glm::length_t L, typename T>
-glm::vec<L, T> hermite_reference(CatmullRomCurve<L, T> const& curve, T x) {
+template <int Order, typename Curve, typename T = typename Curve::value_type>
+typename Curve::vec_type hermite_reference(Curve const& curve, T x) {
+  constexpr glm::length_t L = Curve::vec_type::length();
   std::span<T const> const k = curve.knots();
   T const lo = k.front();
   T const hi = k.back();
@@ -82,8 +83,9 @@ glm::vec<L, T> hermite_reference(CatmullRomCurve<L, T> const& curve, T x) {
 // multiply-add), it may differ from x by dx, which moves the value by up to
 // the next derivative's bound times dx: 6 a3 / h^3 at most, with a3 up to 6
 // times the controls' size.
-template <int Order, glm::length_t L, typename T>
-bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch, T dx = T(0)) {
+template <int Order, typename Curve, typename T = typename Curve::value_type>
+bool agrees(Curve const& curve, T x, typename Curve::vec_type const& batch, T dx = T(0)) {
+  constexpr glm::length_t L = Curve::vec_type::length();
   glm::vec<L, T> const reference = hermite_reference<Order>(curve, x);
   if (crspline::test::is_nan(reference)) {
     return crspline::test::is_nan(batch);
@@ -101,13 +103,16 @@ bool agrees(CatmullRomCurve<L, T> const& curve, T x, glm::vec<L, T> const& batch
               T(128) * std::numeric_limits<T>::epsilon() * size + T(36) * size / h * dx);
 }
 
-template <int Order, glm::length_t L, typename T>
-void check_sample(CatmullRomCurve<L, T> const& curve, std::size_t n) {
+template <int Order, typename Curve>
+void check_sample(Curve const& curve, std::size_t n, std::size_t every = 1) {
+  using T = typename Curve::value_type;
+  constexpr glm::length_t L = Curve::vec_type::length();
   std::vector<glm::vec<L, T>> out(n, glm::vec<L, T>(T(-12345)));
   curve.template sample<Order>(out);
   T const lo = curve.t_min();
   T const hi = curve.t_max();
-  for (std::size_t i = 0; i < n; ++i) {
+  // Every sample, or every `every`-th and the last.
+  for (std::size_t i = 0; i < n; i = i + every < n || i + 1 == n ? i + every : n - 1) {
     T const x = n == 1 ? lo : (i + 1 == n ? hi : lo + T(i) * ((hi - lo) / T(n - 1)));
     INFO("order " << Order << " n " << n << " i " << i);
     // x0 + i step rounded once (fused) or twice: an ulp of its terms apart.
@@ -204,6 +209,32 @@ TEMPLATE_TEST_CASE("sample matches the Hermite reference from sparse to dense", 
       CHECK(std::all_of(guarded.begin() + static_cast<std::ptrdiff_t>(n), guarded.end(),
                         [&untouched](V const& v) { return v == untouched; }));
     }
+  }
+}
+
+// The compact layout goes into the vec3 kernel from each segment's Hermite
+// data: the same reference, on curves of every kind relaid compact, and on
+// uniform curves of compact_from_points points, compact by their size, whose
+// tangents are made from their points.
+TEMPLATE_TEST_CASE("sample on the compact layout matches the Hermite reference", "[batch]", float,
+                   double) {
+  using T = TestType;
+  using crspline::detail::Layout;
+  std::mt19937 rng(36);
+  for (auto const& curve : every_kind<3, T>(rng, 100)) {
+    auto const compact = crspline::detail::with_layout(curve.to_hermite(), Layout::compact);
+    for (std::size_t n : {401U, 2001U}) {
+      check_sample<0>(compact, n);
+      check_sample<1>(compact, n);
+      check_sample<2>(compact, n);
+      check_sample<3>(compact, n);
+    }
+  }
+  auto const p = crspline::test::random_points<3, T>(rng, crspline::detail::compact_from_points);
+  for (bool closed : {false, true}) {
+    CatmullRomCurve<3, T> const big(p, CurveOptions<T>{.closed = closed});
+    check_sample<0>(big, 1000003, 4999);
+    check_sample<1>(big, 1000003, 4999);
   }
 }
 

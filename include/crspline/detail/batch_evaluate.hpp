@@ -106,6 +106,33 @@ void each_in_order(HermiteView<L, T, Q> const& v, At&& x_at, std::size_t count,
   }
 }
 
+// Samples begin..stop-1 at x0 + i step, all in segment j, through the
+// vectorized kernel (evaluate_segment: rounded up to whole vectors below
+// end). A cubic segment of the compact layout goes into the vec3 kernel from
+// its Hermite data directly.
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+CRSPLINE_DETAIL_INLINE void sample_segment(HermiteView<L, T, Q> const& v, std::size_t j, T x0,
+                                           T step, std::size_t begin, std::size_t stop,
+                                           std::size_t end, glm::vec<L, T, Q>* out) noexcept {
+  std::span<T const> const k = v.knots;
+#if CRSPLINE_DETAIL_AVX2_FMA
+  if constexpr (vec3_kernel<L, T, Q>) {
+    if (v.power.empty() && v.mode(j) == Interpolation::cubic &&
+        end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
+      std::size_t const next = v.next(j);
+      std::array<glm::vec<L, T, Q>, 2> const m = segment_tangents(v, j, next);
+      Vec3Kernel<Order, T>::hermite(v.points[j], m[0], v.points[next], m[1], k[j], k[j + 1])
+          .run(x0, step, static_cast<std::int32_t>(begin),
+               static_cast<std::int32_t>(whole_chunks<T>(begin, stop, end)), &out[0][0]);
+      return;
+    }
+  }
+#endif
+  with_power(v, j, [&](std::array<glm::vec<L, T, Q>, 3> const& upper) {
+    evaluate_segment<Order>(v.points[j], upper, k[j], k[j + 1], x0, step, begin, stop, end, out);
+  });
+}
+
 // Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
 // the first in segment j: each segment's run through the vectorized kernel,
 // or, where the segments hold fewer than four samples on average, each
@@ -138,10 +165,7 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
       }
     }
     if (stop > begin) {
-      with_power(v, j, [&](std::array<glm::vec<L, T, Q>, 3> const& upper) {
-        evaluate_segment<Order>(v.points[j], upper, k[j], k[j + 1], x0, step, begin, stop, end,
-                                out);
-      });
+      sample_segment<Order>(v, j, x0, step, begin, stop, end, out);
     }
     begin = stop;
   }

@@ -113,22 +113,26 @@ class Vec3Kernel {
   template <glm::qualifier Q>
   Vec3Kernel(glm::vec<3, T, Q> const& a0, std::array<glm::vec<3, T, Q>, 3> const& upper, T k0,
              T k1) noexcept
-      : k0_(splat(k0)),
-        inv_h_(splat(T(1) / (k1 - k0))),
-        k0_scalar_(k0),
-        inv_h_scalar_(T(1) / (k1 - k0)) {
-    V const inverse = splat(T(1) / (k1 - k0));
-    for (std::size_t p = 0; p <= top; ++p) {
-      std::size_t const q = p + Order;  // the power whose coefficient this is
-      T const* const from = q == 0 ? &a0[0] : &upper[q - 1][0];
-      V v = mul(splat(T(falling_factorial<Order>(static_cast<int>(q)))), xyz(from));
-      for (int k = 0; k < Order; ++k) {
-        v = mul(inverse, v);
-      }
-      for (std::size_t r = 0; r < 3; ++r) {
-        c_[p][r] = phase(v, r);
-      }
-    }
+      : Vec3Kernel(Power{{xyz(&a0[0]), xyz(&upper[0][0]), xyz(&upper[1][0]), xyz(&upper[2][0])}},
+                   k0, k1) {}
+
+  // The same from the segment's Hermite data (points p0, p1, tangents m0,
+  // m1 on the knot interval [k0, k1]): the power form made in the vectors
+  // themselves, by hermite_to_power's rows, where the compact layout would
+  // otherwise write it to memory value by value for the constructor above
+  // to read back.
+  template <glm::qualifier Q>
+  [[nodiscard]] static Vec3Kernel hermite(glm::vec<3, T, Q> const& p0, glm::vec<3, T, Q> const& m0,
+                                          glm::vec<3, T, Q> const& p1, glm::vec<3, T, Q> const& m1,
+                                          T k0, T k1) noexcept {
+    V const h = splat(k1 - k0);
+    V const a0 = xyz(&p0[0]);
+    V const chord = sub(xyz(&p1[0]), a0);
+    V const hm0 = mul(h, xyz(&m0[0]));
+    V const hm1 = mul(h, xyz(&m1[0]));
+    return Vec3Kernel(Power{{a0, power_row<1>(chord, hm0, hm1), power_row<2>(chord, hm0, hm1),
+                             power_row<3>(chord, hm0, hm1)}},
+                      k0, k1);
   }
 
   // Samples begin..end-1 at lo + i step into out, the components of vec3s.
@@ -183,6 +187,49 @@ class Vec3Kernel {
 
  private:
   static constexpr auto top = static_cast<std::size_t>(3 - Order);
+
+  // The power form's four coefficients, each as xyz() holds a vec3.
+  struct Power {
+    V a[4];
+  };
+  // The coefficients of the derivative Order, scaled by the chain rule, in
+  // the three phases.
+  Vec3Kernel(Power const& power, T k0, T k1) noexcept
+      : k0_(splat(k0)),
+        inv_h_(splat(T(1) / (k1 - k0))),
+        k0_scalar_(k0),
+        inv_h_scalar_(T(1) / (k1 - k0)) {
+    V const inverse = splat(T(1) / (k1 - k0));
+    for (std::size_t p = 0; p <= top; ++p) {
+      std::size_t const q = p + Order;  // the power whose coefficient this is
+      V v = mul(splat(T(falling_factorial<Order>(static_cast<int>(q)))), power.a[q]);
+      for (int k = 0; k < Order; ++k) {
+        v = mul(inverse, v);
+      }
+      for (std::size_t r = 0; r < 3; ++r) {
+        c_[p][r] = phase(v, r);
+      }
+    }
+  }
+
+  // Row P of hermite_to_power (power_row) on vectors: the matrix's zero
+  // entries left out, from -0, with the multiply-adds the compilers contract
+  // power_row's sums into.
+  template <std::size_t P>
+  [[nodiscard]] static V power_row(V chord, V m0, V m1) noexcept {
+    constexpr basis_matrix<T> const& m = hermite_matrix<T>;
+    V sum = splat(T(-0.0));
+    if constexpr (m[P][2] != T(0)) {
+      sum = fmadd(splat(m[P][2]), chord, sum);
+    }
+    if constexpr (m[P][1] != T(0)) {
+      sum = fmadd(splat(m[P][1]), m0, sum);
+    }
+    if constexpr (m[P][3] != T(0)) {
+      sum = fmadd(splat(m[P][3]), m1, sum);
+    }
+    return sum;
+  }
 
   static V splat(T x) noexcept {
     if constexpr (single) {
