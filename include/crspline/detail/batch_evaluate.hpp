@@ -109,8 +109,9 @@ void each_in_order(HermiteView<L, T, Q> const& v, At&& x_at, std::size_t count,
 // Samples begin..stop-1 at x0 + i step, all in segment j, through the
 // vectorized kernel (evaluate_segment: rounded up to whole vectors below
 // end). A cubic segment of the compact layout goes into the vec3 kernel from
-// its Hermite data directly.
-template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+// its Hermite data directly (an interior one of the uniform rule from its
+// four points).
+template <int Order, bool Neighbours, glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void sample_segment(HermiteView<L, T, Q> const& v, std::size_t j, T x0,
                                            T step, std::size_t begin, std::size_t stop,
                                            std::size_t end, glm::vec<L, T, Q>* out) noexcept {
@@ -119,11 +120,19 @@ CRSPLINE_DETAIL_INLINE void sample_segment(HermiteView<L, T, Q> const& v, std::s
   if constexpr (vec3_kernel<L, T, Q>) {
     if (v.power.empty() && v.mode(j) == Interpolation::cubic &&
         end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
-      std::size_t const next = v.next(j);
-      std::array<glm::vec<L, T, Q>, 2> const m = segment_tangents(v, j, next);
-      Vec3Kernel<Order, T>::hermite(v.points[j], m[0], v.points[next], m[1], k[j], k[j + 1])
-          .run(x0, step, static_cast<std::int32_t>(begin),
-               static_cast<std::int32_t>(whole_chunks<T>(begin, stop, end)), &out[0][0]);
+      auto const run = [&](Vec3Kernel<Order, T> const& kernel) {
+        kernel.run(x0, step, static_cast<std::int32_t>(begin),
+                   static_cast<std::int32_t>(whole_chunks<T>(begin, stop, end)), &out[0][0]);
+      };
+      std::span<glm::vec<L, T, Q> const> const p = v.points;
+      if (Neighbours && j > 0 && j + 2 < p.size()) {
+        run(Vec3Kernel<Order, T>::neighbours(p[j - 1], p[j], p[j + 1], p[j + 2], v.neighbour_kappa,
+                                             k[j], k[j + 1]));
+      } else {
+        std::size_t const next = v.next(j);
+        std::array<glm::vec<L, T, Q>, 2> const m = segment_tangents(v, j, next);
+        run(Vec3Kernel<Order, T>::hermite(p[j], m[0], p[next], m[1], k[j], k[j + 1]));
+      }
       return;
     }
   }
@@ -133,21 +142,14 @@ CRSPLINE_DETAIL_INLINE void sample_segment(HermiteView<L, T, Q> const& v, std::s
   });
 }
 
-// Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
-// the first in segment j: each segment's run through the vectorized kernel,
-// or, where the segments hold fewer than four samples on average, each
-// sample on its own (a segment's set-up then costs more than its samples).
-template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
-void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, std::size_t end,
-                   std::size_t j, glm::vec<L, T, Q>* out) noexcept {
+// sample_inside's segment by segment loop, for curves whose tangents the
+// uniform rule makes from the points (Neighbours) or the others.
+template <int Order, bool Neighbours, glm::length_t L, scalar T, glm::qualifier Q>
+void segments(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, std::size_t end,
+              std::size_t j, glm::vec<L, T, Q>* out) noexcept {
   std::span<T const> const k = v.knots;
   auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
   std::size_t const last = v.segment_count() - 1;
-  if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
-    each_in_order<Order>(
-        v, [&](std::size_t i) { return at(begin + i); }, end - begin, out + begin, j);
-    return;
-  }
   for (; j <= last && begin < end; ++j) {
     std::size_t stop = end;
     if (j < last) {
@@ -165,9 +167,32 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
       }
     }
     if (stop > begin) {
-      sample_segment<Order>(v, j, x0, step, begin, stop, end, out);
+      sample_segment<Order, Neighbours>(v, j, x0, step, begin, stop, end, out);
     }
     begin = stop;
+  }
+}
+
+// Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
+// the first in segment j: each segment's run through the vectorized kernel,
+// or, where the segments hold fewer than four samples on average, each
+// sample on its own (a segment's set-up then costs more than its samples).
+template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
+void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, std::size_t end,
+                   std::size_t j, glm::vec<L, T, Q>* out) noexcept {
+  std::span<T const> const k = v.knots;
+  auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
+  if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
+    each_in_order<Order>(
+        v, [&](std::size_t i) { return at(begin + i); }, end - begin, out + begin, j);
+    return;
+  }
+  // The uniform rule's curves and the others each through a loop of their
+  // own: the choice of the segment's kernel is made once, not per segment.
+  if (!std::isnan(v.neighbour_kappa)) {
+    segments<Order, true>(v, x0, step, begin, end, j, out);
+  } else {
+    segments<Order, false>(v, x0, step, begin, end, j, out);
   }
 }
 

@@ -125,14 +125,22 @@ class Vec3Kernel {
   [[nodiscard]] static Vec3Kernel hermite(glm::vec<3, T, Q> const& p0, glm::vec<3, T, Q> const& m0,
                                           glm::vec<3, T, Q> const& p1, glm::vec<3, T, Q> const& m1,
                                           T k0, T k1) noexcept {
-    V const h = splat(k1 - k0);
-    V const a0 = xyz(&p0[0]);
-    V const chord = sub(xyz(&p1[0]), a0);
-    V const hm0 = mul(h, xyz(&m0[0]));
-    V const hm1 = mul(h, xyz(&m1[0]));
-    return Vec3Kernel(Power{{a0, power_row<1>(chord, hm0, hm1), power_row<2>(chord, hm0, hm1),
-                             power_row<3>(chord, hm0, hm1)}},
-                      k0, k1);
+    return from_hermite(xyz(&p0[0]), xyz(&m0[0]), xyz(&p1[0]), xyz(&m1[0]), k0, k1);
+  }
+  // The same for an interior segment whose tangents the uniform rule makes
+  // from its neighbours, kappa (p1 - before) and kappa (after - p0), as
+  // rule_tangent makes them.
+  template <glm::qualifier Q>
+  [[nodiscard]] static Vec3Kernel neighbours(glm::vec<3, T, Q> const& before,
+                                             glm::vec<3, T, Q> const& p0,
+                                             glm::vec<3, T, Q> const& p1,
+                                             glm::vec<3, T, Q> const& after, T kappa, T k0,
+                                             T k1) noexcept {
+    V const a = xyz(&p0[0]);
+    V const b = xyz(&p1[0]);
+    V const k = splat(kappa);
+    return from_hermite(a, mul(k, sub(b, xyz(&before[0]))), b, mul(k, sub(xyz(&after[0]), a)), k0,
+                        k1);
   }
 
   // Samples begin..end-1 at lo + i step into out, the components of vec3s.
@@ -210,6 +218,16 @@ class Vec3Kernel {
         c_[p][r] = phase(v, r);
       }
     }
+  }
+
+  static Vec3Kernel from_hermite(V p0, V m0, V p1, V m1, T k0, T k1) noexcept {
+    V const h = splat(k1 - k0);
+    V const chord = sub(p1, p0);
+    V const hm0 = mul(h, m0);
+    V const hm1 = mul(h, m1);
+    return Vec3Kernel(Power{{p0, power_row<1>(chord, hm0, hm1), power_row<2>(chord, hm0, hm1),
+                             power_row<3>(chord, hm0, hm1)}},
+                      k0, k1);
   }
 
   // Row P of hermite_to_power (power_row) on vectors: the matrix's zero
