@@ -118,8 +118,7 @@ CRSPLINE_DETAIL_INLINE void sample_segment(HermiteView<L, T, Q> const& v, std::s
   std::span<T const> const k = v.knots;
 #if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (vec3_kernel<L, T, Q>) {
-    if (v.power.empty() && v.mode(j) == Interpolation::cubic &&
-        end <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
+    if (v.power.empty() && v.mode(j) == Interpolation::cubic && end <= vec3_kernel_samples) {
       auto const run = [&](Vec3Kernel<Order, T> const& kernel) {
         kernel.run(x0, step, static_cast<std::int32_t>(begin),
                    static_cast<std::int32_t>(whole_chunks<T>(begin, stop, end)), &out[0][0]);

@@ -151,8 +151,8 @@ class Vec3Kernel {
   // from the first's. The kernel runs at the rate of its multiply-adds
   // (three a vector for the cubic), and additions take other ports.
   void run(T lo, T step, std::int32_t begin, std::int32_t end, T* out) const noexcept {
-    T const scaled = step * inv_h_scalar_;
-    T const start = (lo - k0_scalar_) * inv_h_scalar_;
+    T const scaled = step * inv_h_;
+    T const start = (lo - k0_) * inv_h_;
     V const scaled_v = splat(scaled);
     V const first = fmadd(index_values(0, 0), scaled_v, splat(start));
     V const apart1 = mul(sub(index_values(0, 1), index_values(0, 0)), scaled_v);
@@ -202,12 +202,8 @@ class Vec3Kernel {
   };
   // The coefficients of the derivative Order, scaled by the chain rule, in
   // the three phases.
-  Vec3Kernel(Power const& power, T k0, T k1) noexcept
-      : k0_(splat(k0)),
-        inv_h_(splat(T(1) / (k1 - k0))),
-        k0_scalar_(k0),
-        inv_h_scalar_(T(1) / (k1 - k0)) {
-    V const inverse = splat(T(1) / (k1 - k0));
+  Vec3Kernel(Power const& power, T k0, T k1) noexcept : k0_(k0), inv_h_(T(1) / (k1 - k0)) {
+    V const inverse = splat(inv_h_);
     for (std::size_t p = 0; p <= top; ++p) {
       std::size_t const q = p + Order;  // the power whose coefficient this is
       V v = mul(splat(T(falling_factorial<Order>(static_cast<int>(q)))), power.a[q]);
@@ -373,7 +369,7 @@ class Vec3Kernel {
   }
 
   [[nodiscard]] V value(V x, std::size_t r) const noexcept {
-    return horner(mul(sub(x, k0_), inv_h_), r);
+    return horner(mul(sub(x, splat(k0_)), splat(inv_h_)), r);
   }
   [[nodiscard]] V horner(V t, std::size_t r) const noexcept {
     V v = c_[top][r];
@@ -402,10 +398,8 @@ class Vec3Kernel {
   }
 
   V c_[4][3]{};
-  V k0_;
-  V inv_h_;
-  T k0_scalar_;
-  T inv_h_scalar_;
+  T k0_;
+  T inv_h_;
 };
 #endif
 
@@ -415,6 +409,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_FMA != 0 && L == 3 &&
                                     sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
                                     (std::is_same_v<T, float> || std::is_same_v<T, double>);
+
+// The most samples a call may hold for Vec3Kernel's 32-bit indexes:
+// whole_chunks' end is at most the call's end, and a step past it still fits.
+inline constexpr auto vec3_kernel_samples =
+    static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64);
 
 // Samples begin..stop-1 at parameters lo + i * step, all inside the segment
 // on [k0, k1), and those up to whole_chunks' end (below `limit`), which
@@ -426,8 +425,7 @@ void evaluate_segment(glm::vec<L, T, Q> const& a0, std::array<glm::vec<L, T, Q>,
                       std::size_t limit, glm::vec<L, T, Q>* out) noexcept {
 #if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (vec3_kernel<L, T, Q>) {
-    // whole_chunks' end is at most limit, and a step past it still fits.
-    if (limit <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() - 64)) {
+    if (limit <= vec3_kernel_samples) {
       Vec3Kernel<Order, T>(a0, upper, k0, k1)
           .run(lo, step, static_cast<std::int32_t>(begin),
                static_cast<std::int32_t>(whole_chunks<T>(begin, stop, limit)), &out[0][0]);

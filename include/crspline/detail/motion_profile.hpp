@@ -79,30 +79,6 @@ struct MotionPiece {
   }
 };
 
-// For a walk over sorted keys: the last i in [from, last] with keys[i] not
-// above x, where keys[from] is not. Counts eight keys at a time, without a
-// branch on each (a walk's steps vary in number, and a branch per step is
-// mispredicted at every stop).
-template <scalar T>
-[[nodiscard]] std::size_t walk_keys(T const* keys, std::size_t from, std::size_t last,
-                                    T x) noexcept {
-  constexpr std::size_t run = 8;
-  while (from + run <= last) {
-    std::size_t count = 0;
-    for (std::size_t k = 1; k <= run; ++k) {
-      count += !(x < keys[from + k]) ? 1 : 0;
-    }
-    from += count;
-    if (count < run) {
-      return from;
-    }
-  }
-  while (from < last && !(x < keys[from + 1])) {
-    ++from;
-  }
-  return from;
-}
-
 // O(1) lookup of the item holding x among items sorted by their start, item
 // i holding [start_i, start_{i+1}): as many buckets as items over [lo, hi],
 // each the first item that reaches into it, then a binary search between a
