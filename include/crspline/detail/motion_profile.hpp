@@ -35,7 +35,7 @@ struct MotionPiece {
     }
     // Within [s0, s1]: the speed is never negative, and rounding must not
     // make the distance fall.
-    return clamp(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))), s0, s1);
+    return clamp(s0 + tau * (v0 + tau * (T(0.5) * a0 + tau * (j * (T(1) / T(6))))), s0, s1);
   }
   [[nodiscard]] T speed(T tau) const noexcept {
     return larger(v0 + tau * (a0 + T(0.5) * j * tau), T(0));
@@ -59,7 +59,7 @@ struct MotionPiece {
     T const v = std::sqrt(larger(v0 * v0 + T(2) * a0 * d, T(0)));
     T tau = v0 + v > T(0) ? clamp(T(2) * d / (v0 + v), lo, hi) : T(0.5) * span;
     for (int k = 0; k < 30; ++k) {
-      T const f = tau * (v0 + tau * (T(0.5) * a0 + tau * (j / T(6)))) - d;
+      T const f = tau * (v0 + tau * (T(0.5) * a0 + tau * (j * (T(1) / T(6))))) - d;
       if (f == T(0)) {
         return tau;
       }
@@ -91,17 +91,21 @@ class BucketIndex {
     lo_ = static_cast<double>(lo);
     scale_ = hi > lo ? static_cast<double>(n) / static_cast<double>(hi - lo) : 0.0;
     // Bucket b's first item is the number of items after the first that
-    // start before it: each item counted in the bucket after the one it
-    // starts in, then summed (no branch an item; a start on a bucket's edge
-    // is counted one bucket late, and find steps across).
+    // start before it, each item counted in the bucket after the one it
+    // starts in (a start on a bucket's edge is counted one bucket late, and
+    // find steps across). The starts are sorted, so that number is the last
+    // item counted in a bucket up to b: each item written into its bucket
+    // (the last one written stays), then the running largest. Stores only,
+    // where counting loaded each bucket back from the store before it.
     for (std::size_t item = 1; item < n; ++item) {
       double const f = (static_cast<double>(start(item)) - lo_) * scale_;
-      ++first_[f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) + 1 : n) : 1];
+      first_[f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) + 1 : n) : 1] =
+          static_cast<std::uint32_t>(item);
     }
-    std::uint32_t sum = 0;
+    std::uint32_t last = 0;
     for (std::uint32_t& b : first_) {
-      sum += b;
-      b = sum;
+      last = b > last ? b : last;
+      b = last;
     }
   }
   // The first item x's bucket holds: the answer, or one just before it
@@ -118,7 +122,16 @@ class BucketIndex {
     std::size_t lo = first_[b];
     std::size_t hi = b < n ? first_[b + 1] + 1 : n;  // one past the last candidate
     hi = smaller(hi, n);
-    // The last item in [lo, hi) whose start is not above x.
+    // The last item in [lo, hi) whose start is not above x. A bucket holds
+    // one or two candidates as a rule: two steps without a branch (each
+    // reads an item no further than the last candidate), then the search.
+    std::size_t const last = hi - 1;
+    for (int step = 0; step < 2; ++step) {
+      std::size_t const next = smaller(lo + 1, last);
+      bool const above = start(next) > x;
+      hi = above ? smaller(hi, next) : hi;
+      lo = above ? lo : next;
+    }
     while (hi - lo > 1) {
       std::size_t const mid = lo + (hi - lo) / 2;
       (start(mid) > x ? hi : lo) = mid;
