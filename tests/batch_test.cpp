@@ -235,6 +235,16 @@ TEMPLATE_TEST_CASE("sample on the compact layout matches the Hermite reference",
     CatmullRomCurve<3, T> const big(p, CurveOptions<T>{.closed = closed});
     check_sample<0>(big, 1000003, 4999);
     check_sample<1>(big, 1000003, 4999);
+    // Fewer samples than four a segment: each position on its own, from the
+    // segment's four points (evaluate_neighbours), and so are positions at
+    // scattered parameters.
+    check_sample<0>(big, 70001, 331);
+    std::uniform_real_distribution<T> inside(big.t_min(), big.t_max());
+    std::vector<T> xs(300);
+    for (T& x : xs) {
+      x = inside(rng);
+    }
+    check_evaluate<0>(big, xs);
   }
 }
 

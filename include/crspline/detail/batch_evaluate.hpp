@@ -172,6 +172,68 @@ void segments(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, st
   }
 }
 
+// Positions at parameters x_at(begin..end-1), in any order, on a compact
+// curve whose tangents are the uniform rule's (neighbour_kappa): the knots
+// are 0, 1, 2, ..., so a parameter's segment is its integer part (no bucket
+// to wait for), and its four points are asked for Ahead parameters early
+// (x_at is defined up to n; none asked for at Ahead 0, for parameters in
+// order, which the hardware's own prefetch follows). Eight parameters at a
+// time: their segments, and the basis weights (neighbour_position's, with
+// the tangents folded in) side by side in vector lanes, then each value from
+// its four points. A parameter outside [1, n - 2) (n points: an end segment,
+// the seam of a loop, outside the domain, NaN) takes the single call's path
+// instead; both are evaluate_in's values.
+template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typename At>
+void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::size_t begin,
+                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+  constexpr std::size_t B = 8;
+  glm::vec<L, T, Q> const* const p = v.points.data();
+  std::size_t const count = v.points.size();
+  T const top = T(count) - T(2);  // the first parameter past the interior segments
+  [[maybe_unused]] T const last = T(count - 1);
+  T const kappa = v.neighbour_kappa;
+  for (std::size_t i = begin; i < end; i += B) {
+    std::size_t const m = detail::smaller(B, end - i);
+    if constexpr (Ahead > 0) {
+      for (std::size_t k = 0; k < m && i + k + Ahead < n; ++k) {
+        // The points of the segment ahead, first and last byte (NaN falls to 1).
+        T const x = x_at(i + k + Ahead);
+        T const ahead = x >= T(1) ? detail::smaller(x, last) : T(1);
+        glm::vec<L, T, Q> const* const q = p + static_cast<std::size_t>(ahead) - 1;
+        prefetch(q);
+        prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
+      }
+    }
+    std::array<std::size_t, B> j{};
+    std::array<std::array<T, 4>, B> w{};
+    std::uint32_t inside = 0;  // one bit a parameter
+    for (std::size_t k = 0; k < B; ++k) {
+      T const x = k < m ? x_at(i + k) : T(1);
+      bool const interior = x >= T(1) && x < top;
+      inside |= static_cast<std::uint32_t>(interior) << k;
+      T const whole = interior ? std::floor(x) : T(1);
+      j[k] = static_cast<std::size_t>(whole);
+      w[k] = neighbour_weights(interior ? x - whole : T(0), kappa);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if ((inside >> k & 1U) != 0) [[likely]] {
+        glm::vec<L, T, Q> const* const q = p + j[k] - 1;
+#if CRSPLINE_DETAIL_AVX2_FMA
+        if constexpr (vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
+          if (i + k + 1 < end) {  // a value follows, over the 16th byte
+            weighted_vec3(w[k], &q[0][0], &out[i + k][0]);
+            continue;
+          }
+        }
+#endif
+        out[i + k] = w[k][0] * q[0] + w[k][1] * q[1] + w[k][2] * q[2] + w[k][3] * q[3];
+      } else {
+        out[i + k] = derivative<0>(v, x_at(i + k));
+      }
+    }
+  }
+}
+
 // Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
 // the first in segment j: each segment's run through the vectorized kernel,
 // or, where the segments hold fewer than four samples on average, each
@@ -182,6 +244,12 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
   std::span<T const> const k = v.knots;
   auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
   if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
+    if constexpr (Order == 0) {
+      if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+        evaluate_neighbours<0>(v, at, begin, end, end, out);
+        return;
+      }
+    }
     each_in_order<Order>(
         v, [&](std::size_t i) { return at(begin + i); }, end - begin, out + begin, j);
     return;
@@ -318,56 +386,6 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
   j = j_end;
 }
 
-// Positions at parameters begin..end-1, in any order, on a compact curve
-// whose tangents are the uniform rule's (neighbour_kappa): the knots are 0,
-// 1, 2, ..., so a parameter's segment is its integer part (no bucket to
-// wait for), and its four points are asked for Ahead parameters early.
-// Eight parameters at a time: their segments, and the basis weights
-// (neighbour_position's, with the tangents folded in) side by side in
-// vector lanes, then each value from its four points. A parameter outside [1, n - 2) (n points: an
-// end segment, the seam of a loop, outside the domain, NaN) takes the single call's path instead;
-// both are evaluate_in's values.
-template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q>
-void evaluate_neighbour_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
-                                  std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
-  constexpr std::size_t B = 8;
-  glm::vec<L, T, Q> const* const p = v.points.data();
-  std::size_t const count = v.points.size();
-  T const top = T(count) - T(2);  // the first parameter past the interior segments
-  T const last = T(count - 1);
-  T const kappa = v.neighbour_kappa;
-  for (std::size_t i = begin; i < end; i += B) {
-    std::size_t const m = detail::smaller(B, end - i);
-    for (std::size_t k = 0; k < m && i + k + Ahead < n; ++k) {
-      // The points of the segment ahead, first and last byte (NaN falls to 1).
-      T const x = xs[i + k + Ahead];
-      T const ahead = x >= T(1) ? detail::smaller(x, last) : T(1);
-      glm::vec<L, T, Q> const* const q = p + static_cast<std::size_t>(ahead) - 1;
-      prefetch(q);
-      prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
-    }
-    std::array<std::size_t, B> j{};
-    std::array<std::array<T, 4>, B> w{};
-    std::uint32_t inside = 0;  // one bit a parameter
-    for (std::size_t k = 0; k < B; ++k) {
-      T const x = k < m ? xs[i + k] : T(1);
-      bool const interior = x >= T(1) && x < top;
-      inside |= static_cast<std::uint32_t>(interior) << k;
-      T const whole = interior ? std::floor(x) : T(1);
-      j[k] = static_cast<std::size_t>(whole);
-      w[k] = neighbour_weights(interior ? x - whole : T(0), kappa);
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      if ((inside >> k & 1U) != 0) [[likely]] {
-        glm::vec<L, T, Q> const* const q = p + j[k] - 1;
-        out[i + k] = w[k][0] * q[0] + w[k][1] * q[1] + w[k][2] * q[2] + w[k][3] * q[3];
-      } else {
-        out[i + k] = derivative<0>(v, xs[i + k]);
-      }
-    }
-  }
-}
-
 // Positions at parameters begin..end-1, in any order, on a curve in the
 // caches with its power form stored: each parameter's segment from the
 // lookup (on the knots 0, 1, 2, ... its integer part), its value one Horner
@@ -413,7 +431,8 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
   static_assert(BucketAhead >= SegmentAhead);
   if constexpr (Order == 0) {
     if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
-      evaluate_neighbour_scattered<BucketAhead>(v, xs, begin, end, n, out);
+      evaluate_neighbours<BucketAhead>(
+          v, [xs](std::size_t i) { return xs[i]; }, begin, end, n, out);
       return;
     }
   }

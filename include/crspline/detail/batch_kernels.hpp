@@ -410,6 +410,24 @@ inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_FMA != 0 && L == 3 &&
                                     sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
                                     (std::is_same_v<T, float> || std::is_same_v<T, double>);
 
+#if CRSPLINE_DETAIL_AVX2_FMA
+// w[0] q[0] + w[1] q[1] + w[2] q[2] + w[3] q[3] for four vec3 float points
+// in a row, each a 128-bit vector: one multiply and three multiply-adds
+// where the scalar form takes twelve. The last point is read from four
+// bytes before it (in q[2]) and turned into place, so nothing past q[3] is
+// read. Writes 16 bytes at out: the fourth lands on the next value, which
+// the caller writes afterwards.
+CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float const* q,
+                                          float* out) noexcept {
+  __m128 const last = _mm_permute_ps(_mm_loadu_ps(q + 8), _MM_SHUFFLE(0, 3, 2, 1));
+  __m128 r = _mm_mul_ps(_mm_set1_ps(w[0]), _mm_loadu_ps(q));
+  r = _mm_fmadd_ps(_mm_set1_ps(w[1]), _mm_loadu_ps(q + 3), r);
+  r = _mm_fmadd_ps(_mm_set1_ps(w[2]), _mm_loadu_ps(q + 6), r);
+  r = _mm_fmadd_ps(_mm_set1_ps(w[3]), last, r);
+  _mm_storeu_ps(out, r);
+}
+#endif
+
 // The most samples a call may hold for Vec3Kernel's 32-bit indexes:
 // whole_chunks' end is at most the call's end, and a step past it still fits.
 inline constexpr auto vec3_kernel_samples =
