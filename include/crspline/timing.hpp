@@ -625,13 +625,20 @@ class TimedPath {
     std::size_t const n = pieces_.size();
     piece_starts_.resize(n + 1);
     piece_interval_.resize(n);
-    // The interval of each piece's start, each found by the index on its
-    // own: a walk forward from the last piece's interval made one chain of
-    // loads and comparisons through all of them.
+    // The interval of each piece's start, walked forward: a piece moves on
+    // by less than an interval on average, so two steps without a branch,
+    // then a loop for the rare piece that reaches further.
+    std::size_t k = 0;
+    std::size_t const last = grid_.size() - 1;
     for (std::size_t i = 0; i < n; ++i) {
+      T const s0 = pieces_[i].s0;
       piece_starts_[i] = pieces_[i].t0;
-      piece_interval_[i] =
-          static_cast<std::uint32_t>(interval_index_.find(pieces_[i].s0, interval_start()));
+      k += k < last && !(s0 < interval_starts_[k + 1]) ? std::size_t(1) : std::size_t(0);
+      k += k < last && !(s0 < interval_starts_[k + 1]) ? std::size_t(1) : std::size_t(0);
+      while (k < last && !(s0 < interval_starts_[k + 1])) {
+        ++k;
+      }
+      piece_interval_[i] = static_cast<std::uint32_t>(k);
     }
     piece_starts_.back() = pieces_.back().t1;
     time_index_.build(n, T(0), pieces_.back().t1,

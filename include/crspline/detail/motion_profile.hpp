@@ -91,21 +91,17 @@ class BucketIndex {
     lo_ = static_cast<double>(lo);
     scale_ = hi > lo ? static_cast<double>(n) / static_cast<double>(hi - lo) : 0.0;
     // Bucket b's first item is the number of items after the first that
-    // start before it, each item counted in the bucket after the one it
-    // starts in (a start on a bucket's edge is counted one bucket late, and
-    // find steps across). The starts are sorted, so that number is the last
-    // item counted in a bucket up to b: each item written into its bucket
-    // (the last one written stays), then the running largest. Stores only,
-    // where counting loaded each bucket back from the store before it.
+    // start before it: each item counted in the bucket after the one it
+    // starts in, then summed (no branch an item; a start on a bucket's edge
+    // is counted one bucket late, and find steps across).
     for (std::size_t item = 1; item < n; ++item) {
       double const f = (static_cast<double>(start(item)) - lo_) * scale_;
-      first_[f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) + 1 : n) : 1] =
-          static_cast<std::uint32_t>(item);
+      ++first_[f > 0.0 ? (f < static_cast<double>(n) ? static_cast<std::size_t>(f) + 1 : n) : 1];
     }
-    std::uint32_t last = 0;
+    std::uint32_t sum = 0;
     for (std::uint32_t& b : first_) {
-      last = b > last ? b : last;
-      b = last;
+      sum += b;
+      b = sum;
     }
   }
   // The first item x's bucket holds: the answer, or one just before it
