@@ -3,8 +3,9 @@
 /// caller's parameters, sorted or scattered. One strategy per case, stated here:
 ///
 /// - `sample`: segment by segment, each segment's run of samples through one vectorized
-///   kernel, with no lookup per sample (where segments hold fewer than four samples on
-///   average, one sample at a time from a cursor instead).
+///   kernel, with no lookup per sample. Where segments hold fewer than four samples on
+///   average, sample by sample instead: on a compact curve of the uniform rule eight at a time
+///   from their segments' four points (`evaluate_neighbours`), otherwise from a cursor.
 /// - `evaluate`, block by block of 64 parameters: a block in order inside the domain streams
 ///   (each run inside one segment through the kernel, the cursor carried on); any other block
 ///   is scattered. Scattered positions on a curve in the caches (fewer than
@@ -182,7 +183,8 @@ void segments(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, st
 // the tangents folded in) side by side in vector lanes, then each value from
 // its four points. A parameter outside [1, n - 2) (n points: an end segment,
 // the seam of a loop, outside the domain, NaN) takes the single call's path
-// instead; both are evaluate_in's values.
+// instead; both are evaluate_in's values (to rounding where weighted_vec3
+// fuses the weighting differently).
 template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typename At>
 void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::size_t begin,
                          std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
