@@ -387,20 +387,30 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
                        ddu1[k]);
   }
   // One Newton step (envelope_step): the squared speeds at the four
-  // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step.
-  std::array<T, 5 * B> root;
+  // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step. The
+  // lanes innermost, so that each loop runs across the block in vector
+  // lanes (with the lanes outermost, GCC at -O2 ran them one at a time).
+  std::array<std::array<T, B>, 5> at;
   for (std::size_t k = 0; k < B; ++k) {
     T const mid = T(0.5) * (u0[k] + g[k]);
     T const half = T(0.5) * (g[k] - u0[k]);
-    std::array<T, 5> const at{mid - half * x1, mid - half * x0, mid + half * x0, mid + half * x1,
-                              g[k]};
-    for (std::size_t q = 0; q < 5; ++q) {
-      T sum = T(0);
-      for (std::size_t a = 0; a < dims; ++a) {
-        T const v = b1[a][k] + at[q] * (b2[a][k] + at[q] * b3[a][k]);
-        sum += v * v;
+    at[0][k] = mid - half * x1;
+    at[1][k] = mid - half * x0;
+    at[2][k] = mid + half * x0;
+    at[3][k] = mid + half * x1;
+    at[4][k] = g[k];
+  }
+  std::array<T, 5 * B> root;
+  for (std::size_t q = 0; q < 5; ++q) {
+    T* const sum = root.data() + q * B;
+    for (std::size_t k = 0; k < B; ++k) {
+      sum[k] = T(0);
+    }
+    for (std::size_t a = 0; a < dims; ++a) {
+      for (std::size_t k = 0; k < B; ++k) {
+        T const v = b1[a][k] + at[q][k] * (b2[a][k] + at[q][k] * b3[a][k]);
+        sum[k] += v * v;
       }
-      root[q * B + k] = sum;
     }
   }
   sqrt_each(root.data(), root.size());
