@@ -491,8 +491,9 @@ void scattered_distances(benchmark::State& state, float alpha) {
   std::vector<glm::vec3> out(kSamples);
   auto const& view = curve.view();
   for (auto _ : state) {
-    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead>(view, xs.data(), 0, kSamples,
-                                                                       kSamples, out.data());
+    // Prefetching at every size, whatever the strategy's size to start from.
+    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead, 0>(
+        view, xs.data(), 0, kSamples, kSamples, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

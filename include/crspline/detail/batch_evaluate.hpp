@@ -16,7 +16,7 @@
 ///   prefetched, and the value of the current one is computed from data already asked for. A
 ///   compact curve evaluated from its points alone (HermiteView::neighbour_kappa) needs no
 ///   bucket: its positions are taken eight at a time, the points of the parameter
-///   `bucket_ahead` places on prefetched.
+///   `bucket_ahead` places on prefetched from `neighbour_prefetch_from_bytes` of points on.
 #pragma once
 
 #include <array>
@@ -42,6 +42,11 @@ namespace detail {
 inline constexpr std::size_t bucket_ahead = 32;
 inline constexpr std::size_t segment_ahead = 16;
 inline constexpr std::size_t pipeline_from_points = 16384;
+// The bytes of points from which scattered positions on a compact curve of
+// the uniform rule ask for their points ahead: below, the points stay in
+// the caches (65,536 vec3 float points, 768 KiB), and asking costs more than
+// it hides. Chosen by measurement, as the distances are.
+inline constexpr std::size_t neighbour_prefetch_from_bytes = std::size_t(1) << 20;
 inline constexpr std::size_t sorted_block = 64;
 
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
@@ -427,14 +432,20 @@ void evaluate_in_cache(HermiteView<L, T, Q> const& v, T const* xs, std::size_t b
 // n parameters (the pipeline looks ahead up to n). The distances are
 // template parameters only so that the benchmarks can measure others.
 template <int Order, std::size_t BucketAhead = bucket_ahead,
-          std::size_t SegmentAhead = segment_ahead, glm::length_t L, scalar T, glm::qualifier Q>
+          std::size_t SegmentAhead = segment_ahead,
+          std::size_t NeighbourPrefetchFrom = neighbour_prefetch_from_bytes, glm::length_t L,
+          scalar T, glm::qualifier Q>
 void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   static_assert(BucketAhead >= SegmentAhead);
   if constexpr (Order == 0) {
     if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
-      evaluate_neighbours<BucketAhead>(
-          v, [xs](std::size_t i) { return xs[i]; }, begin, end, n, out);
+      auto const x_at = [xs](std::size_t i) { return xs[i]; };
+      if (v.points.size_bytes() < NeighbourPrefetchFrom) {
+        evaluate_neighbours<0>(v, x_at, begin, end, n, out);
+      } else {
+        evaluate_neighbours<BucketAhead>(v, x_at, begin, end, n, out);
+      }
       return;
     }
   }
