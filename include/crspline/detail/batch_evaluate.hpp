@@ -71,7 +71,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 CRSPLINE_DETAIL_INLINE void prefetch_segment(HermiteView<L, T, Q> const& v,
                                              std::size_t j) noexcept {
   // The first and the last byte of each: a record may straddle two lines.
-  if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+  if (v.from_points()) {
     std::size_t const first = j > 0 ? j - 1 : 0;
     std::size_t const end = smaller(j + 3, v.points.size());
     prefetch(&v.points[first]);
@@ -252,7 +252,7 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
   auto const at = [&](std::size_t i) { return x0 + T(i) * step; };
   if (end - begin < 4 * (v.index.find(k, at(end - 1)) - j + 1)) {
     if constexpr (Order == 0) {
-      if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+      if (v.from_points()) {
         evaluate_neighbours<0>(v, at, begin, end, end, out);
         return;
       }
@@ -439,7 +439,7 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   static_assert(BucketAhead >= SegmentAhead);
   if constexpr (Order == 0) {
-    if (v.power.empty() && !std::isnan(v.neighbour_kappa)) {
+    if (v.from_points()) {
       auto const x_at = [xs](std::size_t i) { return xs[i]; };
       if (v.points.size_bytes() < NeighbourPrefetchFrom) {
         evaluate_neighbours<0>(v, x_at, begin, end, n, out);

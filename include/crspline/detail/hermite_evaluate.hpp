@@ -65,6 +65,11 @@ struct HermiteView {
   [[nodiscard]] Interpolation mode(std::size_t j) const noexcept {
     return modes.empty() ? Interpolation::cubic : modes[j];
   }
+  // A compact curve of the uniform rule: its values are made from its
+  // points alone (no power form stored, the tangents not read).
+  [[nodiscard]] bool from_points() const noexcept {
+    return power.empty() && !std::isnan(neighbour_kappa);
+  }
 };
 
 template <scalar T>
@@ -228,8 +233,7 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
     if (x == k1) [[unlikely]] {
       return v.points[v.next(j)];
     }
-    if (v.power.empty() && !std::isnan(v.neighbour_kappa) &&
-        (v.closed || (j > 0 && j + 2 < v.points.size()))) {
+    if (v.from_points() && (v.closed || (j > 0 && j + 2 < v.points.size()))) {
       return neighbour_position(v, j, x - k0);
     }
   }
@@ -340,8 +344,7 @@ template <int Order, glm::length_t L, scalar T, glm::qualifier Q>
   if constexpr (Order == 0) {
     // A compact curve made from its points alone: an interior segment's
     // value at once (the knots are 0, 1, 2, ...; evaluate_in's value).
-    if (!std::isnan(v.neighbour_kappa) && v.power.empty() && x >= T(1) &&
-        x < T(v.points.size()) - T(2)) {
+    if (v.from_points() && x >= T(1) && x < T(v.points.size()) - T(2)) {
       auto const j = static_cast<std::size_t>(x);
       return neighbour_position(v, j, x - T(j));
     }
