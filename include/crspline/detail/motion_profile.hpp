@@ -191,7 +191,9 @@ template <scalar T>
 // acceleration pass forward and a braking pass backward. Then each interval
 // is the lowest of three lines in v^2 against s (the acceleration line from
 // its start, the braking line to its end, the cap): at most three pieces,
-// each of constant acceleration (half the line's slope).
+// each of constant acceleration (half the line's slope), found without a
+// search: where the cap runs below the other two lines' corner, and where it
+// meets them.
 template <scalar T>
 [[nodiscard]] std::optional<ProfileRefusal<T>> fastest_profile(
     std::span<EnvelopeInterval<T> const> grid, std::span<T const> scale, std::span<T const> ceiling,
@@ -264,86 +266,60 @@ template <scalar T>
     }
     return root;
   };
-  // A piece from v0^2 to v1^2 over [s0, s1]: its time from the mean speed,
-  // its acceleration the change of speed over that time, held within the
-  // limits (which the lines keep; distances far from zero lose digits in
-  // float, and the limits must not).
-  auto const add = [&](T s0, T s1, T v0sq, T v1sq) {
+  // A piece from v0^2 to v1^2 over [s0, s1] on a line of slope 2 a in v^2
+  // against s: its time from the mean speed, its acceleration the line's,
+  // held within the limits (which the lines keep but for rounding). Pieces
+  // of one acceleration in a row stay apart: a piece then lies within one
+  // interval, which the lookups by time find from the piece's own
+  // (bench/README.md, "Time laws").
+  auto const add = [&](T s0, T s1, T v0sq, T v1sq, T a) {
     if (!(s1 > s0)) {
       return;
     }
     T const v0 = speed_of(v0sq);  // mostly the last piece's end
     T const v1 = speed_of(v1sq);
     T const dt = T(2) * (s1 - s0) / (v0 + v1);
-    T const a = clamp((v1 - v0) / dt, -deceleration, acceleration);
-    if (!pieces.empty() && pieces.back().a0 == a && pieces.back().s1 == s0) {
-      pieces.back().t1 = t + dt;  // the same acceleration goes on
-      pieces.back().s1 = s1;
-    } else {
-      pieces.push_back({t, t + dt, s0, s1, v0, a, T(0)});
-    }
+    pieces.push_back({t, t + dt, s0, s1, v0, clamp(a, -deceleration, acceleration), T(0)});
     t += dt;
   };
+  // Each interval is the lowest of three lines in v^2 against u, the
+  // distance from its start: the acceleration line from w[j], the braking
+  // line to w[j + 1], the cap. The passes leave the acceleration line lowest
+  // at the start (w[j]) and the braking line lowest at the end (w[j + 1]);
+  // between them the cap takes over where it runs below their corner. The
+  // lowest of lines is concave, so that the pieces are at most three:
+  // accelerating, on the cap, braking, each of constant acceleration.
   for (std::size_t j = 0; j < m; ++j) {
     EnvelopeInterval<T> const& in = grid[j];
-    std::array<T, 2> const c = caps(j);
     T const length = in.s1 - in.s0;
-    // Lines value(u) = start + slope u, u the distance from in.s0.
-    std::array<std::pair<T, T>, 3> const lines{
-        std::pair{w[j], a2}, std::pair{w[j + 1] + d2 * length, -d2},
-        std::pair{c[0], length > T(0) ? (c[1] - c[0]) / length : T(0)}};
-    auto const value = [&](std::size_t l, T u) { return lines[l].first + lines[l].second * u; };
-    // The lowest of lines is concave: where one line is lowest at both
-    // ends, it is lowest throughout, and the interval is one piece.
-    auto const lowest_at = [&](T u) {
-      std::size_t best = 0;
-      for (std::size_t l = 1; l < 3; ++l) {
-        if (value(l, u) < value(best, u)) {
-          best = l;
-        }
-      }
-      return best;
-    };
-    std::size_t const at_start = lowest_at(T(0));
-    if (at_start == lowest_at(length) && value(at_start, T(0)) == w[j]) {
-      add(in.s0, in.s1, w[j], w[j + 1]);
+    if (!(length > T(0))) {
       continue;
     }
-    std::array<T, 5> cut{T(0), length, length, length, length};
-    std::size_t cuts = 1;
-    for (std::size_t p = 0; p < 3; ++p) {
-      for (std::size_t q = p + 1; q < 3; ++q) {
-        T const dslope = lines[p].second - lines[q].second;
-        if (dslope != T(0)) {
-          T const u = (lines[q].first - lines[p].first) / dslope;
-          if (u > T(0) && u < length) {
-            cut[cuts++] = u;
-          }
-        }
-      }
+    std::array<T, 2> const c = caps(j);
+    T const w0 = w[j];
+    T const w1 = w[j + 1];
+    T const brake0 = w1 + d2 * length;  // the braking line at the start
+    T const corner = clamp((brake0 - w0) / (a2 + d2), T(0), length);
+    T const at_corner = corner < length ? w0 + a2 * corner : w1;
+    // The distance at u, the interval's end exactly at its length.
+    auto const at = [&](T u) { return u < length ? in.s0 + u : in.s1; };
+    T const slope = (c[1] - c[0]) / length;
+    if (!(c[0] + slope * corner < at_corner)) {
+      add(in.s0, at(corner), w0, at_corner, acceleration);
+      add(at(corner), in.s1, at_corner, w1, -deceleration);
+      continue;
     }
-    cut[cuts++] = length;
-    for (std::size_t k = 1; k < cuts; ++k) {  // at most five: by insertion
-      for (std::size_t b = k; b > 0 && cut[b] < cut[b - 1]; --b) {
-        std::swap(cut[b], cut[b - 1]);
-      }
-    }
-    for (std::size_t k = 0; k + 1 < cuts; ++k) {
-      T const u0 = cut[k];
-      T const u1 = cut[k + 1];
-      if (!(u1 > u0)) {
-        continue;
-      }
-      T const mid = (u0 + u1) / T(2);
-      std::size_t best = 0;
-      for (std::size_t l = 1; l < 3; ++l) {
-        if (value(l, mid) < value(best, mid)) {
-          best = l;
-        }
-      }
-      add(in.s0 + u0, k + 2 == cuts ? in.s1 : in.s0 + u1, value(best, u0),
-          k + 2 == cuts ? w[j + 1] : value(best, u1));
-    }
+    // The cap starts at or above w[j] and ends at or above w[j + 1] (w is
+    // at most the caps), so that it meets the acceleration line before the
+    // corner and the braking line after it.
+    T const x1 = clamp((c[0] - w0) / (a2 - slope), T(0), corner);
+    T const rise = slope + d2;
+    T const x2 = rise > T(0) ? clamp((brake0 - c[0]) / rise, corner, length) : length;
+    T const cap1 = x1 > T(0) ? c[0] + slope * x1 : w0;
+    T const cap2 = x2 < length ? c[0] + slope * x2 : w1;
+    add(in.s0, at(x1), w0, cap1, acceleration);
+    add(at(x1), at(x2), cap1, cap2, T(0.5) * slope);
+    add(at(x2), in.s1, cap2, w1, -deceleration);
   }
   return std::nullopt;
 }
