@@ -74,6 +74,11 @@
 #else
 #  define CRSPLINE_DETAIL_AVX2_FMA 0
 #endif
+#if !defined(CRSPLINE_FORCE_PORTABLE) && defined(__AVX512F__)
+#  define CRSPLINE_DETAIL_AVX512 1
+#else
+#  define CRSPLINE_DETAIL_AVX512 0
+#endif
 #if !defined(CRSPLINE_FORCE_PORTABLE) && defined(__AVX__)
 #  define CRSPLINE_DETAIL_AVX 1
 #else

@@ -42,8 +42,26 @@ void sqrt_each(T* x, std::size_t n) noexcept {
 #endif
   }();
   constexpr bool vector = lanes > 1 && (std::is_same_v<T, float> || std::is_same_v<T, double>);
-  std::size_t const whole = vector ? n - n % lanes : 0;
-  for (std::size_t i = 0; i < whole; i += lanes) {
+  std::size_t start = 0;
+#if CRSPLINE_DETAIL_AVX512
+  // Eight doubles or sixteen floats at a time first, as far as they go
+  // (the masked forms: GCC 12's unmasked ones start from an undefined vector
+  // that its own warnings call uninitialized).
+  if constexpr (vector) {
+    constexpr std::size_t wide = 2 * lanes;
+    for (; start + wide <= n; start += wide) {
+      if constexpr (std::is_same_v<T, float>) {
+        _mm512_storeu_ps(x + start,
+                         _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), _mm512_loadu_ps(x + start)));
+      } else {
+        _mm512_storeu_pd(x + start,
+                         _mm512_maskz_sqrt_pd(__mmask8(0xFF), _mm512_loadu_pd(x + start)));
+      }
+    }
+  }
+#endif
+  std::size_t const whole = vector ? n - (n - start) % lanes : 0;
+  for (std::size_t i = start; i < whole; i += lanes) {
 #if CRSPLINE_DETAIL_AVX
     if constexpr (std::is_same_v<T, float>) {
       _mm256_storeu_ps(x + i, _mm256_sqrt_ps(_mm256_loadu_ps(x + i)));
