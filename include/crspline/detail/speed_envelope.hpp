@@ -414,23 +414,24 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
     }
   }
   sqrt_each(root.data(), root.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!(h[k] > T(0))) {
-      u[k] = u1[k];  // an interval rounded to no length: its end
-      continue;
-    }
+  // The step, across the block without a branch; then, one distance at a
+  // time, a second step where the first did not settle.
+  std::array<T, B> v, moved;
+  for (std::size_t k = 0; k < B; ++k) {
     T const speed = root[4 * B + k];
-    if (!(speed > T(0))) {
-      u[k] = g[k];
-      continue;
-    }
     T const half = T(0.5) * (g[k] - u0[k]);
     T const length =
         half * (w1 * (root[k] + root[3 * B + k]) + w0 * (root[B + k] + root[2 * B + k]));
     T const next = clamp(g[k] - (length - d[k]) / speed, u0[k], u1[k]);
-    bool const settled = std::fabs(next - g[k]) <= T(1e-6) * (u1[k] - u0[k]);
-    u[k] = next;
-    if (!settled) {
+    // An interval rounded to no length: its end; no speed to step by: the guess.
+    bool const steps = h[k] > T(0) && speed > T(0);
+    v[k] = h[k] > T(0) ? (speed > T(0) ? next : g[k]) : u1[k];
+    // Settled where it moved u by at most 1e-6 of the span.
+    moved[k] = steps ? std::fabs(next - g[k]) - T(1e-6) * (u1[k] - u0[k]) : T(0);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    u[k] = v[k];
+    if (!(moved[k] <= T(0))) {
       (void)envelope_step(*e[k], *c[k], d[k], u[k]);
     }
   }
