@@ -521,6 +521,39 @@ void pchip_single_point_random(benchmark::State& state) {
   position_loop(state, curve, xs, out);
 }
 
+// What a random position on a compact uniform curve made from points reads,
+// and nothing done with it but a sum: the four points around the parameter
+// (48 bytes for vec3 float), as evaluate_neighbours reads them, from an
+// array advised onto huge pages as the curve's storage is, each asked for
+// Ahead parameters early (0: nothing asked for). The ceiling of random
+// `evaluate` on uniform knots past the caches, before any arithmetic.
+template <std::size_t Ahead>
+void neighbour_read_floor(benchmark::State& state) {
+  using V = glm::vec3;
+  auto const n = static_cast<std::size_t>(state.range(0));
+  std::vector<V> points = make_points<V>(n);
+  crspline::detail::advise_huge_pages(points.data(), points.size() * sizeof(V));
+  auto const xs = random_parameters<float>(0.0F, float(n - 1), false);
+  auto const first = [&](float x) {  // the first of the four, the ends held
+    return std::min(static_cast<std::size_t>(std::max(x, 1.0F)), n - 3) - 1;
+  };
+  std::vector<V> out(kSamples);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      if (Ahead > 0 && i + Ahead < kSamples) {
+        V const* const q = &points[first(xs[i + Ahead])];
+        __builtin_prefetch(q);
+        __builtin_prefetch(reinterpret_cast<char const*>(q + 4) - 1);
+      }
+      V const* const q = &points[first(xs[i])];
+      out[i] = q[0] + q[1] + q[2] + q[3];
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 // What a random position on a compact centripetal curve must read, and
 // nothing done with it but a sum: the lookup's entry (4 bytes a segment:
 // the first segment of each of n - 1 buckets over the domain, as
@@ -665,6 +698,11 @@ void register_layouts() {
                                       centripetal_read_floor<true>));
   floors(benchmark::RegisterBenchmark("glm_catmull_rom_random_prefetched/vec3",
                                       glm_catmull_rom_random<glm::vec3, 16>));
+  floors(
+      benchmark::RegisterBenchmark("neighbour_read_floor/unprefetched", neighbour_read_floor<0>));
+  floors(benchmark::RegisterBenchmark("neighbour_read_floor/ahead16", neighbour_read_floor<16>));
+  floors(benchmark::RegisterBenchmark("neighbour_read_floor/ahead32", neighbour_read_floor<32>));
+  floors(benchmark::RegisterBenchmark("neighbour_read_floor/ahead64", neighbour_read_floor<64>));
   for (bool with_cursor : {true, false}) {
     benchmark::RegisterBenchmark(
         with_cursor ? "playback_forward/cursor" : "playback_forward/lookup",
