@@ -531,6 +531,13 @@ class TimedPath {
         }
       }
       first = false;
+      // Caps scaled down round after round can slow the motion until its
+      // times no longer resolve the window (the average cannot come to rest
+      // where the path's cap is zero, at a cusp or a held key): no
+      // jerk-limited motion T can express.
+      if (window < T(1024) * std::numeric_limits<T>::epsilon() * pieces.back().t1) {
+        return refuse(jerk_not_met(limits));
+      }
       detail::ExtendedProfile<T> const profile(pieces, periodic, total);
       typename detail::ExtendedProfile<T>::W start = 0;
       if (!std::isfinite(pieces.back().t1) ||
