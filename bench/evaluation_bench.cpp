@@ -12,6 +12,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -523,13 +524,16 @@ void pchip_single_point_random(benchmark::State& state) {
 
 // What a random position on a compact uniform curve made from points reads,
 // and nothing done with it but a sum: the four points around the parameter
-// (48 bytes for vec3 float), as evaluate_neighbours reads them, from an
-// array advised onto huge pages as the curve's storage is, each asked for
-// Ahead parameters early (0: nothing asked for). The ceiling of random
-// `evaluate` on uniform knots past the caches, before any arithmetic.
+// (48 bytes for vec3 float) as three 16-byte words, summed as vectors and
+// stored as one (the least work that reads them: a sum point by point was
+// slower than evaluation itself), from an array advised onto huge pages as
+// the curve's storage is, each asked for Ahead parameters early (0: nothing
+// asked for). The ceiling of random `evaluate` on uniform knots past the
+// caches, before any arithmetic.
 template <std::size_t Ahead>
 void neighbour_read_floor(benchmark::State& state) {
   using V = glm::vec3;
+  using W = glm::vec4;  // 16 bytes
   auto const n = static_cast<std::size_t>(state.range(0));
   std::vector<V> points = make_points<V>(n);
   crspline::detail::advise_huge_pages(points.data(), points.size() * sizeof(V));
@@ -537,7 +541,12 @@ void neighbour_read_floor(benchmark::State& state) {
   auto const first = [&](float x) {  // the first of the four, the ends held
     return std::min(static_cast<std::size_t>(std::max(x, 1.0F)), n - 3) - 1;
   };
-  std::vector<V> out(kSamples);
+  auto const word = [](float const* at) {
+    W w;
+    std::memcpy(&w, at, sizeof(W));
+    return w;
+  };
+  std::vector<V> out(kSamples + 1);  // the last 16-byte store's slack
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
       if (Ahead > 0 && i + Ahead < kSamples) {
@@ -545,8 +554,9 @@ void neighbour_read_floor(benchmark::State& state) {
         __builtin_prefetch(q);
         __builtin_prefetch(reinterpret_cast<char const*>(q + 4) - 1);
       }
-      V const* const q = &points[first(xs[i])];
-      out[i] = q[0] + q[1] + q[2] + q[3];
+      float const* const q = &points[first(xs[i])][0];
+      W const sum = word(q) + word(q + 4) + word(q + 8);
+      std::memcpy(&out[i], &sum, sizeof(W));
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();

@@ -211,6 +211,30 @@ void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::siz
         prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
       }
     }
+#if CRSPLINE_DETAIL_AVX2_FMA
+    if constexpr (vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
+      // A whole block of interior parameters with a value after it (over
+      // whose first bytes the last 16-byte store lands): all in vectors.
+      if (m == B && i + B < end) {
+        std::array<float, B> x;
+        for (std::size_t k = 0; k < B; ++k) {
+          x[k] = x_at(i + k);
+        }
+        __m256 const xv = _mm256_loadu_ps(x.data());
+        __m256 const interior = _mm256_and_ps(_mm256_cmp_ps(xv, _mm256_set1_ps(1.0F), _CMP_GE_OQ),
+                                              _mm256_cmp_ps(xv, _mm256_set1_ps(top), _CMP_LT_OQ));
+        if (_mm256_movemask_ps(interior) == 0xFF) [[likely]] {
+          __m256 const whole = _mm256_floor_ps(xv);
+          std::array<float const*, B> q;
+          for (std::size_t k = 0; k < B; ++k) {
+            q[k] = &p[static_cast<std::size_t>(x[k]) - 1][0];  // x >= 1: its floor
+          }
+          neighbours_vec3x8(_mm256_sub_ps(xv, whole), kappa, q.data(), &out[i][0]);
+          continue;
+        }
+      }
+    }
+#endif
     std::array<std::size_t, B> j{};
     std::array<std::array<T, 4>, B> w{};
     std::uint32_t inside = 0;  // one bit a parameter

@@ -428,6 +428,56 @@ CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float c
 }
 #endif
 
+#if CRSPLINE_DETAIL_AVX2_FMA
+// Eight positions of a compact vec3 float curve of the uniform rule, each at
+// the fraction t[k] of the segment whose four points start at q[k]: the
+// basis weights (neighbour_weights) for all eight in vector lanes, each
+// lane's weight then broadcast by a permute (kept in registers: written out
+// and read back, the weights waited on their stores), then weighted_vec3's
+// four products. Writes 16 bytes at each of out[0..7]: the last lands on
+// the value after them.
+CRSPLINE_DETAIL_INLINE void neighbours_vec3x8(__m256 t, float kappa, float const* const* q,
+                                              float* out) noexcept {
+  __m256 const one = _mm256_set1_ps(1.0F);
+  __m256 const two = _mm256_set1_ps(2.0F);
+  __m256 const three = _mm256_set1_ps(3.0F);
+  __m256 const k = _mm256_set1_ps(kappa);
+  __m256 const t2 = _mm256_mul_ps(t, t);
+  __m256 const t3 = _mm256_mul_ps(t2, t);
+  // h00 = 2 t3 - 3 t2 + 1, h10 = t3 - 2 t2 + t, h01 = 3 t2 - 2 t3, h11 = t3 - t2.
+  __m256 const h00 = _mm256_fmadd_ps(two, t3, _mm256_fnmadd_ps(three, t2, one));
+  __m256 const h10 = _mm256_add_ps(_mm256_fnmadd_ps(two, t2, t3), t);
+  __m256 const h01 = _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2));
+  __m256 const h11 = _mm256_sub_ps(t3, t2);
+  __m256 const w0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_setzero_ps(), k), h10);
+  __m256 const w1 = _mm256_fnmadd_ps(k, h11, h00);
+  __m256 const w2 = _mm256_fmadd_ps(k, h10, h01);
+  __m256 const w3 = _mm256_mul_ps(k, h11);
+  auto const value = [&](auto lane) {
+    constexpr int at = decltype(lane)::value;
+    __m256i const pick = _mm256_set1_epi32(at);
+    float const* const p = q[at];
+    __m128 const last = _mm_permute_ps(_mm_loadu_ps(p + 8), _MM_SHUFFLE(0, 3, 2, 1));
+    auto const weight = [&](__m256 w) {
+      return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, pick));
+    };
+    __m128 r = _mm_mul_ps(weight(w0), _mm_loadu_ps(p));
+    r = _mm_fmadd_ps(weight(w1), _mm_loadu_ps(p + 3), r);
+    r = _mm_fmadd_ps(weight(w2), _mm_loadu_ps(p + 6), r);
+    r = _mm_fmadd_ps(weight(w3), last, r);
+    _mm_storeu_ps(out + 3 * at, r);
+  };
+  value(std::integral_constant<int, 0>{});
+  value(std::integral_constant<int, 1>{});
+  value(std::integral_constant<int, 2>{});
+  value(std::integral_constant<int, 3>{});
+  value(std::integral_constant<int, 4>{});
+  value(std::integral_constant<int, 5>{});
+  value(std::integral_constant<int, 6>{});
+  value(std::integral_constant<int, 7>{});
+}
+#endif
+
 // The most samples a call may hold for Vec3Kernel's 32-bit indexes:
 // whole_chunks' end is at most the call's end, and a step past it still fits.
 inline constexpr auto vec3_kernel_samples =
