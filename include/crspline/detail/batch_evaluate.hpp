@@ -190,8 +190,10 @@ void segments(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, st
 // the seam of a loop, outside the domain, NaN) takes the single call's path
 // instead; both are evaluate_in's values (to rounding where weighted_vec3
 // fuses the weighting differently).
+// Out of line: inlined into evaluate_scattered, its loop slowed the
+// centripetal pipeline beside it by 15% (bench/README.md, "The core").
 template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typename At>
-void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::size_t begin,
+[[gnu::noinline]] void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::size_t begin,
                          std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   constexpr std::size_t B = 8;
   glm::vec<L, T, Q> const* const p = v.points.data();
