@@ -193,8 +193,9 @@ void segments(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begin, st
 // Out of line: inlined into evaluate_scattered, its loop slowed the
 // centripetal pipeline beside it by 15% (bench/README.md, "The core").
 template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typename At>
-[[gnu::noinline]] void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at, std::size_t begin,
-                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+[[gnu::noinline]] void evaluate_neighbours(HermiteView<L, T, Q> const& v, At const& x_at,
+                                           std::size_t begin, std::size_t end, std::size_t n,
+                                           glm::vec<L, T, Q>* out) noexcept {
   constexpr std::size_t B = 8;
   glm::vec<L, T, Q> const* const p = v.points.data();
   std::size_t const count = v.points.size();
