@@ -483,10 +483,20 @@ class TimedPath {
   // for half a window, so that the average starts (or ends) at that speed
   // with no acceleration. Replaces pieces with the average's; the first
   // profile, in pieces, is the jerk-free optimum.
-  [[nodiscard]] std::optional<CurveError> limit_jerk(MotionLimits<T> const& limits,
+  [[nodiscard]] std::optional<CurveError> limit_jerk(MotionLimits<T> const& given,
                                                      Boundary<T> const& boundary,
                                                      detail::LargeBuffer<T>& w,
                                                      detail::LargeBuffer<Piece>& pieces) {
+    // Under the jerk limit no motion within the speed limit reaches an
+    // acceleration above sqrt(jerk speed) (a ramp up to a and down again
+    // gains a^2 / jerk of speed): the profile is made with the accelerations
+    // held there, so that the window stays as long as the ramps can be.
+    MotionLimits<T> limits = given;
+    T const reach = std::sqrt(given.jerk * given.speed);
+    limits.acceleration = detail::smaller(limits.acceleration, reach);
+    limits.deceleration = detail::smaller(limits.deceleration, reach);
+    bool const held =
+        limits.acceleration < given.acceleration || limits.deceleration < given.deceleration;
     T const window = (limits.acceleration + limits.deceleration) / limits.jerk;
     if (!std::isfinite(window)) {
       return refuse(jerk_not_met(limits));
@@ -521,7 +531,8 @@ class TimedPath {
     detail::LargeBuffer<Piece> smooth;
     // The jerk-free optimum in pieces serves the first round, unless it
     // must cruise at an end.
-    bool first = periodic || (boundary.start_speed == T(0) && boundary.end_speed == T(0));
+    bool first =
+        !held && (periodic || (boundary.start_speed == T(0) && boundary.end_speed == T(0)));
     for (int round = 0; round < 200; ++round) {
       if (!first) {
         if (auto const no = detail::fastest_profile<T>(grid_, scale, ceiling, limits.acceleration,
