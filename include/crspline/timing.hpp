@@ -501,11 +501,15 @@ class TimedPath {
     if (!std::isfinite(window)) {
       return refuse(jerk_not_met(limits));
     }
-    // A window the profile's times cannot resolve in T (within 10 bits of
-    // their rounding): the ramps are shorter than a time step the motion can
-    // express, and the jerk-free profile is the answer.
+    // Whether the times of a profile that lasts `duration` cannot resolve
+    // the window in T (within 10 bits of their rounding).
+    auto const unresolved = [window](T duration) {
+      return window < T(1024) * std::numeric_limits<T>::epsilon() * duration;
+    };
+    // Then the ramps are shorter than a time step the motion can express,
+    // and the jerk-free profile is the answer.
     using W = typename detail::ExtendedProfile<T>::W;
-    if (window < T(1024) * std::numeric_limits<T>::epsilon() * pieces.back().t1) {
+    if (unresolved(pieces.back().t1)) {
       return std::nullopt;
     }
     T const total = grid_.back().s1;
@@ -546,7 +550,7 @@ class TimedPath {
       // times no longer resolve the window (the average cannot come to rest
       // where the path's cap is zero, at a cusp or a held key): no
       // jerk-limited motion T can express.
-      if (window < T(1024) * std::numeric_limits<T>::epsilon() * pieces.back().t1) {
+      if (unresolved(pieces.back().t1)) {
         return refuse(jerk_not_met(limits));
       }
       detail::ExtendedProfile<T> const profile(pieces, periodic, total);

@@ -411,20 +411,25 @@ inline constexpr bool vec3_kernel = CRSPLINE_DETAIL_AVX2_FMA != 0 && L == 3 &&
                                     (std::is_same_v<T, float> || std::is_same_v<T, double>);
 
 #if CRSPLINE_DETAIL_AVX2_FMA
-// w[0] q[0] + w[1] q[1] + w[2] q[2] + w[3] q[3] for four vec3 float points
-// in a row, each a 128-bit vector: one multiply and three multiply-adds
-// where the scalar form takes twelve. The last point is read from four
-// bytes before it (in q[2]) and turned into place, so nothing past q[3] is
-// read. Writes 16 bytes at out: the fourth lands on the next value, which
-// the caller writes afterwards.
+// w0 q[0] + w1 q[1] + w2 q[2] + w3 q[3] for four vec3 float points in a
+// row, each a 128-bit vector, each weight in every lane of its own: one
+// multiply and three multiply-adds where the scalar form takes twelve. The
+// last point is read from four bytes before it (in q[2]) and turned into
+// place, so nothing past q[3] is read. Writes 16 bytes at out: the fourth
+// lands on the next value, which the caller writes afterwards.
+CRSPLINE_DETAIL_INLINE void weighted_vec3(__m128 w0, __m128 w1, __m128 w2, __m128 w3,
+                                          float const* q, float* out) noexcept {
+  __m128 const last = _mm_permute_ps(_mm_loadu_ps(q + 8), _MM_SHUFFLE(0, 3, 2, 1));
+  __m128 r = _mm_mul_ps(w0, _mm_loadu_ps(q));
+  r = _mm_fmadd_ps(w1, _mm_loadu_ps(q + 3), r);
+  r = _mm_fmadd_ps(w2, _mm_loadu_ps(q + 6), r);
+  r = _mm_fmadd_ps(w3, last, r);
+  _mm_storeu_ps(out, r);
+}
+// The same with the weights w[0..3].
 CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float const* q,
                                           float* out) noexcept {
-  __m128 const last = _mm_permute_ps(_mm_loadu_ps(q + 8), _MM_SHUFFLE(0, 3, 2, 1));
-  __m128 r = _mm_mul_ps(_mm_set1_ps(w[0]), _mm_loadu_ps(q));
-  r = _mm_fmadd_ps(_mm_set1_ps(w[1]), _mm_loadu_ps(q + 3), r);
-  r = _mm_fmadd_ps(_mm_set1_ps(w[2]), _mm_loadu_ps(q + 6), r);
-  r = _mm_fmadd_ps(_mm_set1_ps(w[3]), last, r);
-  _mm_storeu_ps(out, r);
+  weighted_vec3(_mm_set1_ps(w[0]), _mm_set1_ps(w[1]), _mm_set1_ps(w[2]), _mm_set1_ps(w[3]), q, out);
 }
 #endif
 
@@ -433,9 +438,9 @@ CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float c
 // the fraction t[k] of the segment whose four points start at q[k]: the
 // basis weights (neighbour_weights) for all eight in vector lanes, each
 // lane's weight then broadcast by a permute (kept in registers: written out
-// and read back, the weights waited on their stores), then weighted_vec3's
-// four products. Writes 16 bytes at each of out[0..7]: the last lands on
-// the value after them.
+// and read back, the weights waited on their stores), then weighted_vec3.
+// Writes 16 bytes at each of out[0..7]: the last lands on the value after
+// them.
 CRSPLINE_DETAIL_INLINE void neighbours_vec3x8(__m256 t, float kappa, float const* const* q,
                                               float* out) noexcept {
   __m256 const one = _mm256_set1_ps(1.0F);
@@ -456,16 +461,10 @@ CRSPLINE_DETAIL_INLINE void neighbours_vec3x8(__m256 t, float kappa, float const
   auto const value = [&](auto lane) {
     constexpr int at = decltype(lane)::value;
     __m256i const pick = _mm256_set1_epi32(at);
-    float const* const p = q[at];
-    __m128 const last = _mm_permute_ps(_mm_loadu_ps(p + 8), _MM_SHUFFLE(0, 3, 2, 1));
     auto const weight = [&](__m256 w) {
       return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, pick));
     };
-    __m128 r = _mm_mul_ps(weight(w0), _mm_loadu_ps(p));
-    r = _mm_fmadd_ps(weight(w1), _mm_loadu_ps(p + 3), r);
-    r = _mm_fmadd_ps(weight(w2), _mm_loadu_ps(p + 6), r);
-    r = _mm_fmadd_ps(weight(w3), last, r);
-    _mm_storeu_ps(out + 3 * at, r);
+    weighted_vec3(weight(w0), weight(w1), weight(w2), weight(w3), q[at], out + 3 * at);
   };
   value(std::integral_constant<int, 0>{});
   value(std::integral_constant<int, 1>{});
