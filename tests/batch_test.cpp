@@ -2,6 +2,7 @@
 // curve's points, tangents and knots (tests/reference.hpp: not the power form
 // the curve stores and evaluates), and the segment lookup against a linear scan.
 #include <crspline/catmull_rom_curve.hpp>
+#include <crspline/hermite_curve.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -381,6 +382,79 @@ TEST_CASE("evaluate handles sorted runs broken by NaN and out-of-order values", 
   for (std::size_t i = 0; i < xs.size(); ++i) {
     INFO("i " << i << " x " << xs[i]);
     CHECK(agrees<0>(curve, xs[i], out[i]));
+  }
+}
+
+// Scattered positions on a compact curve that reads its tangents go eight at
+// a time in AVX2 builds (vec3 float: evaluate_hermite, its lookups in vector
+// lanes): centripetal curves of compact_from_points points, open and closed
+// (whose last segment ends at the first point); a key-frame curve with
+// broken tangents on the knots 0, 1, 2, ... (no buckets); and knots in
+// clusters of six, whose crowded buckets are looked up one by one. The
+// parameters: at random, in the clusters, at and just below knots, in the
+// last segments, at both ends, outside the domain and NaN, scattered.
+TEMPLATE_TEST_CASE("scattered positions on compact curves that read their tangents", "[batch]",
+                   float, double) {
+  using T = TestType;
+  using V = glm::vec<3, T>;
+  std::mt19937 rng(37);
+  std::size_t const n = crspline::detail::compact_from_points;
+  auto const p = crspline::test::random_points<3, T>(rng, n);
+  auto const check = [&](auto const& curve, std::vector<T> const& within) {
+    T const lo = curve.t_min();
+    T const hi = curve.t_max();
+    std::uniform_real_distribution<T> inside(lo, hi);
+    std::vector<T> xs(within);
+    for (int i = 0; i < 600; ++i) {
+      xs.push_back(inside(rng));
+    }
+    std::span<T const> const k = curve.knots();
+    for (std::size_t j :
+         {std::size_t(1), std::size_t(777), k.size() - 4, k.size() - 3, k.size() - 2}) {
+      xs.push_back(k[j]);
+      xs.push_back(std::nextafter(k[j], lo));
+      xs.push_back(k[j] + T(0.5) * (k[j + 1] - k[j]));
+    }
+    for (T x : {lo, hi, lo - T(3), hi + T(0.25), std::numeric_limits<T>::quiet_NaN()}) {
+      xs.push_back(x);
+    }
+    std::shuffle(xs.begin(), xs.end(), rng);
+    std::vector<V> out(xs.size(), V(T(-12345)));
+    curve.evaluate(xs, out);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      INFO("i " << i << " x " << xs[i]);
+      CHECK(agrees<0>(curve, xs[i], out[i]));
+    }
+  };
+  for (bool closed : {false, true}) {
+    INFO("centripetal, closed " << closed);
+    check(CatmullRomCurve<3, T>(p, CurveOptions<T>{.alpha = T(0.5), .closed = closed}), {});
+  }
+  for (bool closed : {false, true}) {
+    INFO("broken tangents on the knots 0, 1, 2, ..., closed " << closed);
+    std::vector<T> k(closed ? n + 1 : n);
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      k[i] = T(i);
+    }
+    auto const in = crspline::test::random_points<3, T>(rng, n);
+    auto const out = crspline::test::random_points<3, T>(rng, n);
+    check(crspline::HermiteCurve<3, T>(k, p, in, out), {});
+  }
+  {
+    INFO("clustered knots");
+    std::vector<T> k(n);
+    std::vector<T> within;
+    T x = T(0);
+    for (std::size_t i = 0; i < n; ++i) {
+      bool const clustered = i % 1000 < 6;  // six knots 0.01 apart, every thousand
+      k[i] = x;
+      if (clustered) {
+        std::uniform_real_distribution<T> among(x, x + T(0.01));
+        within.push_back(among(rng));
+      }
+      x += clustered ? T(0.01) : T(1);
+    }
+    check(CatmullRomCurve<3, T>(k, p, CurveOptions<T>{}), within);
   }
 }
 

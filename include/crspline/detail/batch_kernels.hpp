@@ -477,6 +477,171 @@ CRSPLINE_DETAIL_INLINE void neighbours_vec3x8(__m256 t, float kappa, float const
 }
 #endif
 
+#if CRSPLINE_DETAIL_AVX2_FMA
+// Eight lookups at once, for float knots (fewer than 2^31), on the compact
+// form of KnotIndex (its Compact view) or on the knots 0, 1, 2, ... (no
+// buckets): KnotIndex::find's answers for parameters in [k0, kn), each lane
+// its own. Lanes outside the domain or NaN get some segment in range, never
+// an index outside the arrays.
+class KnotLookupX8 {
+ public:
+  // buckets == 0: the knots 0, 1, 2, ... (starts unused).
+  KnotLookupX8(float lo, float scale, std::uint32_t const* starts, std::size_t buckets,
+               float const* knots, std::size_t segments) noexcept
+      : starts_(reinterpret_cast<int const*>(starts)),
+        knots_(knots),
+        unit_(buckets == 0),
+        lo_(_mm256_set1_ps(lo)),
+        scale_(_mm256_set1_ps(scale)),
+        last_bucket_(_mm256_set1_epi32(static_cast<int>(buckets == 0 ? 0 : buckets - 1))),
+        last_row_(static_cast<std::int32_t>(segments) - 3),
+        top_(_mm256_set1_ps(float(segments - 1))) {}
+
+  // The first segment each lane can be in (first_candidate): its bucket's
+  // start, or on the knots 0, 1, 2, ... the segment itself.
+  CRSPLINE_DETAIL_INLINE void first(__m256 x, std::array<std::int32_t, 8>& out) const noexcept {
+    alignas(32) std::array<std::int32_t, 8> at;
+    _mm256_store_si256(reinterpret_cast<__m256i*>(at.data()), unit_ ? whole(x) : bucket(x));
+    for (std::size_t k = 0; k < 8; ++k) {
+      out[k] = unit_ ? at[k] : starts_[at[k]];
+    }
+  }
+
+  // Each lane's segment j (knots[j] <= x < knots[j + 1]) and its knots k0
+  // and k1, for x in [k0, kn); false (nothing made) where x lies past the
+  // third knot after its bucket's start, which the caller then finds one by
+  // one. The knots after the start are compared all at once, not walked: a
+  // knot in a later bucket than x's is above x (KnotIndex), so those past
+  // the bucket's own compare false, and no count of them is read.
+  struct Found {
+    __m256i j;
+    __m256 k0;
+    __m256 k1;
+  };
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE bool find(__m256 x, Found& found) const noexcept {
+    if (unit_) {
+      found.j = whole(x);
+      found.k0 = _mm256_cvtepi32_ps(found.j);
+      found.k1 = _mm256_add_ps(found.k0, _mm256_set1_ps(1.0F));
+      return true;
+    }
+    // Each lane's start, then its four knots from there read as one row
+    // and the eight rows turned into four columns (gathers cost more).
+    alignas(32) std::array<std::int32_t, 8> bucket_of;
+    _mm256_store_si256(reinterpret_cast<__m256i*>(bucket_of.data()), bucket(x));
+    std::array<std::int32_t, 8> start;
+    bool near_end = false;
+    for (std::size_t k = 0; k < 8; ++k) {
+      start[k] = starts_[bucket_of[k]];
+      near_end = near_end | (start[k] > last_row_);
+    }
+    if (near_end) [[unlikely]] {
+      return false;
+    }
+    auto const rows = [&](std::size_t k) {
+      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(knots_ + start[k])),
+                                  _mm_loadu_ps(knots_ + start[k + 4]), 1);
+    };
+    __m256 const r0 = rows(0);
+    __m256 const r1 = rows(1);
+    __m256 const r2 = rows(2);
+    __m256 const r3 = rows(3);
+    __m256 const lo01 = _mm256_unpacklo_ps(r0, r1);  // a0 a1 b0 b1
+    __m256 const hi01 = _mm256_unpackhi_ps(r0, r1);  // c0 c1 d0 d1
+    __m256 const lo23 = _mm256_unpacklo_ps(r2, r3);
+    __m256 const hi23 = _mm256_unpackhi_ps(r2, r3);
+    __m256 const a = _mm256_shuffle_ps(lo01, lo23, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 const b = _mm256_shuffle_ps(lo01, lo23, _MM_SHUFFLE(3, 2, 3, 2));
+    __m256 const c = _mm256_shuffle_ps(hi01, hi23, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 const d = _mm256_shuffle_ps(hi01, hi23, _MM_SHUFFLE(3, 2, 3, 2));
+    __m256i const first = _mm256_setr_epi32(start[0], start[1], start[2], start[3], start[4],
+                                            start[5], start[6], start[7]);
+    __m256 const past_b = _mm256_cmp_ps(x, b, _CMP_GE_OQ);
+    __m256 const past_c = _mm256_cmp_ps(x, c, _CMP_GE_OQ);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(x, d, _CMP_GE_OQ)) != 0) [[unlikely]] {
+      return false;
+    }
+    found.j = _mm256_sub_epi32(_mm256_sub_epi32(first, _mm256_castps_si256(past_b)),
+                               _mm256_castps_si256(past_c));
+    found.k0 = _mm256_blendv_ps(_mm256_blendv_ps(a, b, past_b), c, past_c);
+    found.k1 = _mm256_blendv_ps(_mm256_blendv_ps(b, c, past_b), d, past_c);
+    return true;
+  }
+
+  // bucket_at's bucket, lane by lane: NaN and below the domain to 0.
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE __m256i bucket(__m256 x) const noexcept {
+    __m256 u = _mm256_mul_ps(_mm256_sub_ps(x, lo_), scale_);
+    u = _mm256_min_ps(_mm256_max_ps(u, _mm256_setzero_ps()), _mm256_set1_ps(1073741824.0F));
+    return _mm256_min_epi32(_mm256_cvttps_epi32(u), last_bucket_);
+  }
+
+ private:
+  // On the knots 0, 1, 2, ...: floor(x) clamped to the segments (NaN to 0).
+  [[nodiscard]] CRSPLINE_DETAIL_INLINE __m256i whole(__m256 x) const noexcept {
+    __m256 const u = _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), top_);
+    return _mm256_cvttps_epi32(u);
+  }
+
+  int const* starts_;
+  float const* knots_;
+  bool unit_;
+  __m256 lo_;
+  __m256 scale_;
+  __m256i last_bucket_;
+  std::int32_t last_row_;  // the last start whose four knots lie in the array
+  __m256 top_;
+};
+#endif
+
+#if CRSPLINE_DETAIL_AVX2_FMA
+// Eight positions of a compact vec3 float curve from its Hermite data, each
+// at the fraction t[k] of a segment h[k] long whose two points start at
+// p[k], whose tangent out of the first point is at m0[k] and whose tangent
+// into the second is at m1[k]: the Hermite basis weights (h00, h h10, h01,
+// h h11, the chain rule folded in) for all eight in vector lanes, each
+// lane's weight then broadcast by a permute, as neighbours_vec3x8 does. The
+// second point and the second tangent are read from four bytes before them
+// and turned into place, so nothing past either is read. Writes 16 bytes at
+// each of out[0..7]: the last lands on the value after them.
+CRSPLINE_DETAIL_INLINE void hermite_vec3x8(__m256 t, __m256 h, std::int32_t const* j,
+                                           float const* p, float const* m0, float const* m1,
+                                           float* out) noexcept {
+  __m256 const one = _mm256_set1_ps(1.0F);
+  __m256 const two = _mm256_set1_ps(2.0F);
+  __m256 const three = _mm256_set1_ps(3.0F);
+  __m256 const t2 = _mm256_mul_ps(t, t);
+  __m256 const t3 = _mm256_mul_ps(t2, t);
+  __m256 const h00 = _mm256_fmadd_ps(two, t3, _mm256_fnmadd_ps(three, t2, one));
+  __m256 const h10 = _mm256_mul_ps(h, _mm256_add_ps(_mm256_fnmadd_ps(two, t2, t3), t));
+  __m256 const h01 = _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2));
+  __m256 const h11 = _mm256_mul_ps(h, _mm256_sub_ps(t3, t2));
+  auto const value = [&](auto lane) {
+    constexpr int at = decltype(lane)::value;
+    __m256i const pick = _mm256_set1_epi32(at);
+    auto const weight = [&](__m256 w) {
+      return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, pick));
+    };
+    auto const s = 3 * static_cast<std::size_t>(j[at]);
+    // The second point and tangent from four bytes before them, turned into place.
+    __m128 const p1 = _mm_permute_ps(_mm_loadu_ps(p + s + 2), _MM_SHUFFLE(0, 3, 2, 1));
+    __m128 const t1 = _mm_permute_ps(_mm_loadu_ps(m1 + s + 2), _MM_SHUFFLE(0, 3, 2, 1));
+    __m128 r = _mm_mul_ps(weight(h00), _mm_loadu_ps(p + s));
+    r = _mm_fmadd_ps(weight(h10), _mm_loadu_ps(m0 + s), r);
+    r = _mm_fmadd_ps(weight(h01), p1, r);
+    r = _mm_fmadd_ps(weight(h11), t1, r);
+    _mm_storeu_ps(out + 3 * at, r);
+  };
+  value(std::integral_constant<int, 0>{});
+  value(std::integral_constant<int, 1>{});
+  value(std::integral_constant<int, 2>{});
+  value(std::integral_constant<int, 3>{});
+  value(std::integral_constant<int, 4>{});
+  value(std::integral_constant<int, 5>{});
+  value(std::integral_constant<int, 6>{});
+  value(std::integral_constant<int, 7>{});
+}
+#endif
+
 // The most samples a call may hold for Vec3Kernel's 32-bit indexes:
 // whole_chunks' end is at most the call's end, and a step past it still fits.
 inline constexpr auto vec3_kernel_samples =

@@ -322,6 +322,20 @@ class KnotIndex {
     return starts_.empty() ? buckets_[b].first : starts_[b];
   }
 
+  // The compact form's grid as a batch's vector lookup reads it: x falls in
+  // bucket min(floor((x - lo) * scale), buckets - 1), whose knots are those
+  // after starts[b] up to starts[b + 1]. Empty for the grid form and on the
+  // knots 0, 1, 2, ....
+  struct Compact {
+    T lo;
+    T scale;
+    std::uint32_t const* starts;
+    std::size_t buckets;
+  };
+  [[nodiscard]] Compact compact() const noexcept {
+    return {lo_, scale_, starts_.data(), unit() || starts_.empty() ? 0 : starts_.size() - 1};
+  }
+
   // The segment j with knots[j] <= x < knots[j+1] for x in [k0, kn] (the last
   // one at kn), the first for NaN.
   [[nodiscard]] CRSPLINE_DETAIL_INLINE std::size_t find(std::span<T const> knots,
