@@ -564,93 +564,109 @@ void neighbour_read_floor(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+template <typename T>
+using Huge = std::vector<T, crspline::detail::LargeBlockAllocator<T>>;
+
 // What a random position on a compact centripetal curve must read, and
-// nothing done with it but a sum: the lookup's entry (4 bytes a segment:
-// the first segment of each of n - 1 buckets over the domain, as
-// KnotIndex's compact form), the knot after it (which tells the segment),
-// then the segment's two knots, points and tangents, through the scattered
-// pipeline's two stages (the entry asked for BucketAhead parameters early;
-// from it, the knots, points and tangents SegmentAhead early; 0 and 0: a
-// loop of single calls, nothing asked for ahead). Separate: the curve's own
-// arrays (points(), tangents() and knots() are spans). Interleaved: one
-// 28-byte record a point holding all three, which the spans rule out: the
-// bytes a layout without them would read. Longer distances (64 and 32 to 256
-// and 128) measured no faster.
-template <bool Interleaved, std::size_t BucketAhead = crspline::detail::bucket_ahead,
+// nothing done with it but a sum of 16-byte words (the least work that reads
+// them: sums component by component were slower than evaluation of the
+// uniform curve itself): the lookup's entry (4 bytes a segment: the first
+// segment of each of n - 1 buckets over the domain, as KnotIndex's compact
+// form), then, from the segment f it names, the knots f .. f + 3 and the
+// points and tangents f .. f + 2 (the answer is f, f + 1 or, rarely, f + 2),
+// through the scattered pipeline's two stages (the entry asked for
+// BucketAhead parameters early; from it, the knots, points and tangents
+// SegmentAhead early; 0 and 0: a loop of single calls, nothing asked for
+// ahead). Each array on huge pages from its first byte, as the curve's
+// storage is. Separate: the curve's own arrays (points(), tangents() and knots() are
+// spans). Interleaved: one 28-byte record a point holding all three, which
+// the spans rule out: the bytes a layout without them would read.
+// Points and knots: the knots f - 1 .. f + 3 and the points f - 1 .. f + 3 of
+// the same arrays, no tangents: what a position would read that made its
+// segment's two tangents by the rule from the points and knots around them.
+enum class Reads : std::uint8_t { separate, interleaved, points_and_knots };
+
+template <Reads What, std::size_t BucketAhead = crspline::detail::bucket_ahead,
           std::size_t SegmentAhead = crspline::detail::segment_ahead>
 void centripetal_read_floor(benchmark::State& state) {
+  constexpr bool Interleaved = What == Reads::interleaved;
+  constexpr bool PointsAndKnots = What == Reads::points_and_knots;
   using V = glm::vec3;
+  using W = glm::vec4;  // 16 bytes
   auto const n = static_cast<std::size_t>(state.range(0));
   auto const curve = make_curve<V>(n, 0.5F);
-  std::vector<float> const knots(curve.knots().begin(), curve.knots().end());
-  std::vector<V> const points(curve.points().begin(), curve.points().end());
-  std::vector<V> const tangents(curve.tangents().begin(), curve.tangents().end());
+  Huge<float> const knots(curve.knots().begin(), curve.knots().end());
+  Huge<V> const points(curve.points().begin(), curve.points().end());
+  Huge<V> const tangents(curve.tangents().begin(), curve.tangents().end());
   struct Record {
     V point;
     V tangent;
     float knot;
   };
-  std::vector<Record> records(n);
+  Huge<Record> records(n);
   for (std::size_t j = 0; j < n; ++j) {
     records[j] = {points[j], tangents[j], knots[j]};
   }
   std::size_t const segments = n - 1;
   float const lo = knots.front();
   float const scale = float(segments) / (knots.back() - lo);
-  std::vector<std::uint32_t> starts(segments + 1);
+  Huge<std::uint32_t> starts(segments + 1);
   for (std::size_t b = 0, j = 0; b <= segments; ++b) {
     while (j + 1 < segments && (knots[j + 1] - lo) * scale < float(b)) {
       ++j;
     }
-    starts[b] = static_cast<std::uint32_t>(j);
+    // f + 3 stays inside the arrays.
+    starts[b] = static_cast<std::uint32_t>(std::min(j, n - 4));
   }
-  auto const knot = [&](std::size_t j) { return Interleaved ? records[j].knot : knots[j]; };
   auto const bucket = [&](float x) {
     return std::min(static_cast<std::size_t>((x - lo) * scale), segments - 1);
   };
+  auto const word = [](void const* at) {
+    W w;
+    std::memcpy(&w, at, sizeof(W));
+    return w;
+  };
   auto const xs = random_parameters<float>(lo, knots.back(), false);
-  constexpr std::size_t bucket_ahead = BucketAhead;
-  constexpr std::size_t segment_ahead = SegmentAhead;
-  std::vector<V> out(kSamples);
+  std::vector<V> out(kSamples + 1);  // the last 16-byte store's slack
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
-      if (bucket_ahead > 0 && i + bucket_ahead < kSamples) {
-        __builtin_prefetch(&starts[bucket(xs[i + bucket_ahead])]);
+      if (BucketAhead > 0 && i + BucketAhead < kSamples) {
+        __builtin_prefetch(&starts[bucket(xs[i + BucketAhead])]);
       }
-      if (segment_ahead > 0 && i + segment_ahead < kSamples) {
-        std::size_t const f = starts[bucket(xs[i + segment_ahead])];
-        if constexpr (Interleaved) {
+      if (SegmentAhead > 0 && i + SegmentAhead < kSamples) {
+        std::size_t const f = starts[bucket(xs[i + SegmentAhead])];
+        if constexpr (PointsAndKnots) {
+          std::size_t const g = f > 0 ? f - 1 : 0;
+          __builtin_prefetch(&knots[g]);
+          __builtin_prefetch(&points[g]);
+          __builtin_prefetch(reinterpret_cast<char const*>(&points[g] + 5) - 1);
+        } else if constexpr (Interleaved) {
           __builtin_prefetch(&records[f]);
           __builtin_prefetch(reinterpret_cast<char const*>(&records[f] + 3) - 1);
         } else {
           __builtin_prefetch(&knots[f]);
           __builtin_prefetch(&points[f]);
-          __builtin_prefetch(reinterpret_cast<char const*>(&points[f] + 2) - 1);
+          __builtin_prefetch(reinterpret_cast<char const*>(&points[f] + 3) - 1);
           __builtin_prefetch(&tangents[f]);
-          __builtin_prefetch(reinterpret_cast<char const*>(&tangents[f] + 2) - 1);
+          __builtin_prefetch(reinterpret_cast<char const*>(&tangents[f] + 3) - 1);
         }
       }
-      float const x = xs[i];
-      std::size_t const b = bucket(x);
-      // As the compact lookup: one comparison without a branch where the
-      // bucket holds one knot or none, a walk over the few where it holds more.
-      std::size_t j = starts[b];
-      std::size_t const held = starts[b + 1] - j;
-      if (held <= 1) [[likely]] {
-        j = std::min(j + static_cast<std::size_t>(x >= knot(j + 1)), segments - 1);
+      std::size_t const f = starts[bucket(xs[i])];
+      W sum;
+      if constexpr (PointsAndKnots) {
+        std::size_t const g = f > 0 ? f - 1 : 0;
+        float const* const p = &points[g][0];  // 15 floats: points f - 1 .. f + 3
+        sum = word(&knots[g]) + word(&knots[g + 1]) + word(p) + word(p + 4) + word(p + 8) +
+              word(p + 11);
+      } else if constexpr (Interleaved) {
+        float const* const r = &records[f].point[0];  // 21 floats: records f .. f + 2
+        sum = word(r) + word(r + 4) + word(r + 8) + word(r + 12) + word(r + 16) + word(r + 17);
       } else {
-        std::size_t const last = std::min(j + held, segments - 1);
-        while (j < last && x >= knot(j + 1)) {
-          ++j;
-        }
+        float const* const p = &points[f][0];  // 9 floats: points f .. f + 2
+        float const* const m = &tangents[f][0];
+        sum = word(&knots[f]) + word(p) + word(p + 5) + word(m) + word(m + 5);
       }
-      float const k = knot(j) + knot(j + 1);
-      if constexpr (Interleaved) {
-        out[i] = records[j].point + records[j + 1].point + records[j].tangent +
-                 records[j + 1].tangent + V(k);
-      } else {
-        out[i] = points[j] + points[j + 1] + tangents[j] + tangents[j + 1] + V(k);
-      }
+      std::memcpy(&out[i], &sum, sizeof(W));
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
@@ -701,11 +717,13 @@ void register_layouts() {
     b->Arg(65536)->Arg(1048576)->Unit(benchmark::kMillisecond);
   };
   floors(benchmark::RegisterBenchmark("centripetal_read_floor/separate",
-                                      centripetal_read_floor<false>));
+                                      centripetal_read_floor<Reads::separate>));
   floors(benchmark::RegisterBenchmark("centripetal_read_floor/separate_unprefetched",
-                                      centripetal_read_floor<false, 0, 0>));
+                                      centripetal_read_floor<Reads::separate, 0, 0>));
   floors(benchmark::RegisterBenchmark("centripetal_read_floor/interleaved",
-                                      centripetal_read_floor<true>));
+                                      centripetal_read_floor<Reads::interleaved>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/points_and_knots",
+                                      centripetal_read_floor<Reads::points_and_knots>));
   floors(benchmark::RegisterBenchmark("glm_catmull_rom_random_prefetched/vec3",
                                       glm_catmull_rom_random<glm::vec3, 16>));
   floors(

@@ -425,6 +425,17 @@ TEMPLATE_TEST_CASE("scattered positions on compact curves that read their tangen
       INFO("i " << i << " x " << xs[i]);
       CHECK(agrees<0>(curve, xs[i], out[i]));
     }
+    // Sorted, over more segments than a fourth of their count (the same
+    // path without asking ahead), and samples fewer than four a segment.
+    std::erase_if(xs, [](T x) { return std::isnan(x); });
+    std::sort(xs.begin(), xs.end());
+    out.resize(xs.size());
+    curve.evaluate(xs, out);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      INFO("sorted, i " << i << " x " << xs[i]);
+      CHECK(agrees<0>(curve, xs[i], out[i]));
+    }
+    check_sample<0>(curve, 3 * n / 2 + 1, 211);
   };
   for (bool closed : {false, true}) {
     INFO("centripetal, closed " << closed);

@@ -272,6 +272,114 @@ template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typena
   }
 }
 
+#if CRSPLINE_DETAIL_AVX2_FMA
+// Whether evaluate_hermite serves the view: compact (no power form), every
+// segment cubic, tangents read, and 32-bit segment indexes.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] bool hermite_x8(HermiteView<L, T, Q> const& v) noexcept {
+  return v.power.empty() && v.modes.empty() && std::isnan(v.neighbour_kappa) &&
+         v.points.size() < (std::size_t(1) << 31);
+}
+
+// Positions at parameters begin..end-1, in any order, on a compact vec3
+// float curve that reads its tangents (every segment cubic): the pipeline
+// of evaluate_scattered, eight parameters at a time with the lookups in
+// vector lanes (KnotLookupX8). Block i asks for the buckets of the block
+// BucketAhead on, and, from their buckets (asked for a block or more
+// before), the data of the first segments the block SegmentAhead on can
+// fall in; then finds its own segments, and makes its eight values from
+// their Hermite data with the basis weights side by side in lanes
+// (hermite_vec3x8), where the scalar path makes each segment's power form
+// first. A block with a parameter outside [t_min, t_max) (or NaN), on a
+// loop's last segment or in a crowded bucket, and the last block, take
+// evaluate_in's path; both are its values to rounding (docs/accuracy.md).
+// Out of line, as evaluate_neighbours is.
+template <std::size_t BucketAhead, std::size_t SegmentAhead, glm::length_t L, scalar T,
+          glm::qualifier Q, typename At, typename AtEight>
+[[gnu::noinline]] void evaluate_hermite(HermiteView<L, T, Q> const& v, At const& x_at,
+                                        AtEight const& eight_at, std::size_t begin, std::size_t end,
+                                        std::size_t n, glm::vec<L, T, Q>* out) noexcept {
+  constexpr std::size_t B = 8;
+  T const lo = v.knots.front();
+  T const hi = v.knots.back();
+  auto const grid = v.index.compact();
+  KnotLookupX8 const lookup(grid.lo, grid.scale, grid.starts, grid.buckets, v.knots.data(),
+                            v.segment_count());
+  bool const buckets = !v.index.unit();
+  __m256i const count = _mm256_set1_epi32(static_cast<int>(v.points.size()));
+  float const* const p = &v.points[0][0];
+  float const* const m0 = &v.tangents[0][0];
+  float const* const m1 = &v.in_tangents[0][0];
+  float const* const k = v.knots.data();
+  std::size_t const warm = detail::smaller(begin + BucketAhead, n);
+  for (std::size_t i = begin; BucketAhead > 0 && buckets && i < warm; ++i) {
+    prefetch(v.index.bucket_address(detail::clamp(x_at(i), lo, hi)));
+  }
+  KnotLookupX8::Found next{};
+  bool found_next = begin + B < end && lookup.find(eight_at(begin), next);
+  for (std::size_t i = begin; i < end; i += B) {
+    std::size_t const m = detail::smaller(B, end - i);
+    if (BucketAhead == 0) {
+      // In order: the hardware's own prefetch follows.
+    } else if (buckets && i + BucketAhead + B <= n) {
+      alignas(32) std::array<std::int32_t, B> b;
+      _mm256_store_si256(reinterpret_cast<__m256i*>(b.data()),
+                         lookup.bucket(eight_at(i + BucketAhead)));
+      for (std::size_t a = 0; a < B; ++a) {
+        prefetch(grid.starts + b[a]);
+      }
+    } else if (buckets) {
+      for (std::size_t a = i + BucketAhead; a < detail::smaller(i + BucketAhead + B, n); ++a) {
+        prefetch(v.index.bucket_address(detail::clamp(x_at(a), lo, hi)));
+      }
+    }
+    if (SegmentAhead == 0) {
+    } else if (i + SegmentAhead + B <= n) {
+      std::array<std::int32_t, B> first;
+      lookup.first(eight_at(i + SegmentAhead), first);
+      for (std::size_t a = 0; a < B; ++a) {
+        auto const f = static_cast<std::size_t>(first[a]);
+        prefetch(k + f);
+        prefetch(p + 3 * f);
+        prefetch(p + 3 * f + 5);
+        prefetch(m0 + 3 * f);
+        prefetch(m0 + 3 * f + 5);
+      }
+    } else {
+      for (std::size_t a = i + SegmentAhead; a < n && a < i + SegmentAhead + B; ++a) {
+        prefetch_segment(v, v.index.first_candidate(detail::clamp(x_at(a), lo, hi)));
+      }
+    }
+    // This block's lookup was made by the one before: its gathers overlap
+    // that block's values, not this one's.
+    KnotLookupX8::Found const found = next;
+    bool const have = found_next;
+    found_next = i + 2 * B < end && lookup.find(eight_at(i + B), next);
+    if (have) [[likely]] {  // a value follows, over the last 16-byte store
+      __m256 const x = eight_at(i);
+      __m256i const after = _mm256_add_epi32(found.j, _mm256_set1_epi32(1));
+      __m256 const inside =
+          _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(x, _mm256_set1_ps(lo), _CMP_GE_OQ),
+                                      _mm256_cmp_ps(x, _mm256_set1_ps(hi), _CMP_LT_OQ)),
+                        _mm256_castsi256_ps(_mm256_cmpgt_epi32(count, after)));
+      if (_mm256_movemask_ps(inside) == 0xFF) [[likely]] {
+        __m256 const h = _mm256_sub_ps(found.k1, found.k0);
+        __m256 const t = _mm256_div_ps(_mm256_sub_ps(x, found.k0), h);
+        alignas(32) std::array<std::int32_t, B> seg;
+        _mm256_store_si256(reinterpret_cast<__m256i*>(seg.data()), found.j);
+        hermite_vec3x8(t, h, seg.data(), p, m0, m1, &out[i][0]);
+        continue;
+      }
+    }
+    for (std::size_t a = i; a < i + m; ++a) {
+      T const x = x_at(a);
+      out[a] =
+          x >= lo && x <= hi ? evaluate_in<0>(v, v.index.find(v.knots, x), x) : derivative<0>(v, x);
+    }
+  }
+}
+#endif
+
 // Samples begin..end-1 at x0 + i step, step > 0, all in [t_min, t_max),
 // the first in segment j: each segment's run through the vectorized kernel,
 // or, where the segments hold fewer than four samples on average, each
@@ -287,6 +395,21 @@ void sample_inside(HermiteView<L, T, Q> const& v, T x0, T step, std::size_t begi
         evaluate_neighbours<0>(v, at, begin, end, end, out);
         return;
       }
+#if CRSPLINE_DETAIL_AVX2_FMA
+      if constexpr (vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
+        if (hermite_x8(v) && end < vec3_kernel_samples) {
+          // The parameters as `at` makes them, eight at a time.
+          auto const eight_at = [x0, step](std::size_t i) {
+            __m256i const index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(i)),
+                                                   _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+            return _mm256_fmadd_ps(_mm256_cvtepi32_ps(index), _mm256_set1_ps(step),
+                                   _mm256_set1_ps(x0));
+          };
+          evaluate_hermite<0, 0>(v, at, eight_at, begin, end, end, out);
+          return;
+        }
+      }
+#endif
     }
     each_in_order<Order>(
         v, [&](std::size_t i) { return at(begin + i); }, end - begin, out + begin, j);
@@ -397,8 +520,28 @@ void evaluate_sorted_block(HermiteView<L, T, Q> const& v, T const* xs, glm::vec<
   std::span<T const> const k = v.knots;
   std::size_t const j_end = v.index.find(k, xs[sorted_block - 1]);
   if (j_end - j > sorted_block / 4) {
-    each_in_order<Order>(
-        v, [xs](std::size_t b) { return xs[b]; }, sorted_block, out, j);
+    auto const x_at = [xs](std::size_t b) { return xs[b]; };
+    if constexpr (Order == 0) {
+      // Positions as scattered ones are made, without asking ahead: in
+      // order, the hardware's own prefetch follows.
+      if (v.from_points()) {
+        evaluate_neighbours<0>(v, x_at, 0, sorted_block, sorted_block, out);
+        j = j_end;
+        return;
+      }
+#if CRSPLINE_DETAIL_AVX2_FMA
+      if constexpr (vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
+        if (hermite_x8(v)) {
+          evaluate_hermite<0, 0>(
+              v, x_at, [xs](std::size_t b) { return _mm256_loadu_ps(xs + b); }, 0, sorted_block,
+              sorted_block, out);
+          j = j_end;
+          return;
+        }
+      }
+#endif
+    }
+    each_in_order<Order>(v, x_at, sorted_block, out, j);
     return;
   }
   std::size_t s = 0;
@@ -455,103 +598,6 @@ void evaluate_in_cache(HermiteView<L, T, Q> const& v, T const* xs, std::size_t b
   }
 }
 
-#if CRSPLINE_DETAIL_AVX2_FMA
-// Positions at parameters begin..end-1, in any order, on a compact vec3
-// float curve that reads its tangents (every segment cubic): the pipeline
-// of evaluate_scattered, eight parameters at a time with the lookups in
-// vector lanes (KnotLookupX8). Block i asks for the buckets of the block
-// BucketAhead on, and, from their buckets (asked for a block or more
-// before), the data of the first segments the block SegmentAhead on can
-// fall in; then finds its own segments, and makes its eight values from
-// their Hermite data with the basis weights side by side in lanes
-// (hermite_vec3x8), where the scalar path makes each segment's power form
-// first. A block with a parameter outside [t_min, t_max) (or NaN), on a
-// loop's last segment or in a crowded bucket, and the last block, take
-// evaluate_in's path; both are its values to rounding (docs/accuracy.md).
-// Out of line, as evaluate_neighbours is.
-template <std::size_t BucketAhead, std::size_t SegmentAhead, glm::length_t L, scalar T,
-          glm::qualifier Q>
-[[gnu::noinline]] void evaluate_hermite(HermiteView<L, T, Q> const& v, T const* xs,
-                                        std::size_t begin, std::size_t end, std::size_t n,
-                                        glm::vec<L, T, Q>* out) noexcept {
-  constexpr std::size_t B = 8;
-  T const lo = v.knots.front();
-  T const hi = v.knots.back();
-  auto const grid = v.index.compact();
-  KnotLookupX8 const lookup(grid.lo, grid.scale, grid.starts, grid.buckets, v.knots.data(),
-                            v.segment_count());
-  bool const buckets = !v.index.unit();
-  __m256i const count = _mm256_set1_epi32(static_cast<int>(v.points.size()));
-  float const* const p = &v.points[0][0];
-  float const* const m0 = &v.tangents[0][0];
-  float const* const m1 = &v.in_tangents[0][0];
-  float const* const k = v.knots.data();
-  std::size_t const warm = detail::smaller(begin + BucketAhead, n);
-  for (std::size_t i = begin; buckets && i < warm; ++i) {
-    prefetch(v.index.bucket_address(detail::clamp(xs[i], lo, hi)));
-  }
-  KnotLookupX8::Found next{};
-  bool found_next = begin + B < end && lookup.find(_mm256_loadu_ps(xs + begin), next);
-  for (std::size_t i = begin; i < end; i += B) {
-    std::size_t const m = detail::smaller(B, end - i);
-    if (buckets && i + BucketAhead + B <= n) {
-      alignas(32) std::array<std::int32_t, B> b;
-      _mm256_store_si256(reinterpret_cast<__m256i*>(b.data()),
-                         lookup.bucket(_mm256_loadu_ps(xs + i + BucketAhead)));
-      for (std::size_t a = 0; a < B; ++a) {
-        prefetch(grid.starts + b[a]);
-      }
-    } else if (buckets) {
-      for (std::size_t a = i + BucketAhead; a < detail::smaller(i + BucketAhead + B, n); ++a) {
-        prefetch(v.index.bucket_address(detail::clamp(xs[a], lo, hi)));
-      }
-    }
-    if (i + SegmentAhead + B <= n) {
-      std::array<std::int32_t, B> first;
-      lookup.first(_mm256_loadu_ps(xs + i + SegmentAhead), first);
-      for (std::size_t a = 0; a < B; ++a) {
-        auto const f = static_cast<std::size_t>(first[a]);
-        prefetch(k + f);
-        prefetch(p + 3 * f);
-        prefetch(p + 3 * f + 5);
-        prefetch(m0 + 3 * f);
-        prefetch(m0 + 3 * f + 5);
-      }
-    } else {
-      for (std::size_t a = i + SegmentAhead; a < n && a < i + SegmentAhead + B; ++a) {
-        prefetch_segment(v, v.index.first_candidate(detail::clamp(xs[a], lo, hi)));
-      }
-    }
-    // This block's lookup was made by the one before: its gathers overlap
-    // that block's values, not this one's.
-    KnotLookupX8::Found const found = next;
-    bool const have = found_next;
-    found_next = i + 2 * B < end && lookup.find(_mm256_loadu_ps(xs + i + B), next);
-    if (have) [[likely]] {  // a value follows, over the last 16-byte store
-      __m256 const x = _mm256_loadu_ps(xs + i);
-      __m256i const after = _mm256_add_epi32(found.j, _mm256_set1_epi32(1));
-      __m256 const inside =
-          _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(x, _mm256_set1_ps(lo), _CMP_GE_OQ),
-                                      _mm256_cmp_ps(x, _mm256_set1_ps(hi), _CMP_LT_OQ)),
-                        _mm256_castsi256_ps(_mm256_cmpgt_epi32(count, after)));
-      if (_mm256_movemask_ps(inside) == 0xFF) [[likely]] {
-        __m256 const h = _mm256_sub_ps(found.k1, found.k0);
-        __m256 const t = _mm256_div_ps(_mm256_sub_ps(x, found.k0), h);
-        alignas(32) std::array<std::int32_t, B> seg;
-        _mm256_store_si256(reinterpret_cast<__m256i*>(seg.data()), found.j);
-        hermite_vec3x8(t, h, seg.data(), p, m0, m1, &out[i][0]);
-        continue;
-      }
-    }
-    for (std::size_t a = i; a < i + m; ++a) {
-      T const x = xs[a];
-      out[a] =
-          x >= lo && x <= hi ? evaluate_in<0>(v, v.index.find(v.knots, x), x) : derivative<0>(v, x);
-    }
-  }
-}
-#endif
-
 // Parameters begin..end-1, in any order, through the prefetching pipeline,
 // whose three stages never wait on one another: the bucket of parameter
 // i + BucketAhead is asked for; from the bucket of i + SegmentAhead (asked
@@ -579,8 +625,10 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
   }
 #if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (Order == 0 && vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
-    if (v.power.empty() && v.modes.empty() && v.points.size() < (std::size_t(1) << 31)) {
-      evaluate_hermite<BucketAhead, SegmentAhead>(v, xs, begin, end, n, out);
+    if (hermite_x8(v)) {
+      evaluate_hermite<BucketAhead, SegmentAhead>(
+          v, [xs](std::size_t i) { return xs[i]; },
+          [xs](std::size_t i) { return _mm256_loadu_ps(xs + i); }, begin, end, n, out);
       return;
     }
   }
