@@ -493,7 +493,7 @@ void scattered_distances(benchmark::State& state, float alpha) {
   auto const& view = curve.view();
   for (auto _ : state) {
     // Prefetching at every size, whatever the strategy's size to start from.
-    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead, 0>(
+    crspline::detail::evaluate_scattered<0, BucketAhead, SegmentAhead, 0, 0>(
         view, xs.data(), 0, kSamples, kSamples, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();

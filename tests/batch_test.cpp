@@ -425,6 +425,25 @@ TEMPLATE_TEST_CASE("scattered positions on compact curves that read their tangen
       INFO("i " << i << " x " << xs[i]);
       CHECK(agrees<0>(curve, xs[i], out[i]));
     }
+    // The pipeline that asks ahead, which evaluate takes from
+    // hermite_prefetch_from_bytes of points on, forced at this size: the
+    // same values.
+    struct Exposed : crspline::HermiteCurve<3, T> {
+      explicit Exposed(crspline::HermiteCurve<3, T> c)
+          : crspline::HermiteCurve<3, T>(std::move(c)) {}
+      [[nodiscard]] auto const& view() { return this->core().view(); }
+    };
+    Exposed exposed{crspline::HermiteCurve<3, T>(curve)};
+    std::vector<V> ahead(xs.size() + 1, V(T(-12345)));
+    crspline::detail::evaluate_scattered<0, crspline::detail::bucket_ahead,
+                                         crspline::detail::segment_ahead, 0, 0>(
+        exposed.view(), xs.data(), 0, xs.size(), xs.size(), ahead.data());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      INFO("asking ahead, i " << i << " x " << xs[i]);
+      bool const same =
+          crspline::test::is_nan(out[i]) ? crspline::test::is_nan(ahead[i]) : ahead[i] == out[i];
+      CHECK(same);
+    }
     // Sorted, over more segments than a fourth of their count (the same
     // path without asking ahead), and samples fewer than four a segment.
     std::erase_if(xs, [](T x) { return std::isnan(x); });

@@ -17,9 +17,10 @@
 ///   compact curve evaluated from its points alone (HermiteView::neighbour_kappa) needs no
 ///   bucket: its positions are taken eight at a time, the points of the parameter
 ///   `bucket_ahead` places on prefetched from `neighbour_prefetch_from_bytes` of points on.
-///   Positions on a compact vec3 float curve that reads its tangents go through the same
-///   pipeline eight at a time in AVX2 builds, the lookups in vector lanes, each block's
-///   made while the block before it is computed (evaluate_hermite).
+///   Positions on a compact vec3 float curve that reads its tangents go eight at a time in
+///   AVX2 builds, the lookups in vector lanes, each block's made while the block before it
+///   is computed (evaluate_hermite), through the same pipeline from
+///   `hermite_prefetch_from_bytes` of points on, asking for nothing below.
 #pragma once
 
 #include <array>
@@ -51,6 +52,11 @@ inline constexpr std::size_t pipeline_from_points = 16384;
 // the caches (65,536 vec3 float points, 768 KiB), and asking costs more than
 // it hides. Chosen by measurement, as the distances are.
 inline constexpr std::size_t neighbour_prefetch_from_bytes = std::size_t(1) << 20;
+// The same for scattered positions on a compact curve that reads its
+// tangents (evaluate_hermite), whose reads of points, tangents and knots
+// stay ahead without being asked for up to some 6 MiB of points and fall
+// behind from 9 MiB (bench/README.md, "The core").
+inline constexpr std::size_t hermite_prefetch_from_bytes = std::size_t(8) << 20;
 inline constexpr std::size_t sorted_block = 64;
 
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
@@ -607,8 +613,9 @@ void evaluate_in_cache(HermiteView<L, T, Q> const& v, T const* xs, std::size_t b
 // template parameters only so that the benchmarks can measure others.
 template <int Order, std::size_t BucketAhead = bucket_ahead,
           std::size_t SegmentAhead = segment_ahead,
-          std::size_t NeighbourPrefetchFrom = neighbour_prefetch_from_bytes, glm::length_t L,
-          scalar T, glm::qualifier Q>
+          std::size_t NeighbourPrefetchFrom = neighbour_prefetch_from_bytes,
+          std::size_t HermitePrefetchFrom = hermite_prefetch_from_bytes, glm::length_t L, scalar T,
+          glm::qualifier Q>
 void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t begin,
                         std::size_t end, std::size_t n, glm::vec<L, T, Q>* out) noexcept {
   static_assert(BucketAhead >= SegmentAhead);
@@ -626,9 +633,13 @@ void evaluate_scattered(HermiteView<L, T, Q> const& v, T const* xs, std::size_t 
 #if CRSPLINE_DETAIL_AVX2_FMA
   if constexpr (Order == 0 && vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
     if (hermite_x8(v)) {
-      evaluate_hermite<BucketAhead, SegmentAhead>(
-          v, [xs](std::size_t i) { return xs[i]; },
-          [xs](std::size_t i) { return _mm256_loadu_ps(xs + i); }, begin, end, n, out);
+      auto const x_at = [xs](std::size_t i) { return xs[i]; };
+      auto const eight_at = [xs](std::size_t i) { return _mm256_loadu_ps(xs + i); };
+      if (v.points.size_bytes() < HermitePrefetchFrom) {
+        evaluate_hermite<0, 0>(v, x_at, eight_at, begin, end, n, out);
+      } else {
+        evaluate_hermite<BucketAhead, SegmentAhead>(v, x_at, eight_at, begin, end, n, out);
+      }
       return;
     }
   }
