@@ -434,6 +434,49 @@ CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float c
 #endif
 
 #if CRSPLINE_DETAIL_AVX2_FMA
+// f(std::integral_constant<int, k>{}) for the eight lanes k = 0 .. 7 of a
+// 256-bit vector, in order: each lane's index a constant.
+template <typename F>
+CRSPLINE_DETAIL_INLINE void for_each_lane(F const& f) noexcept {
+  f(std::integral_constant<int, 0>{});
+  f(std::integral_constant<int, 1>{});
+  f(std::integral_constant<int, 2>{});
+  f(std::integral_constant<int, 3>{});
+  f(std::integral_constant<int, 4>{});
+  f(std::integral_constant<int, 5>{});
+  f(std::integral_constant<int, 6>{});
+  f(std::integral_constant<int, 7>{});
+}
+
+// The Hermite basis functions at eight parameters t:
+// h00 = 2 t3 - 3 t2 + 1, h10 = t3 - 2 t2 + t, h01 = 3 t2 - 2 t3, h11 = t3 - t2.
+struct HermiteBasisX8 {
+  __m256 h00;
+  __m256 h10;
+  __m256 h01;
+  __m256 h11;
+};
+CRSPLINE_DETAIL_INLINE HermiteBasisX8 hermite_basis_x8(__m256 t) noexcept {
+  __m256 const one = _mm256_set1_ps(1.0F);
+  __m256 const two = _mm256_set1_ps(2.0F);
+  __m256 const three = _mm256_set1_ps(3.0F);
+  __m256 const t2 = _mm256_mul_ps(t, t);
+  __m256 const t3 = _mm256_mul_ps(t2, t);
+  return {_mm256_fmadd_ps(two, t3, _mm256_fnmadd_ps(three, t2, one)),
+          _mm256_add_ps(_mm256_fnmadd_ps(two, t2, t3), t),
+          _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2)), _mm256_sub_ps(t3, t2)};
+}
+
+// Lane At of w in every lane of a 128-bit vector, by a permute (the weights
+// stay in registers: written out and read back, they waited on their
+// stores).
+template <int At>
+CRSPLINE_DETAIL_INLINE __m128 lane(__m256 w) noexcept {
+  return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, _mm256_set1_epi32(At)));
+}
+#endif
+
+#if CRSPLINE_DETAIL_AVX2_FMA
 // Eight positions of a compact vec3 float curve of the uniform rule, each at
 // the fraction t[k] of the segment whose four points start at q[k]: the
 // basis weights (neighbour_weights) for all eight in vector lanes, each
@@ -443,37 +486,16 @@ CRSPLINE_DETAIL_INLINE void weighted_vec3(std::array<float, 4> const& w, float c
 // them.
 CRSPLINE_DETAIL_INLINE void neighbours_vec3x8(__m256 t, float kappa, float const* const* q,
                                               float* out) noexcept {
-  __m256 const one = _mm256_set1_ps(1.0F);
-  __m256 const two = _mm256_set1_ps(2.0F);
-  __m256 const three = _mm256_set1_ps(3.0F);
   __m256 const k = _mm256_set1_ps(kappa);
-  __m256 const t2 = _mm256_mul_ps(t, t);
-  __m256 const t3 = _mm256_mul_ps(t2, t);
-  // h00 = 2 t3 - 3 t2 + 1, h10 = t3 - 2 t2 + t, h01 = 3 t2 - 2 t3, h11 = t3 - t2.
-  __m256 const h00 = _mm256_fmadd_ps(two, t3, _mm256_fnmadd_ps(three, t2, one));
-  __m256 const h10 = _mm256_add_ps(_mm256_fnmadd_ps(two, t2, t3), t);
-  __m256 const h01 = _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2));
-  __m256 const h11 = _mm256_sub_ps(t3, t2);
-  __m256 const w0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_setzero_ps(), k), h10);
-  __m256 const w1 = _mm256_fnmadd_ps(k, h11, h00);
-  __m256 const w2 = _mm256_fmadd_ps(k, h10, h01);
-  __m256 const w3 = _mm256_mul_ps(k, h11);
-  auto const value = [&](auto lane) {
-    constexpr int at = decltype(lane)::value;
-    __m256i const pick = _mm256_set1_epi32(at);
-    auto const weight = [&](__m256 w) {
-      return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, pick));
-    };
-    weighted_vec3(weight(w0), weight(w1), weight(w2), weight(w3), q[at], out + 3 * at);
-  };
-  value(std::integral_constant<int, 0>{});
-  value(std::integral_constant<int, 1>{});
-  value(std::integral_constant<int, 2>{});
-  value(std::integral_constant<int, 3>{});
-  value(std::integral_constant<int, 4>{});
-  value(std::integral_constant<int, 5>{});
-  value(std::integral_constant<int, 6>{});
-  value(std::integral_constant<int, 7>{});
+  HermiteBasisX8 const b = hermite_basis_x8(t);
+  __m256 const w0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_setzero_ps(), k), b.h10);
+  __m256 const w1 = _mm256_fnmadd_ps(k, b.h11, b.h00);
+  __m256 const w2 = _mm256_fmadd_ps(k, b.h10, b.h01);
+  __m256 const w3 = _mm256_mul_ps(k, b.h11);
+  for_each_lane([&](auto index) {
+    constexpr int at = decltype(index)::value;
+    weighted_vec3(lane<at>(w0), lane<at>(w1), lane<at>(w2), lane<at>(w3), q[at], out + 3 * at);
+  });
 }
 #endif
 
@@ -595,50 +617,35 @@ class KnotLookupX8 {
 
 #if CRSPLINE_DETAIL_AVX2_FMA
 // Eight positions of a compact vec3 float curve from its Hermite data, each
-// at the fraction t[k] of a segment h[k] long whose two points start at
-// p[k], whose tangent out of the first point is at m0[k] and whose tangent
-// into the second is at m1[k]: the Hermite basis weights (h00, h h10, h01,
-// h h11, the chain rule folded in) for all eight in vector lanes, each
-// lane's weight then broadcast by a permute, as neighbours_vec3x8 does. The
-// second point and the second tangent are read from four bytes before them
-// and turned into place, so nothing past either is read. Writes 16 bytes at
-// each of out[0..7]: the last lands on the value after them.
+// at the fraction t[k] of its segment j[k], h[k] long: the points at p and
+// the tangents out of them at m0 (j[k] and j[k] + 1 of the first, j[k] of
+// the second), the tangents into them at m1 (j[k] + 1). The Hermite basis
+// weights (h00, h h10, h01, h h11, the chain rule folded in) for all eight
+// in vector lanes, each lane's weight then broadcast by a permute (lane), as
+// neighbours_vec3x8 does. The second point and the second tangent are read
+// from four bytes before them and turned into place, so nothing past either
+// is read. Writes 16 bytes at each of out[0..7]: the last lands on the value
+// after them.
 CRSPLINE_DETAIL_INLINE void hermite_vec3x8(__m256 t, __m256 h, std::int32_t const* j,
                                            float const* p, float const* m0, float const* m1,
                                            float* out) noexcept {
-  __m256 const one = _mm256_set1_ps(1.0F);
-  __m256 const two = _mm256_set1_ps(2.0F);
-  __m256 const three = _mm256_set1_ps(3.0F);
-  __m256 const t2 = _mm256_mul_ps(t, t);
-  __m256 const t3 = _mm256_mul_ps(t2, t);
-  __m256 const h00 = _mm256_fmadd_ps(two, t3, _mm256_fnmadd_ps(three, t2, one));
-  __m256 const h10 = _mm256_mul_ps(h, _mm256_add_ps(_mm256_fnmadd_ps(two, t2, t3), t));
-  __m256 const h01 = _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2));
-  __m256 const h11 = _mm256_mul_ps(h, _mm256_sub_ps(t3, t2));
-  auto const value = [&](auto lane) {
-    constexpr int at = decltype(lane)::value;
-    __m256i const pick = _mm256_set1_epi32(at);
-    auto const weight = [&](__m256 w) {
-      return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, pick));
-    };
+  HermiteBasisX8 const b = hermite_basis_x8(t);
+  __m256 const h00 = b.h00;
+  __m256 const h10 = _mm256_mul_ps(h, b.h10);
+  __m256 const h01 = b.h01;
+  __m256 const h11 = _mm256_mul_ps(h, b.h11);
+  for_each_lane([&](auto index) {
+    constexpr int at = decltype(index)::value;
     auto const s = 3 * static_cast<std::size_t>(j[at]);
     // The second point and tangent from four bytes before them, turned into place.
     __m128 const p1 = _mm_permute_ps(_mm_loadu_ps(p + s + 2), _MM_SHUFFLE(0, 3, 2, 1));
     __m128 const t1 = _mm_permute_ps(_mm_loadu_ps(m1 + s + 2), _MM_SHUFFLE(0, 3, 2, 1));
-    __m128 r = _mm_mul_ps(weight(h00), _mm_loadu_ps(p + s));
-    r = _mm_fmadd_ps(weight(h10), _mm_loadu_ps(m0 + s), r);
-    r = _mm_fmadd_ps(weight(h01), p1, r);
-    r = _mm_fmadd_ps(weight(h11), t1, r);
+    __m128 r = _mm_mul_ps(lane<at>(h00), _mm_loadu_ps(p + s));
+    r = _mm_fmadd_ps(lane<at>(h10), _mm_loadu_ps(m0 + s), r);
+    r = _mm_fmadd_ps(lane<at>(h01), p1, r);
+    r = _mm_fmadd_ps(lane<at>(h11), t1, r);
     _mm_storeu_ps(out + 3 * at, r);
-  };
-  value(std::integral_constant<int, 0>{});
-  value(std::integral_constant<int, 1>{});
-  value(std::integral_constant<int, 2>{});
-  value(std::integral_constant<int, 3>{});
-  value(std::integral_constant<int, 4>{});
-  value(std::integral_constant<int, 5>{});
-  value(std::integral_constant<int, 6>{});
-  value(std::integral_constant<int, 7>{});
+  });
 }
 #endif
 
