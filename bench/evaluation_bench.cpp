@@ -758,6 +758,23 @@ void register_layouts() {
   CRSPLINE_DISTANCES(64, 32);
   CRSPLINE_DISTANCES(128, 64);
 #undef CRSPLINE_DISTANCES
+  // Where asking ahead starts to pay on a centripetal curve
+  // (hermite_prefetch_from_bytes): nothing asked for, and the default
+  // distances, at sizes between the two above.
+  auto const thresholds = [](benchmark::internal::Benchmark* b) {
+    for (std::int64_t n : {65536, 262144, 393216, 524288, 786432, 1048576}) {
+      b->Arg(n);
+    }
+    b->Unit(benchmark::kMillisecond);
+  };
+  thresholds(benchmark::RegisterBenchmark(
+      "prefetch_from/centripetal_unprefetched",
+      [](benchmark::State& s) { scattered_distances<0, 0>(s, 0.5F); }));
+  thresholds(
+      benchmark::RegisterBenchmark("prefetch_from/centripetal_prefetched", [](benchmark::State& s) {
+        scattered_distances<crspline::detail::bucket_ahead, crspline::detail::segment_ahead>(s,
+                                                                                             0.5F);
+      }));
 }
 
 template <typename V>

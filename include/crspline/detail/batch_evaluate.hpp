@@ -54,9 +54,9 @@ inline constexpr std::size_t pipeline_from_points = 16384;
 inline constexpr std::size_t neighbour_prefetch_from_bytes = std::size_t(1) << 20;
 // The same for scattered positions on a compact curve that reads its
 // tangents (evaluate_hermite), whose reads of points, tangents and knots
-// stay ahead without being asked for up to some 6 MiB of points and fall
-// behind from 9 MiB (bench/README.md, "The core").
-inline constexpr std::size_t hermite_prefetch_from_bytes = std::size_t(8) << 20;
+// keep up without being asked for at 3 MiB of points (262,144 vec3 float
+// points) and fall behind from 4.5 MiB (bench/README.md, "The core").
+inline constexpr std::size_t hermite_prefetch_from_bytes = std::size_t(4) << 20;
 inline constexpr std::size_t sorted_block = 64;
 
 // Calls f with segment j's a1..a3: a reference into the in-cache layout, a
