@@ -522,6 +522,13 @@ void pchip_single_point_random(benchmark::State& state) {
   position_loop(state, curve, xs, out);
 }
 
+// The 16 bytes at `at` as one vector: the read floors' unit of reading.
+glm::vec4 word(void const* at) {
+  glm::vec4 w;
+  std::memcpy(&w, at, sizeof(w));
+  return w;
+}
+
 // What a random position on a compact uniform curve made from points reads,
 // and nothing done with it but a sum: the four points around the parameter
 // (48 bytes for vec3 float) as three 16-byte words, summed as vectors and
@@ -540,11 +547,6 @@ void neighbour_read_floor(benchmark::State& state) {
   auto const xs = random_parameters<float>(0.0F, float(n - 1), false);
   auto const first = [&](float x) {  // the first of the four, the ends held
     return std::min(static_cast<std::size_t>(std::max(x, 1.0F)), n - 3) - 1;
-  };
-  auto const word = [](float const* at) {
-    W w;
-    std::memcpy(&w, at, sizeof(W));
-    return w;
   };
   std::vector<V> out(kSamples + 1);  // the last 16-byte store's slack
   for (auto _ : state) {
@@ -620,11 +622,6 @@ void centripetal_read_floor(benchmark::State& state) {
   }
   auto const bucket = [&](float x) {
     return std::min(static_cast<std::size_t>((x - lo) * scale), segments - 1);
-  };
-  auto const word = [](void const* at) {
-    W w;
-    std::memcpy(&w, at, sizeof(W));
-    return w;
   };
   auto const xs = random_parameters<float>(lo, knots.back(), false);
   std::vector<V> out(kSamples + 1);  // the last 16-byte store's slack

@@ -325,35 +325,41 @@ template <std::size_t BucketAhead, std::size_t SegmentAhead, glm::length_t L, sc
   bool found_next = begin + B < end && lookup.find(eight_at(begin), next);
   for (std::size_t i = begin; i < end; i += B) {
     std::size_t const m = detail::smaller(B, end - i);
-    if (BucketAhead == 0) {
-      // In order: the hardware's own prefetch follows.
-    } else if (buckets && i + BucketAhead + B <= n) {
-      alignas(32) std::array<std::int32_t, B> b;
-      _mm256_store_si256(reinterpret_cast<__m256i*>(b.data()),
-                         lookup.bucket(eight_at(i + BucketAhead)));
-      for (std::size_t a = 0; a < B; ++a) {
-        prefetch(grid.starts + b[a]);
-      }
-    } else if (buckets) {
-      for (std::size_t a = i + BucketAhead; a < detail::smaller(i + BucketAhead + B, n); ++a) {
-        prefetch(v.index.bucket_address(detail::clamp(x_at(a), lo, hi)));
+    // Distances of 0: nothing asked for (in order, the hardware's own
+    // prefetch follows).
+    if constexpr (BucketAhead > 0) {
+      if (buckets && i + BucketAhead + B <= n) {
+        alignas(32) std::array<std::int32_t, B> b;
+        _mm256_store_si256(reinterpret_cast<__m256i*>(b.data()),
+                           lookup.bucket(eight_at(i + BucketAhead)));
+        for (std::size_t a = 0; a < B; ++a) {
+          prefetch(grid.starts + b[a]);
+        }
+      } else if (buckets) {
+        for (std::size_t a = i + BucketAhead; a < detail::smaller(i + BucketAhead + B, n); ++a) {
+          prefetch(v.index.bucket_address(detail::clamp(x_at(a), lo, hi)));
+        }
       }
     }
-    if (SegmentAhead == 0) {
-    } else if (i + SegmentAhead + B <= n) {
-      std::array<std::int32_t, B> first;
-      lookup.first(eight_at(i + SegmentAhead), first);
-      for (std::size_t a = 0; a < B; ++a) {
-        auto const f = static_cast<std::size_t>(first[a]);
-        prefetch(k + f);
-        prefetch(p + 3 * f);
-        prefetch(p + 3 * f + 5);
-        prefetch(m0 + 3 * f);
-        prefetch(m0 + 3 * f + 5);
-      }
-    } else {
-      for (std::size_t a = i + SegmentAhead; a < n && a < i + SegmentAhead + B; ++a) {
-        prefetch_segment(v, v.index.first_candidate(detail::clamp(x_at(a), lo, hi)));
+    if constexpr (SegmentAhead > 0) {
+      if (i + SegmentAhead + B <= n) {
+        std::array<std::int32_t, B> first;
+        lookup.first(eight_at(i + SegmentAhead), first);
+        // prefetch_segment's lines for this view (knot, first and last byte
+        // of two points and of two tangents), written out: its tests of the
+        // view, in this loop, cost more than the lines they save.
+        for (std::size_t a = 0; a < B; ++a) {
+          auto const f = static_cast<std::size_t>(first[a]);
+          prefetch(k + f);
+          prefetch(p + 3 * f);
+          prefetch(p + 3 * f + 5);
+          prefetch(m0 + 3 * f);
+          prefetch(m0 + 3 * f + 5);
+        }
+      } else {
+        for (std::size_t a = i + SegmentAhead; a < n && a < i + SegmentAhead + B; ++a) {
+          prefetch_segment(v, v.index.first_candidate(detail::clamp(x_at(a), lo, hi)));
+        }
       }
     }
     // This block's lookup was made by the one before: its gathers overlap
