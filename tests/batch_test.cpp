@@ -181,6 +181,29 @@ TEMPLATE_TEST_CASE("sorted evaluate matches the Hermite reference from sparse to
   }
 }
 
+// The prefetching pipeline, which evaluate takes only from
+// neighbour_prefetch_from_bytes or hermite_prefetch_from_bytes of points on,
+// forced on curve at its size: the values evaluate gave (out), bit for bit.
+template <typename T>
+void check_asking_ahead(crspline::HermiteCurve<3, T> const& curve, std::vector<T> const& xs,
+                        std::vector<glm::vec<3, T>> const& out) {
+  struct Exposed : crspline::HermiteCurve<3, T> {
+    explicit Exposed(crspline::HermiteCurve<3, T> c) : crspline::HermiteCurve<3, T>(std::move(c)) {}
+    [[nodiscard]] auto const& view() { return this->core().view(); }
+  };
+  Exposed exposed{curve};
+  std::vector<glm::vec<3, T>> ahead(xs.size() + 1, glm::vec<3, T>(T(-12345)));
+  crspline::detail::evaluate_scattered<0, crspline::detail::bucket_ahead,
+                                       crspline::detail::segment_ahead, 0, 0>(
+      exposed.view(), xs.data(), 0, xs.size(), xs.size(), ahead.data());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    INFO("asking ahead, i " << i << " x " << xs[i]);
+    bool const same =
+        crspline::test::is_nan(out[i]) ? crspline::test::is_nan(ahead[i]) : ahead[i] == out[i];
+    CHECK(same);
+  }
+}
+
 // On 300 points the sample counts run from a few a segment (each sample on
 // its own, with segments between them skipped through the lookup) to many
 // (the vectorized runs, whose rounding up to whole vectors the next
@@ -246,6 +269,26 @@ TEMPLATE_TEST_CASE("sample on the compact layout matches the Hermite reference",
       x = inside(rng);
     }
     check_evaluate<0>(big, xs);
+    // And through the pipeline that asks ahead, forced at this size, with
+    // the ends, the seam, outside the domain and NaN among them.
+    if constexpr (std::is_same_v<T, float>) {
+      xs.resize(4000);
+      for (T& x : xs) {
+        x = inside(rng);
+      }
+      for (T x : {big.t_min(), std::nextafter(big.t_min() + T(1), T(0)), big.t_min() + T(1),
+                  big.t_max() - T(2), big.t_max() - T(1), std::nextafter(big.t_max(), T(0)),
+                  big.t_max(), big.t_min() - T(3), big.t_max() + T(7),
+                  std::numeric_limits<T>::quiet_NaN(), -std::numeric_limits<T>::infinity()}) {
+        for (std::size_t at : {3U, 700U, 1601U, 3990U}) {
+          xs[at] = x;
+          xs.push_back(x);
+        }
+      }
+      std::vector<glm::vec<3, T>> out(xs.size());
+      big.evaluate(xs, out);
+      check_asking_ahead<T>(big, xs, out);
+    }
   }
 }
 
@@ -428,22 +471,7 @@ TEMPLATE_TEST_CASE("scattered positions on compact curves that read their tangen
     // The pipeline that asks ahead, which evaluate takes from
     // hermite_prefetch_from_bytes of points on, forced at this size: the
     // same values.
-    struct Exposed : crspline::HermiteCurve<3, T> {
-      explicit Exposed(crspline::HermiteCurve<3, T> c)
-          : crspline::HermiteCurve<3, T>(std::move(c)) {}
-      [[nodiscard]] auto const& view() { return this->core().view(); }
-    };
-    Exposed exposed{crspline::HermiteCurve<3, T>(curve)};
-    std::vector<V> ahead(xs.size() + 1, V(T(-12345)));
-    crspline::detail::evaluate_scattered<0, crspline::detail::bucket_ahead,
-                                         crspline::detail::segment_ahead, 0, 0>(
-        exposed.view(), xs.data(), 0, xs.size(), xs.size(), ahead.data());
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      INFO("asking ahead, i " << i << " x " << xs[i]);
-      bool const same =
-          crspline::test::is_nan(out[i]) ? crspline::test::is_nan(ahead[i]) : ahead[i] == out[i];
-      CHECK(same);
-    }
+    check_asking_ahead<T>(curve, xs, out);
     // Sorted, over more segments than a fourth of their count (the same
     // path without asking ahead), and samples fewer than four a segment.
     std::erase_if(xs, [](T x) { return std::isnan(x); });

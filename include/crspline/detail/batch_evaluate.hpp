@@ -215,7 +215,31 @@ template <std::size_t Ahead, glm::length_t L, scalar T, glm::qualifier Q, typena
   for (std::size_t i = begin; i < end; i += B) {
     std::size_t const m = detail::smaller(B, end - i);
     if constexpr (Ahead > 0) {
-      for (std::size_t k = 0; k < m && i + k + Ahead < n; ++k) {
+      bool asked = false;
+#if CRSPLINE_DETAIL_AVX2_FMA
+      if constexpr (vec3_kernel<L, T, Q> && std::is_same_v<T, float>) {
+        // Eight parameters ahead at once, as the loop below takes them one
+        // by one (max returns its second operand for NaN, so NaN falls to 1;
+        // the points' indexes fit 32 bits, as floats and as ints).
+        if (m == B && i + B + Ahead <= n && count <= (std::size_t(1) << 30)) {
+          std::array<float, B> x;
+          for (std::size_t k = 0; k < B; ++k) {
+            x[k] = x_at(i + k + Ahead);
+          }
+          __m256 const held = _mm256_min_ps(
+              _mm256_max_ps(_mm256_loadu_ps(x.data()), _mm256_set1_ps(1.0F)), _mm256_set1_ps(last));
+          alignas(32) std::array<std::int32_t, B> at;
+          _mm256_store_si256(reinterpret_cast<__m256i*>(at.data()), _mm256_cvttps_epi32(held));
+          for (std::size_t k = 0; k < B; ++k) {
+            glm::vec<L, T, Q> const* const q = p + static_cast<std::size_t>(at[k]) - 1;
+            prefetch(q);
+            prefetch(reinterpret_cast<char const*>(detail::smaller(q + 4, p + count)) - 1);
+          }
+          asked = true;
+        }
+      }
+#endif
+      for (std::size_t k = 0; !asked && k < m && i + k + Ahead < n; ++k) {
         // The points of the segment ahead, first and last byte (NaN falls to 1).
         T const x = x_at(i + k + Ahead);
         T const ahead = x >= T(1) ? detail::smaller(x, last) : T(1);
