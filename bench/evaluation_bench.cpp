@@ -671,6 +671,92 @@ void centripetal_read_floor(benchmark::State& state) {
   finish(state, kSamples);
 }
 
+// centripetal_read_floor with a lookup Per times coarser (one entry per Per
+// segments: 256 KB at a million points for Per = 16, where the fine one holds
+// 4 MB), the least a layout could hold for the search: the entry asked for
+// nothing (it stays in the caches); from it, the Per + 4 knots after its
+// segment asked for BucketAhead parameters early; from them, counted against
+// x (the search a coarse bucket needs), the segment's points and, with
+// Tangents, its tangents SegmentAhead early; then the knot, the two points and
+// the two tangents read. Without Tangents: a position made from points and
+// knots alone, through the smallest lookup.
+template <std::size_t Per, bool Tangents, std::size_t BucketAhead = 64,
+          std::size_t SegmentAhead = 16>
+void coarse_read_floor(benchmark::State& state) {
+  static_assert(BucketAhead < 256 && SegmentAhead < BucketAhead);
+  using V = glm::vec3;
+  using W = glm::vec4;  // 16 bytes
+  auto const n = static_cast<std::size_t>(state.range(0));
+  auto const curve = make_curve<V>(n, 0.5F);
+  Huge<float> knots(n + Per + 8);  // the search reads up to Per + 4 knots past its start
+  std::copy(curve.knots().begin(), curve.knots().end(), knots.begin());
+  std::fill(knots.begin() + std::ptrdiff_t(n), knots.end(), curve.knots().back());
+  Huge<V> const points(curve.points().begin(), curve.points().end());
+  Huge<V> const tangents(curve.tangents().begin(), curve.tangents().end());
+  std::size_t const segments = n - 1;
+  std::size_t const buckets = (segments + Per - 1) / Per;
+  float const lo = knots.front();
+  float const scale = float(buckets) / (knots[n - 1] - lo);
+  Huge<std::uint32_t> starts(buckets + 1);
+  for (std::size_t b = 0, j = 0; b <= buckets; ++b) {
+    while (j + 1 < segments && (knots[j + 1] - lo) * scale < float(b)) {
+      ++j;
+    }
+    starts[b] = static_cast<std::uint32_t>(std::min(j, n - 4));
+  }
+  auto const bucket = [&](float x) {
+    return std::min(static_cast<std::size_t>((x - lo) * scale), buckets - 1);
+  };
+  auto const search = [&](std::size_t f, float x) {
+    std::uint32_t c = 0;
+    for (std::size_t k = 1; k <= Per + 4; ++k) {
+      c += knots[f + k] <= x ? 1U : 0U;
+    }
+    return static_cast<std::uint32_t>(std::min(f + c, n - 3));
+  };
+  auto const xs = random_parameters<float>(lo, knots[n - 1], false);
+  std::vector<V> out(kSamples + 1);         // the last 16-byte store's slack
+  std::array<std::uint32_t, 256> firsts{};  // rings: each parameter's entry, then its segment
+  std::array<std::uint32_t, 256> found{};
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < std::min(BucketAhead, kSamples); ++i) {
+      firsts[i & 255] = starts[bucket(xs[i])];
+    }
+    for (std::size_t i = 0; i < std::min(SegmentAhead, kSamples); ++i) {
+      found[i & 255] = search(firsts[i & 255], xs[i]);
+    }
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      if (i + BucketAhead < kSamples) {
+        std::uint32_t const f = starts[bucket(xs[i + BucketAhead])];
+        firsts[(i + BucketAhead) & 255] = f;
+        __builtin_prefetch(&knots[f]);
+        __builtin_prefetch(&knots[f + Per + 4]);
+      }
+      if (i + SegmentAhead < kSamples) {
+        std::uint32_t const j = search(firsts[(i + SegmentAhead) & 255], xs[i + SegmentAhead]);
+        found[(i + SegmentAhead) & 255] = j;
+        __builtin_prefetch(&points[j]);
+        __builtin_prefetch(reinterpret_cast<char const*>(&points[j] + 2) - 1);
+        if constexpr (Tangents) {
+          __builtin_prefetch(&tangents[j]);
+          __builtin_prefetch(reinterpret_cast<char const*>(&tangents[j] + 2) - 1);
+        }
+      }
+      std::size_t const j = found[i & 255];
+      float const* const p = &points[j][0];
+      W sum = word(&knots[j]) + word(p) + word(p + 2);
+      if constexpr (Tangents) {
+        float const* const m = &tangents[j][0];
+        sum += word(m) + word(m + 2);
+      }
+      std::memcpy(&out[i], &sum, sizeof(W));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state, kSamples);
+}
+
 // Forward playback: kSamples frames from t_min to t_max in order, each by
 // position(x, cursor) or by position(x): what a player calls every frame.
 void playback_forward(benchmark::State& state, bool with_cursor) {
@@ -721,6 +807,15 @@ void register_layouts() {
                                       centripetal_read_floor<Reads::interleaved>));
   floors(benchmark::RegisterBenchmark("centripetal_read_floor/points_and_knots",
                                       centripetal_read_floor<Reads::points_and_knots>));
+  // Other distances (the floor is not the pipeline's distances) and smaller layouts.
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/points_and_knots_ahead_64_32",
+                                      centripetal_read_floor<Reads::points_and_knots, 64, 32>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/points_and_knots_ahead_256_64",
+                                      centripetal_read_floor<Reads::points_and_knots, 256, 64>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/coarse_lookup",
+                                      coarse_read_floor<16, true>));
+  floors(benchmark::RegisterBenchmark("centripetal_read_floor/coarse_lookup_no_tangents",
+                                      coarse_read_floor<16, false>));
   floors(benchmark::RegisterBenchmark("glm_catmull_rom_random_prefetched/vec3",
                                       glm_catmull_rom_random<glm::vec3, 16>));
   floors(
