@@ -467,12 +467,15 @@ CRSPLINE_DETAIL_INLINE HermiteBasisX8 hermite_basis_x8(__m256 t) noexcept {
           _mm256_fnmadd_ps(two, t3, _mm256_mul_ps(three, t2)), _mm256_sub_ps(t3, t2)};
 }
 
-// Lane At of w in every lane of a 128-bit vector, by a permute (the weights
-// stay in registers: written out and read back, they waited on their
-// stores).
+// Lane At of w in every lane of a 128-bit vector, by an in-lane permute of
+// w's half that holds it (the weights stay in registers: written out and
+// read back, they waited on their stores; a cross-lane permute needs its
+// index in a register of its own, eight of them for the eight lanes).
 template <int At>
 CRSPLINE_DETAIL_INLINE __m128 lane(__m256 w) noexcept {
-  return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(w, _mm256_set1_epi32(At)));
+  constexpr int in_half = At % 4;
+  __m128 const half = At < 4 ? _mm256_castps256_ps128(w) : _mm256_extractf128_ps(w, 1);
+  return _mm_permute_ps(half, _MM_SHUFFLE(in_half, in_half, in_half, in_half));
 }
 #endif
 
