@@ -568,10 +568,11 @@ class Measured : public Curve {
     for (std::size_t j = 0; j < count; ++j) {
       for (glm::length_t c = 0; c < L; ++c) {
         if (t.lo[j][c] < bounds.min[c] || t.hi[j][c] > bounds.max[c]) {
-          auto const a = this->segment(j).to_power();
+          auto const s = this->segment(j);
+          auto const a = s.to_power();
           T low;
           T high;
-          detail::axis_range<T>({a[0][c], a[1][c], a[2][c], a[3][c]}, low, high);
+          detail::axis_range<T>({a[0][c], a[1][c], a[2][c], a[3][c]}, s.p1[c], low, high);
           bounds.min[c] = detail::smaller(bounds.min[c], low);
           bounds.max[c] = detail::larger(bounds.max[c], high);
         }

@@ -24,11 +24,13 @@ CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
 // The exact range of one coordinate p(t) = p[0] + p[1] t + p[2] t^2 +
-// p[3] t^3 over [0, 1]: the ends, and the extrema where p'(t) vanishes.
+// p[3] t^3 over [0, 1]: the ends, p[0] and end (the segment's own end
+// point: Horner's value at 1 rounds, and with fused multiply-adds it can
+// land past it), and the extrema where p'(t) vanishes.
 template <scalar T>
-void axis_range(std::array<T, 4> const& p, T& low, T& high) noexcept {
-  low = smaller(p[0], horner(p, T(1)));
-  high = larger(p[0], horner(p, T(1)));
+void axis_range(std::array<T, 4> const& p, T end, T& low, T& high) noexcept {
+  low = smaller(p[0], end);
+  high = larger(p[0], end);
   // The roots do not change when all three coefficients are scaled, and
   // scaled they can be squared without overflow or underflow.
   T const largest = larger(larger(std::fabs(p[1]), std::fabs(T(2) * p[2])), std::fabs(T(3) * p[3]));
