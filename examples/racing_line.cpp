@@ -13,6 +13,7 @@
 #include <crspline/crspline.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -166,6 +167,7 @@ std::string svg(crspline::TimedPath<Track> const& lap, crspline::TimedPath<Track
     return a > 0 ? 0 : 1;
   };
   constexpr int frames = 6000;
+  std::array<bool, 4> seen{};  // the phases the lap has, for the legend
   int current = -1;
   std::string run;
   auto const stroke = [&](std::string const& d) {
@@ -175,6 +177,7 @@ std::string svg(crspline::TimedPath<Track> const& lap, crspline::TimedPath<Track
   for (int i = 0; i <= frames; ++i) {
     auto const st = lap.state(lap.duration() * i / frames);
     int const p = phase(st.distance, st.speed, st.acceleration);
+    seen[static_cast<std::size_t>(p)] = true;
     std::string const point = format(" %.1f %.1f", x(st.distance), y(st.speed));
     if (p != current) {
       if (!run.empty()) {
@@ -194,14 +197,18 @@ std::string svg(crspline::TimedPath<Track> const& lap, crspline::TimedPath<Track
     path += format(" %.1f %.1f", x(st.distance), y(st.speed));
   }
   out += "<path fill=\"none\" stroke=\"black\" stroke-width=\"1\" d=\"" + path + "\"/>\n";
-  // The legend, below the title.
+  // The legend, below the title: the phases the lap has.
+  constexpr std::array<double, 4> widths = {190, 190, 215, 190};
   double lx = left;
-  for (int k = 0; k < 4; ++k) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!seen[k]) {
+      continue;
+    }
     out += format("<line x1=\"%.1f\" y1=\"38\" x2=\"%.1f\" y2=\"38\" stroke-width=\"3\" ", lx,
                   lx + 22) +
            "stroke=\"" + colours[k] + "\"/>\n";
     out += format("<text x=\"%.1f\" y=\"42\">", lx + 27) + names[k] + "</text>\n";
-    lx += k == 2 ? 215 : 190;
+    lx += widths[k];
   }
   out +=
       format("<line x1=\"%.1f\" y1=\"38\" x2=\"%.1f\" y2=\"38\" stroke=\"black\"/>\n", lx, lx + 22);
