@@ -287,6 +287,42 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
   // NOLINTEND(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
 }
 
+// A path that runs out to (2, 0), nearly stops there (the points on either
+// side nearly coincide, so the tangent nearly vanishes) and comes back just
+// beside itself. Near such a point the map from distance to parameter is
+// steep, the quintic guess can be far off, and one or two Newton steps
+// left frames up to 1e-7 of the length from their distance (a throwaway
+// harness: 1.5e-6 on this 14.5 m path). Every frame of `sample` and every
+// `state` lands on the parameter whose arc length, integrated tightly, is
+// its distance: to 1e-9 of the length here (the envelope's smallest
+// intervals, 1/512 of a segment, are integrated to about 5e-5 of their own
+// length beside the stop), where random curves keep default_length_tolerance.
+TEST_CASE("TimedPath near a stop: frames and states at their distances' parameters", "[timing]") {
+  double const e = 1e-3;
+  std::vector<glm::dvec3> const points{{0, 0, 0},     {1, 0, 0},      {2, 0, 0},  {1, e, 0},
+                                       {0, 2 * e, 0}, {-1, 3 * e, 0}, {-1, 5, 0}, {3, 5, 0}};
+  for (double alpha : {0.0, 0.5}) {
+    INFO("alpha " << alpha);
+    Measured<Curve> const m{Curve(points, crspline::CurveOptions<double>{.alpha = alpha})};
+    TimedPath const path(
+        m, MotionLimits<double>{
+               .speed = 4, .acceleration = 2, .deceleration = 3, .lateral_acceleration = 1.5});
+    std::vector<glm::dvec3> frames(8001);
+    path.sample(std::span<glm::dvec3>(frames));
+    double worst = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      double const t =
+          i + 1 == frames.size() ? path.duration() : path.duration() * double(i) / 8000.0;
+      auto const st = path.state(t);
+      INFO("frame " << i << " t " << t << " distance " << st.distance);
+      CHECK(crspline::test::near(st.position, frames[i], 1e-12));
+      CHECK(crspline::test::near(st.position, m.position(st.parameter), 1e-12));
+      worst = std::max(worst, std::fabs(m.length(m.t_min(), st.parameter, 1e-14) - st.distance));
+    }
+    CHECK(worst <= 1e-9 * m.length());
+  }
+}
+
 TEST_CASE("TimedPath refuses bad limits and boundaries, naming the field and the value",
           "[timing][errors]") {
   std::vector<glm::dvec3> const points{{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 1, 0}};

@@ -319,10 +319,46 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return settled;
 }
 
-// u(s) in interval e: the quintic guess, then Newton steps on the exact
+// Where a first step did not settle: Newton from u towards distance d from
+// the interval's start, safeguarded. The length from u0 rises with u, so the
+// sign of each step's error narrows a bracket around the answer, and a step
+// that would leave the bracket (or a speed of zero) halves it instead. Near
+// a point where the curve nearly stops the quintic guess can be far off
+// (its derivatives grow without bound there), and two plain steps left the
+// distance 1e-7 of the curve's length away from the answer (timing_test,
+// "near a stop"). Until a step moves u by at most 1e-12 of the span (Newton's
+// steps shrink quadratically, so that is one step past 1e-6), or the
+// bracket closes; at most 64 steps, each at least a halving once Newton
+// fails.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+[[nodiscard]] T envelope_solve(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c, T d,
+                               T u) noexcept {
+  T lo = e.u0;
+  T hi = e.u1;
+  T const close = T(1e-12) * (e.u1 - e.u0);
+  for (int step = 0; step < 64; ++step) {
+    T const error = c.length(e.u0, u) - d;
+    if (error == T(0)) {
+      break;
+    }
+    (error < T(0) ? lo : hi) = u;
+    T next = u - error / c.speed(u);
+    if (!(next > lo && next < hi)) {  // outside the bracket, or no speed (NaN)
+      next = T(0.5) * (lo + hi);
+    }
+    bool const done = std::fabs(next - u) <= close || !(hi - lo > close);
+    u = next;
+    if (done) {
+      break;
+    }
+  }
+  return u;
+}
+
+// u(s) in interval e: the quintic guess, then a Newton step on the exact
 // length from u0. The envelope made the guess good to 1e-6 of the interval
-// at its middle, so one step is exact to rounding; a second one follows
-// where the first moved u further than that.
+// at its middle, so one step is exact to rounding; where the step moved u
+// further than that, envelope_solve goes on from it.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T envelope_parameter(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c,
                                    T s) noexcept {
@@ -331,7 +367,7 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   }
   T u = quintic_guess(e, clamp((s - e.s0) / (e.s1 - e.s0), T(0), T(1)));
   if (!envelope_step(e, c, s - e.s0, u)) {
-    (void)envelope_step(e, c, s - e.s0, u);
+    u = envelope_solve(e, c, s - e.s0, u);
   }
   return u;
 }
@@ -415,7 +451,7 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   }
   sqrt_each(root.data(), root.size());
   // The step, across the block without a branch; then, one distance at a
-  // time, a second step where the first did not settle.
+  // time, envelope_solve where it did not settle.
   std::array<T, B> v, moved;
   for (std::size_t k = 0; k < B; ++k) {
     T const speed = root[4 * B + k];
@@ -432,7 +468,7 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   for (std::size_t k = 0; k < n; ++k) {
     u[k] = v[k];
     if (!(moved[k] <= T(0))) {
-      (void)envelope_step(*e[k], *c[k], d[k], u[k]);
+      u[k] = envelope_solve(*e[k], *c[k], d[k], u[k]);
     }
   }
 }
