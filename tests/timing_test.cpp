@@ -291,8 +291,10 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
 // side nearly coincide, so the tangent nearly vanishes) and comes back just
 // beside itself. Near such a point the map from distance to parameter is
 // steep, the quintic guess can be far off, and one or two Newton steps
-// left frames up to 1e-7 of the length from their distance (a throwaway
-// harness: 1.5e-6 on this 14.5 m path). Every frame of `sample` and every
+// left frames up to 2.1e-7 m of arc length from their distance on this
+// 14.3 m path (1.5e-8 of its length; 1.45e-6 m, 1e-7 of it, with the points
+// beside the stop 1e-6 apart: a throwaway harness against
+// Measured::parameter_at_length). Every frame of `sample` and every
 // `state` lands on the parameter whose arc length, integrated tightly, is
 // its distance: to 1e-9 of the length here (the envelope's smallest
 // intervals, 1/512 of a segment, are integrated to about 5e-5 of their own

@@ -325,11 +325,11 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // that would leave the bracket (or a speed of zero) halves it instead. Near
 // a point where the curve nearly stops the quintic guess can be far off
 // (its derivatives grow without bound there), and two plain steps left the
-// distance 1e-7 of the curve's length away from the answer (timing_test,
-// "near a stop"). Until a step moves u by at most 1e-12 of the span (Newton's
-// steps shrink quadratically, so that is one step past 1e-6), or the
-// bracket closes; at most 64 steps, each at least a halving once Newton
-// fails.
+// answer 1.5e-8 of the curve's length off on timing_test's "near a stop"
+// path, 1e-7 with its points beside the stop 1e-6 apart. Until a step moves
+// u by at most 1e-12 of the span (Newton's steps shrink quadratically, so
+// that is one step past 1e-6), or the bracket closes; at most 64 steps, each
+// at least a halving once Newton fails.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 [[nodiscard]] T envelope_solve(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c, T d,
                                T u) noexcept {
