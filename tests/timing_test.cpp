@@ -255,7 +255,7 @@ TEST_CASE("TimedPath: a jerk-limited straight line from rest to rest adds (a + d
   check_jerk(path, limits.jerk);
 }
 
-TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
+TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing][sample]") {
   std::mt19937 rng(47);
   Measured<Curve> const m(random_curve(rng, 8, false));
   TimedPath const path(m, MotionLimits<double>{.speed = 2, .acceleration = 1, .deceleration = 1});
@@ -287,6 +287,33 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
   // NOLINTEND(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
 }
 
+// sample works through its frames a block of 32 at a time, in three stages
+// a block apart (pieces, distances and intervals, parameters): every count
+// around the blocks' edges gives the frames state gives at the same times,
+// and writes nothing past them.
+TEST_CASE("TimedPath: sample of any count equals state frame by frame", "[timing][sample]") {
+  std::mt19937 rng(53);
+  Measured<Curve> const m(random_curve(rng, 12, false));
+  TimedPath const path(
+      m, MotionLimits<double>{
+             .speed = 3, .acceleration = 2, .deceleration = 2, .lateral_acceleration = 1.5});
+  glm::dvec3 const untouched(12345.0);
+  for (std::size_t const n :
+       std::vector<std::size_t>{0, 1, 2, 3, 31, 32, 33, 63, 64, 65, 96, 97, 129}) {
+    INFO("count " << n);
+    std::vector<glm::dvec3> frames(n + 1, untouched);
+    path.sample(std::span<glm::dvec3>(frames.data(), n));
+    CHECK(frames[n] == untouched);
+    for (std::size_t i = 0; i < n; ++i) {
+      double const t = n == 1       ? 0.0
+                       : i + 1 == n ? path.duration()
+                                    : double(i) * (path.duration() / double(n - 1));
+      INFO("frame " << i);
+      CHECK(crspline::test::near(frames[i], path.state(t).position, 1e-12));
+    }
+  }
+}
+
 // A path that runs out to (2, 0), nearly stops there (the points on either
 // side nearly coincide, so the tangent nearly vanishes) and comes back just
 // beside itself. Near such a point the map from distance to parameter is
@@ -299,7 +326,8 @@ TEST_CASE("TimedPath: samples, NaN and clamped times", "[timing]") {
 // its distance: to 1e-9 of the length here (the envelope's smallest
 // intervals, 1/512 of a segment, are integrated to about 5e-5 of their own
 // length beside the stop), where random curves keep default_length_tolerance.
-TEST_CASE("TimedPath near a stop: frames and states at their distances' parameters", "[timing]") {
+TEST_CASE("TimedPath near a stop: frames and states at their distances' parameters",
+          "[timing][sample]") {
   double const e = 1e-3;
   std::vector<glm::dvec3> const points{{0, 0, 0},     {1, 0, 0},      {2, 0, 0},  {1, e, 0},
                                        {0, 2 * e, 0}, {-1, 3 * e, 0}, {-1, 5, 0}, {3, 5, 0}};

@@ -205,9 +205,9 @@ class TimedPath {
     // searched: the bucket's first piece and the interval its start lies in.
     std::size_t const guess = time_index_.first_candidate(t);
     detail::prefetch(&pieces_[guess]);
-    detail::prefetch(&grid_[piece_interval_[guess]]);
+    detail::prefetch(&maps_[piece_interval_[guess]]);
     PathPoint const at = point_at(t);
-    return state_at(*at.piece, at.tau, at.s, grid_[at.interval]);
+    return state_at(*at.piece, at.tau, at.s, at.interval);
   }
 
   /// @brief Writes out.size() positions at times evenly spaced over [0,
@@ -219,26 +219,20 @@ class TimedPath {
       }
       return;
     }
-    // A block of frames at a time: each frame's distance and interval, then
-    // the block's parameters side by side.
-    constexpr std::size_t B = detail::parameter_block;
-    std::array<Interval const*, B> e{};
-    std::array<Cubic const*, B> c{};
-    std::array<T, B> s{};
-    std::array<T, B> u{};
+    // A block of frames at a time, in three stages a block apart: the
+    // frames' pieces (their records asked for), then their distances and
+    // intervals (the intervals asked for), then the parameters side by side
+    // and the positions. Each stage's reads were asked for a block before.
     FrameTimes const times(*this, out.size());
-    for (std::size_t first = 0; first < out.size(); first += B) {
-      std::size_t const n = detail::smaller(B, out.size() - first);
-      for (std::size_t k = 0; k < n; ++k) {
-        PathPoint const at = point_at(times(first + k));
-        s[k] = at.s;
-        e[k] = &grid_[at.interval];
-        c[k] = &cubics_[e[k]->segment];
-      }
-      detail::envelope_parameters(e.data(), c.data(), s.data(), u.data(), n);
-      for (std::size_t k = 0; k < n; ++k) {
-        out[first + k] = c[k]->position(u[k]);
-      }
+    std::array<Frames, 3> ring;
+    std::size_t const count = out.size();
+    look(ring[0], times, 0, count);
+    look(ring[1], times, Frames::size, count);
+    place(ring[0]);
+    for (std::size_t j = 0; j * Frames::size < count; ++j) {
+      look(ring[(j + 2) % 3], times, (j + 2) * Frames::size, count);
+      place(ring[(j + 1) % 3]);
+      solve(ring[j % 3], out.subspan(j * Frames::size));
     }
   }
 
@@ -253,13 +247,14 @@ class TimedPath {
     FrameTimes const times(*this, out.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
       PathPoint const at = point_at(times(i));
-      out[i] = state_at(*at.piece, at.tau, at.s, grid_[at.interval]);
+      out[i] = state_at(*at.piece, at.tau, at.s, at.interval);
     }
   }
 
  private:
   using Piece = detail::MotionPiece<T>;
   using Interval = detail::EnvelopeInterval<T>;
+  using Map = detail::EnvelopeMap<T>;
   using Cubic = typename detail::cubic_of<vec_type>::type;
 
   explicit TimedPath(measured_type const& measured) : measured_(measured) {}
@@ -280,6 +275,60 @@ class TimedPath {
     T end_;
     T step_;
   };
+
+  // A block of frames in sample: their times, pieces, distances and
+  // intervals.
+  struct Frames {
+    static constexpr std::size_t size = detail::parameter_block;
+    std::size_t n = 0;
+    std::array<T, size> t;
+    std::array<T, size> s;
+    std::array<std::size_t, size> piece;
+    std::array<std::size_t, size> interval;
+  };
+  // The pieces of frames first, first + 1, ... (up to a block, none past
+  // count), their records asked for.
+  void look(Frames& f, FrameTimes const& times, std::size_t first,
+            std::size_t count) const noexcept {
+    f.n = first < count ? detail::smaller(Frames::size, count - first) : 0;
+    for (std::size_t k = 0; k < f.n; ++k) {
+      f.t[k] = times(first + k);
+    }
+    time_index_.find_each(f.t.data(), f.piece.data(), f.n,
+                          [this](std::size_t i) { return piece_starts_[i]; });
+    for (std::size_t k = 0; k < f.n; ++k) {
+      detail::prefetch(&pieces_[f.piece[k]]);
+    }
+  }
+  // Their distances and intervals, the intervals asked for.
+  void place(Frames& f) const noexcept {
+    for (std::size_t k = 0; k < f.n; ++k) {
+      Piece const& p = pieces_[f.piece[k]];
+      f.s[k] = p.distance(detail::clamp(f.t[k], p.t0, p.t1) - p.t0);
+    }
+    for (std::size_t k = 0; k < f.n; ++k) {
+      f.interval[k] = interval_after(piece_interval_[f.piece[k]], f.s[k]);
+      detail::prefetch(&maps_[f.interval[k]]);
+    }
+  }
+  // Their positions, into out.
+  void solve(Frames const& f, std::span<vec_type> out) const noexcept {
+    if (f.n == 0) {
+      return;
+    }
+    typename detail::lanes_of<vec_type>::type lanes;
+    std::array<T, Frames::size> u;
+    for (std::size_t k = 0; k < f.n; ++k) {
+      std::size_t const i = f.interval[k];
+      Map const& m = maps_[i];
+      lanes.set(k, m, cubics_[m.segment], f.s[k] - interval_starts_[i],
+                interval_starts_[i + 1] - interval_starts_[i]);
+    }
+    detail::envelope_parameters(lanes, u.data(), f.n);
+    for (std::size_t k = 0; k < f.n; ++k) {
+      out[k] = lanes.cubic[k]->position(u[k]);
+    }
+  }
 
   [[nodiscard]] auto interval_start() const noexcept {
     return [this](std::size_t i) { return interval_starts_[i]; };
@@ -320,10 +369,13 @@ class TimedPath {
     return {&p, tau, s, interval_after(piece_interval_[piece], s)};
   }
 
-  [[nodiscard]] state_type state_at(Piece const& p, T tau, T s, Interval const& e) const noexcept {
-    std::size_t const j = e.segment;
+  // The state at time tau into piece p, at distance s in interval i.
+  [[nodiscard]] state_type state_at(Piece const& p, T tau, T s, std::size_t i) const noexcept {
+    Map const& m = maps_[i];
+    std::size_t const j = m.segment;
     Cubic const& c = cubics_[j];
-    T const u = detail::envelope_parameter(e, c, s);
+    T const u = detail::envelope_parameter(m, c, s - interval_starts_[i],
+                                           interval_starts_[i + 1] - interval_starts_[i]);
     std::span<T const> const knots = measured_.knots();
     T const k0 = knots[j];
     T const k1 = knots[j + 1];
@@ -383,12 +435,14 @@ class TimedPath {
     cubics_.resize(count);
     grid_.clear();
     grid_.reserve(40 * count);
+    maps_.clear();
+    maps_.reserve(40 * count);
     T at = T(0);
     T const top = limits.speed * limits.speed;
     for (std::size_t j = 0; j < count; ++j) {
       cubics_[j].a = measured_.segment(j).to_power();
       at = detail::envelope_segment(cubics_[j], static_cast<std::uint32_t>(j), top,
-                                    limits.lateral_acceleration, at, grid_);
+                                    limits.lateral_acceleration, at, grid_, maps_);
     }
     // The grid's sum and the curve's length differ in the last digits (in
     // float, by more than a short last interval): the distances are scaled
@@ -688,6 +742,7 @@ class TimedPath {
   measured_type measured_;
   detail::LargeBuffer<Cubic> cubics_;
   detail::LargeBuffer<Interval> grid_;
+  detail::LargeBuffer<Map> maps_;
   detail::LargeBuffer<Piece> pieces_;
   // The keys the lookups and walks compare, apart from the records, so that
   // they read 8 bytes an item: each piece's start time and each interval's

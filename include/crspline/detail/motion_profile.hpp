@@ -142,6 +142,32 @@ class BucketIndex {
     }
     return lo;
   }
+  // find for count keys x[k] at once, into item[k]: each step across all the
+  // keys before the next (their reads do not wait on each other), two steps
+  // without a branch from each bucket's first item, and find itself only
+  // where they did not reach the answer (a bucket of more than three).
+  template <typename T, typename Start>
+  void find_each(T const* x, std::size_t* item, std::size_t count,
+                 Start const& start) const noexcept {
+    std::size_t const n = first_.size() - 1;
+    for (std::size_t k = 0; k < count; ++k) {
+      item[k] = first_[bucket(x[k])];
+    }
+    for (int step = 0; step < 2; ++step) {
+      for (std::size_t k = 0; k < count; ++k) {
+        std::size_t const next = smaller(item[k] + 1, n - 1);
+        item[k] = start(next) > x[k] ? item[k] : next;
+      }
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      std::size_t const lo = item[k];
+      bool const after = lo == 0 || !(start(lo) > x[k]);
+      bool const before = lo + 1 >= n || start(lo + 1) > x[k];
+      if (!(after && before)) {
+        item[k] = find(x[k], start);
+      }
+    }
+  }
 
  private:
   template <typename T>

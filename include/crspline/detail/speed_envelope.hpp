@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
@@ -18,20 +19,32 @@
 #include "memory.hpp"
 #include "vec_math.hpp"
 
+#if CRSPLINE_DETAIL_AVX512
+#  include <immintrin.h>
+#endif
+
 CRSPLINE_NAMESPACE_BEGIN
 namespace detail {
 
-// One interval of the envelope. The cap squared runs linearly from c0 at s0
-// to c1 at s1. The interval is the piece [u0, u1] of segment `segment`'s unit
-// parameter; du and ddu are du/ds and d^2u/ds^2 at both ends, for the quintic
-// Hermite guess of u(s) that one Newton step then makes exact.
+// One interval of the envelope: the cap squared runs linearly from c0 at s0
+// to c1 at s1. What building the profile reads.
 template <scalar T>
 struct EnvelopeInterval {
   T s0, s1;
   T c0, c1;
+};
+
+// How the same interval maps distance back to a parameter: it is the piece
+// [u0, u1] of segment `segment`'s unit parameter, and q holds the
+// coefficients of x to x^5 of the quintic guess of u at the fraction x of
+// its length (u0 the constant), which one Newton step then makes exact
+// (quintic_coefficients). What a query reads, apart from the caps: eight
+// values aligned to their size (a 64-byte line in double), so that a lookup
+// reads one line (bench/README.md, "Time laws").
+template <scalar T>
+struct alignas(8 * sizeof(T)) EnvelopeMap {
   T u0, u1;
-  T du0, du1;
-  T ddu0, ddu1;
+  std::array<T, 5> q;
   std::uint32_t segment;
 };
 
@@ -94,31 +107,35 @@ struct cubic_of<glm::vec<L, T, Q>> {
   using type = SegmentCubic<L, T, Q>;
 };
 
-// The quintic Hermite interpolant at the fraction x of an interval of
-// length h, from both ends' u, du/ds and d^2u/ds^2, held to [u0, u1].
+// The quintic Hermite interpolant of u on an interval of length h, from
+// both ends' u, du/ds and d^2u/ds^2, in powers of the fraction x of the
+// length: the coefficients of x to x^5 (u0 is the constant), so that the
+// guess is five multiply-adds where the basis functions were twenty-odd
+// operations and a division for every distance.
 template <scalar T>
-[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_map(T x, T h, T u0, T u1, T du0, T du1, T ddu0,
-                                                   T ddu1) noexcept {
-  T const y = T(1) - x;
-  T const x2 = x * x;
-  T const y2 = y * y;
-  T const x3 = x2 * x;
-  T const y3 = y2 * y;
-  T const h00 = y3 * (T(1) + T(3) * x + T(6) * x2);
-  T const h01 = x3 * (T(1) + T(3) * y + T(6) * y2);
-  T const h10 = y3 * x * (T(1) + T(3) * x);
-  T const h11 = -x3 * y * (T(1) + T(3) * y);
-  T const h20 = T(0.5) * y3 * x2;
-  T const h21 = T(0.5) * x3 * y2;
-  return clamp(
-      h00 * u0 + h01 * u1 + h * (h10 * du0 + h11 * du1) + (h * h) * (h20 * ddu0 + h21 * ddu1), u0,
-      u1);
+[[nodiscard]] std::array<T, 5> quintic_coefficients(T h, T u0, T u1, T du0, T du1, T ddu0,
+                                                    T ddu1) noexcept {
+  T const rise = u1 - u0;
+  T const m0 = h * du0;
+  T const m1 = h * du1;
+  T const a0 = h * h * ddu0;
+  T const a1 = h * h * ddu1;
+  return {m0, T(0.5) * a0, T(10) * rise - T(6) * m0 - T(4) * m1 - T(1.5) * a0 + T(0.5) * a1,
+          T(-15) * rise + T(8) * m0 + T(7) * m1 + T(1.5) * a0 - a1,
+          T(6) * rise - T(3) * m0 - T(3) * m1 - T(0.5) * a0 + T(0.5) * a1};
 }
 
-// u at the fraction x of interval e's length.
+// The quintic guess at the fraction x, held to [u0, u1].
 template <scalar T>
-[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_guess(EnvelopeInterval<T> const& e, T x) noexcept {
-  return quintic_map(x, e.s1 - e.s0, e.u0, e.u1, e.du0, e.du1, e.ddu0, e.ddu1);
+[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_map(T x, T u0, T u1, T q1, T q2, T q3, T q4,
+                                                   T q5) noexcept {
+  return clamp(u0 + x * (q1 + x * (q2 + x * (q3 + x * (q4 + x * q5)))), u0, u1);
+}
+
+// u at the fraction x of an interval's length.
+template <scalar T>
+[[nodiscard]] CRSPLINE_DETAIL_INLINE T quintic_guess(EnvelopeMap<T> const& m, T x) noexcept {
+  return quintic_map(x, m.u0, m.u1, m.q[0], m.q[1], m.q[2], m.q[3], m.q[4]);
 }
 
 // What the envelope samples at one parameter: the cap squared, the speed
@@ -144,7 +161,7 @@ struct EnvelopeSample {
 // to out, starting at distance at; returns the distance at the segment's end.
 template <glm::length_t L, scalar T, glm::qualifier Q>
 T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lateral, T at,
-                   LargeBuffer<EnvelopeInterval<T>>& out) {
+                   LargeBuffer<EnvelopeInterval<T>>& out, LargeBuffer<EnvelopeMap<T>>& maps) {
   T const margin = lateral * T(0.9999);
   // Four samples at once, component by component, so that the compiler can
   // take them in vector lanes, and their eight roots together.
@@ -264,20 +281,12 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
         T const d = -e.along / (v2 * v2);
         return std::isfinite(d) ? d : T(0);
       };
-      EnvelopeInterval<T> const made{at,
-                                     at + length,
-                                     larger(q[0].cap - rise, T(0)),
-                                     larger(q[4].cap - rise, T(0)),
-                                     p.u0,
-                                     p.u1,
-                                     du(q[0]),
-                                     du(q[4]),
-                                     ddu(q[0]),
-                                     ddu(q[4]),
-                                     j};
+      EnvelopeMap<T> const map{
+          p.u0, p.u1,
+          quintic_coefficients(length, p.u0, p.u1, du(q[0]), du(q[4]), ddu(q[0]), ddu(q[4])), j};
       if (!rough && length > T(0)) {
         // The map's guess at the middle parameter, from its distance.
-        rough = std::fabs(quintic_guess(made, half / length) - mid) >
+        rough = std::fabs(quintic_guess(map, half / length) - mid) >
                 T(1e-6) * h;  // see envelope_parameter
       }
       if (rough && splits) {
@@ -296,7 +305,9 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
       if (!(length > T(0))) {
         continue;  // a held key or a point: nothing to move along
       }
-      out.push_back(made);
+      out.push_back(
+          {at, at + length, larger(q[0].cap - rise, T(0)), larger(q[4].cap - rise, T(0))});
+      maps.push_back(map);
       at += length;
     }
   }
@@ -307,14 +318,14 @@ T envelope_segment(SegmentCubic<L, T, Q> const& c, std::uint32_t j, T top, T lat
 // from the interval's start; says whether it settled (moved u by at most
 // 1e-6 of the interval's span, or could not move it).
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] bool envelope_step(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c, T d,
+[[nodiscard]] bool envelope_step(EnvelopeMap<T> const& m, SegmentCubic<L, T, Q> const& c, T d,
                                  T& u) noexcept {
   T const speed = c.speed(u);
   if (!(speed > T(0))) {
     return true;
   }
-  T const next = clamp(u - (c.length(e.u0, u) - d) / speed, e.u0, e.u1);
-  bool const settled = std::fabs(next - u) <= T(1e-6) * (e.u1 - e.u0);
+  T const next = clamp(u - (c.length(m.u0, u) - d) / speed, m.u0, m.u1);
+  bool const settled = std::fabs(next - u) <= T(1e-6) * (m.u1 - m.u0);
   u = next;
   return settled;
 }
@@ -331,13 +342,13 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // that is one step past 1e-6), or the bracket closes; at most 64 steps, each
 // at least a halving once Newton fails.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] T envelope_solve(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c, T d,
+[[nodiscard]] T envelope_solve(EnvelopeMap<T> const& m, SegmentCubic<L, T, Q> const& c, T d,
                                T u) noexcept {
-  T lo = e.u0;
-  T hi = e.u1;
-  T const close = T(1e-12) * (e.u1 - e.u0);
+  T lo = m.u0;
+  T hi = m.u1;
+  T const close = T(1e-12) * (m.u1 - m.u0);
   for (int step = 0; step < 64; ++step) {
-    T const error = c.length(e.u0, u) - d;
+    T const error = c.length(m.u0, u) - d;
     if (error == T(0)) {
       break;
     }
@@ -355,19 +366,20 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
   return u;
 }
 
-// u(s) in interval e: the quintic guess, then a Newton step on the exact
-// length from u0. The envelope made the guess good to 1e-6 of the interval
-// at its middle, so one step is exact to rounding; where the step moved u
-// further than that, envelope_solve goes on from it.
+// u at distance d from the start of an interval of length h with map m:
+// the quintic guess, then a Newton step on the exact length from u0. The
+// envelope made the guess good to 1e-6 of the interval at its middle, so one
+// step is exact to rounding; where the step moved u further than that,
+// envelope_solve goes on from it.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-[[nodiscard]] T envelope_parameter(EnvelopeInterval<T> const& e, SegmentCubic<L, T, Q> const& c,
-                                   T s) noexcept {
-  if (!(e.s1 > e.s0)) {
-    return e.u1;  // an interval rounded to no length: its end
+[[nodiscard]] T envelope_parameter(EnvelopeMap<T> const& m, SegmentCubic<L, T, Q> const& c, T d,
+                                   T h) noexcept {
+  if (!(h > T(0))) {
+    return m.u1;  // an interval rounded to no length: its end
   }
-  T u = quintic_guess(e, clamp((s - e.s0) / (e.s1 - e.s0), T(0), T(1)));
-  if (!envelope_step(e, c, s - e.s0, u)) {
-    u = envelope_solve(e, c, s - e.s0, u);
+  T u = quintic_guess(m, clamp(d / h, T(0), T(1)));
+  if (!envelope_step(m, c, d, u)) {
+    u = envelope_solve(m, c, d, u);
   }
   return u;
 }
@@ -377,50 +389,180 @@ template <glm::length_t L, scalar T, glm::qualifier Q>
 // vector loads on the staging stores (bench/README.md, "Time laws").
 inline constexpr std::size_t parameter_block = 32;
 
-// envelope_parameter for n <= parameter_block distances s[k] in intervals
-// *e[k] of segments *c[k], into u[k], the distances side by side: one
-// distance's guess and step wait on each other, a block's distances do not,
-// so the block's first steps run as loops across it (in vector lanes where
-// the compiler can), and only a step that did not settle is taken again
-// one distance at a time.
+// A block of up to parameter_block distances for envelope_parameters, lane
+// by lane: each distance from its interval's start and the interval's
+// length, its map and its segment's derivative coefficients, written by the
+// caller as it finds them (set), so that they are staged once. Left unset:
+// envelope_parameters writes the lanes past the block's count, and zeroing
+// them is work in every block.
 template <glm::length_t L, scalar T, glm::qualifier Q>
-void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T, Q> const* const* c,
-                         T const* s, T* u, std::size_t n) noexcept {
+struct EnvelopeLanes {
+  static constexpr std::size_t size = parameter_block;
+  static constexpr auto dims = static_cast<std::size_t>(L);
+  std::array<EnvelopeMap<T> const*, size> map;
+  std::array<SegmentCubic<L, T, Q> const*, size> cubic;
+  std::array<T, size> d, h, u0, u1, q1, q2, q3, q4, q5;
+  std::array<std::array<T, size>, dims> b1, b2, b3;
+
+  // Lane k: distance into from the start of an interval of length span with
+  // map m, on segment c; the lane's map and coefficients are copied in by
+  // fill.
+  void set(std::size_t k, EnvelopeMap<T> const& m, SegmentCubic<L, T, Q> const& c, T into,
+           T span) noexcept {
+    map[k] = &m;
+    cubic[k] = &c;
+    d[k] = into;
+    h[k] = span;
+  }
+
+  // Copies the maps and coefficients of lanes [0, n) in, and makes the
+  // lanes past n copies of the first. Staged value by value, a lane is
+  // sixteen stores (the cost of staging grew with its stores, one by one:
+  // bench/README.md, "Time laws"); where eight lanes' records can be read
+  // as rows of eight values, they are transposed in registers and stored
+  // eight lanes at a time.
+  void fill(std::size_t n) noexcept {
+    for (std::size_t k = n; k < size; ++k) {
+      set(k, *map[0], *cubic[0], d[0], h[0]);
+    }
+    std::size_t k = 0;
+#if CRSPLINE_DETAIL_AVX512
+    if constexpr (rows_of_eight) {
+      for (; k < size; k += 8) {
+        fill_eight(k);
+      }
+    }
+#endif
+    for (; k < size; ++k) {
+      fill_one(k);
+    }
+  }
+
+ private:
+  // Whether eight doubles from a map's start, and from a cubic's a[1], are
+  // its values in order (a vec3 of doubles without padding).
+  static constexpr bool rows_of_eight = std::is_same_v<T, double> && L == 3 &&
+                                        sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
+                                        sizeof(EnvelopeMap<T>) == 8 * sizeof(T);
+
+  void fill_one(std::size_t k) noexcept {
+    EnvelopeMap<T> const& m = *map[k];
+    SegmentCubic<L, T, Q> const& c = *cubic[k];
+    u0[k] = m.u0;
+    u1[k] = m.u1;
+    q1[k] = m.q[0];
+    q2[k] = m.q[1];
+    q3[k] = m.q[2];
+    q4[k] = m.q[3];
+    q5[k] = m.q[4];
+    for (std::size_t a = 0; a < dims; ++a) {
+      auto const at = static_cast<glm::length_t>(a);
+      b1[a][k] = c.a[1][at];
+      b2[a][k] = T(2) * c.a[2][at];
+      b3[a][k] = T(3) * c.a[3][at];
+    }
+  }
+
+#if CRSPLINE_DETAIL_AVX512
+  // Rows r[0..7] of eight doubles into columns, in place (the masked forms
+  // of the unpacks: GCC 12's unmasked ones start from an undefined vector
+  // that its own warnings call uninitialized).
+  static void transpose(__m512d (&r)[8]) noexcept {
+    __mmask8 const all = 0xFF;
+    __m512d t[8];
+    for (std::size_t i = 0; i < 8; i += 2) {
+      t[i] = _mm512_maskz_unpacklo_pd(all, r[i], r[i + 1]);
+      t[i + 1] = _mm512_maskz_unpackhi_pd(all, r[i], r[i + 1]);
+    }
+    __m512i const pairs_low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+    __m512i const pairs_high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    __m512d u[8];
+    for (std::size_t i = 0; i < 8; i += 4) {
+      u[i] = _mm512_permutex2var_pd(t[i], pairs_low, t[i + 2]);
+      u[i + 2] = _mm512_permutex2var_pd(t[i], pairs_high, t[i + 2]);
+      u[i + 1] = _mm512_permutex2var_pd(t[i + 1], pairs_low, t[i + 3]);
+      u[i + 3] = _mm512_permutex2var_pd(t[i + 1], pairs_high, t[i + 3]);
+    }
+    __m512i const halves_low = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
+    __m512i const halves_high = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+    for (std::size_t i = 0; i < 4; ++i) {
+      r[i] = _mm512_permutex2var_pd(u[i], halves_low, u[i + 4]);
+      r[i + 4] = _mm512_permutex2var_pd(u[i], halves_high, u[i + 4]);
+    }
+  }
+
+  // Lanes [k, k + 8): each map's first seven values, and each cubic's a[1],
+  // a[2] and a[3].xy, as rows, transposed; a[3].z one by one.
+  void fill_eight(std::size_t k) noexcept {
+    __m512d r[8];
+    for (std::size_t i = 0; i < 8; ++i) {
+      r[i] = _mm512_load_pd(&map[k + i]->u0);
+    }
+    transpose(r);
+    std::array<T*, 7> const maps{&u0[k], &u1[k], &q1[k], &q2[k], &q3[k], &q4[k], &q5[k]};
+    for (std::size_t i = 0; i < 7; ++i) {
+      _mm512_storeu_pd(maps[i], r[i]);
+    }
+    for (std::size_t i = 0; i < 8; ++i) {
+      r[i] = _mm512_loadu_pd(&cubic[k + i]->a[1].x);
+    }
+    transpose(r);
+    __m512d const two = _mm512_set1_pd(2.0);
+    __m512d const three = _mm512_set1_pd(3.0);
+    for (std::size_t a = 0; a < 3; ++a) {
+      _mm512_storeu_pd(&b1[a][k], r[a]);
+      _mm512_storeu_pd(&b2[a][k], _mm512_mul_pd(two, r[3 + a]));
+    }
+    _mm512_storeu_pd(&b3[0][k], _mm512_mul_pd(three, r[6]));
+    _mm512_storeu_pd(&b3[1][k], _mm512_mul_pd(three, r[7]));
+    for (std::size_t i = 0; i < 8; ++i) {
+      b3[2][k + i] = T(3) * cubic[k + i]->a[3].z;
+    }
+  }
+#endif
+};
+
+// The EnvelopeLanes of a GLM vector type.
+template <typename V>
+struct lanes_of;
+template <glm::length_t L, scalar T, glm::qualifier Q>
+struct lanes_of<glm::vec<L, T, Q>> {
+  using type = EnvelopeLanes<L, T, Q>;
+};
+
+// envelope_parameter for the first n (1 to parameter_block) lanes of a
+// block, into u[k], the distances side by side: one distance's guess and
+// step wait on each other, a block's distances do not, so the block's first
+// steps run as loops across it (in vector lanes where the compiler can),
+// and only a step that did not settle is taken again one distance at a
+// time. Lanes past n become copies of the first.
+template <glm::length_t L, scalar T, glm::qualifier Q>
+void envelope_parameters(EnvelopeLanes<L, T, Q>& lanes, T* u, std::size_t n) noexcept {
   constexpr std::size_t B = parameter_block;
   using G = GaussLegendre4<T>;
   constexpr T x0 = G::x0;
   constexpr T x1 = G::x1;
   constexpr T w0 = G::w0;
   constexpr T w1 = G::w1;
-  // The block's data, lane by lane; lanes past n repeat the first. Left
-  // unset: every lane is written below, and zeroing them is work in every
-  // block.
-  std::array<T, B> d, h, u0, u1, du0, du1, ddu0, ddu1;
-  constexpr auto dims = static_cast<std::size_t>(L);
-  std::array<std::array<T, B>, dims> b1, b2, b3;
-  for (std::size_t k = 0; k < B; ++k) {
-    std::size_t const from = k < n ? k : 0;
-    EnvelopeInterval<T> const& i = *e[from];
-    d[k] = s[from] - i.s0;
-    h[k] = i.s1 - i.s0;
-    u0[k] = i.u0;
-    u1[k] = i.u1;
-    du0[k] = i.du0;
-    du1[k] = i.du1;
-    ddu0[k] = i.ddu0;
-    ddu1[k] = i.ddu1;
-    for (std::size_t a = 0; a < dims; ++a) {
-      auto const at = static_cast<glm::length_t>(a);
-      b1[a][k] = c[from]->a[1][at];
-      b2[a][k] = T(2) * c[from]->a[2][at];
-      b3[a][k] = T(3) * c[from]->a[3][at];
-    }
-  }
+  lanes.fill(n);
+  constexpr std::size_t dims = EnvelopeLanes<L, T, Q>::dims;
+  auto const& d = lanes.d;
+  auto const& h = lanes.h;
+  auto const& u0 = lanes.u0;
+  auto const& u1 = lanes.u1;
+  auto const& q1 = lanes.q1;
+  auto const& q2 = lanes.q2;
+  auto const& q3 = lanes.q3;
+  auto const& q4 = lanes.q4;
+  auto const& q5 = lanes.q5;
+  auto const& b1 = lanes.b1;
+  auto const& b2 = lanes.b2;
+  auto const& b3 = lanes.b3;
   // The guesses (quintic_guess, lane by lane).
   std::array<T, B> g;
   for (std::size_t k = 0; k < B; ++k) {
-    g[k] = quintic_map(clamp(d[k] / h[k], T(0), T(1)), h[k], u0[k], u1[k], du0[k], du1[k], ddu0[k],
-                       ddu1[k]);
+    g[k] = quintic_map(clamp(d[k] / h[k], T(0), T(1)), u0[k], u1[k], q1[k], q2[k], q3[k], q4[k],
+                       q5[k]);
   }
   // One Newton step (envelope_step): the squared speeds at the four
   // Gauss-Legendre nodes of [u0, g] and at g, their roots, the step. The
@@ -468,7 +610,7 @@ void envelope_parameters(EnvelopeInterval<T> const* const* e, SegmentCubic<L, T,
   for (std::size_t k = 0; k < n; ++k) {
     u[k] = v[k];
     if (!(moved[k] <= T(0))) {
-      u[k] = envelope_solve(*e[k], *c[k], d[k], u[k]);
+      u[k] = envelope_solve(*lanes.map[k], *lanes.cubic[k], d[k], u[k]);
     }
   }
 }
