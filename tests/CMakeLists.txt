@@ -135,29 +135,17 @@ int main() {
   endif()
 endif()
 
-# TimedPath::sample stages its blocks by transposing eight records in
-# AVX-512 registers where the file is built with AVX-512: the sampling tests
-# again with -mavx512f, on a machine that runs them.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(CMAKE_REQUIRED_FLAGS "-mavx512f")
-  check_cxx_source_runs(
-    "#include <immintrin.h>
-int main() {
-  __m512d a = _mm512_set1_pd(1.0);
-  a = _mm512_add_pd(a, a);
-  return _mm512_reduce_add_pd(a) == 16.0 ? 0 : 1;
-}"
-    CRSPLINE_HOST_RUNS_AVX512)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(CRSPLINE_HOST_RUNS_AVX512)
-    add_executable(crspline_avx512_timing_tests timing_test.cpp)
-    crspline_link_catch2(crspline_avx512_timing_tests)
-    target_link_libraries(crspline_avx512_timing_tests PRIVATE crspline::crspline)
-    target_compile_options(crspline_avx512_timing_tests PRIVATE -O2 -mavx512f)
-    crspline_target_warnings(crspline_avx512_timing_tests)
-    add_test(NAME avx512_timing_tests COMMAND crspline_avx512_timing_tests "[sample]" --order rand
-                                              --warn NoAssertions)
-  endif()
+# TimedPath::sample stages its blocks by transposing records in AVX
+# registers where the file is built with AVX: the sampling tests again with
+# -mavx2 -mfma (x86-64-v3), on a machine that runs them.
+if(CRSPLINE_HOST_RUNS_AVX2)
+  add_executable(crspline_avx2_timing_tests timing_test.cpp)
+  crspline_link_catch2(crspline_avx2_timing_tests)
+  target_link_libraries(crspline_avx2_timing_tests PRIVATE crspline::crspline)
+  target_compile_options(crspline_avx2_timing_tests PRIVATE -O2 -mavx2 -mfma)
+  crspline_target_warnings(crspline_avx2_timing_tests)
+  add_test(NAME avx2_timing_tests COMMAND crspline_avx2_timing_tests "[sample]" --order rand
+                                          --warn NoAssertions)
 endif()
 
 # Files built for different instruction sets share no crspline function: a

@@ -19,7 +19,7 @@
 #include "memory.hpp"
 #include "vec_math.hpp"
 
-#if CRSPLINE_DETAIL_AVX512
+#if CRSPLINE_DETAIL_AVX
 #  include <immintrin.h>
 #endif
 
@@ -418,18 +418,19 @@ struct EnvelopeLanes {
   // Copies the maps and coefficients of lanes [0, n) in, and makes the
   // lanes past n copies of the first. Staged value by value, a lane is
   // sixteen stores (the cost of staging grew with its stores, one by one:
-  // bench/README.md, "Time laws"); where eight lanes' records can be read
-  // as rows of eight values, they are transposed in registers and stored
-  // eight lanes at a time.
+  // bench/README.md, "Time laws"); where four lanes' records can be read as
+  // rows of four values, they are transposed in registers and stored four
+  // lanes at a time (in AVX-512 builds too: eight lanes at a time were 1-2%
+  // faster there, not worth a second path).
   void fill(std::size_t n) noexcept {
     for (std::size_t k = n; k < size; ++k) {
       set(k, *map[0], *cubic[0], d[0], h[0]);
     }
     std::size_t k = 0;
-#if CRSPLINE_DETAIL_AVX512
-    if constexpr (rows_of_eight) {
-      for (; k < size; k += 8) {
-        fill_eight(k);
+#if CRSPLINE_DETAIL_AVX
+    if constexpr (in_rows) {
+      for (; k < size; k += 4) {
+        fill_four(k);
       }
     }
 #endif
@@ -441,9 +442,9 @@ struct EnvelopeLanes {
  private:
   // Whether eight doubles from a map's start, and from a cubic's a[1], are
   // its values in order (a vec3 of doubles without padding).
-  static constexpr bool rows_of_eight = std::is_same_v<T, double> && L == 3 &&
-                                        sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
-                                        sizeof(EnvelopeMap<T>) == 8 * sizeof(T);
+  static constexpr bool in_rows = std::is_same_v<T, double> && L == 3 &&
+                                  sizeof(glm::vec<L, T, Q>) == 3 * sizeof(T) &&
+                                  sizeof(EnvelopeMap<T>) == 8 * sizeof(T);
 
   void fill_one(std::size_t k) noexcept {
     EnvelopeMap<T> const& m = *map[k];
@@ -463,59 +464,54 @@ struct EnvelopeLanes {
     }
   }
 
-#if CRSPLINE_DETAIL_AVX512
-  // Rows r[0..7] of eight doubles into columns, in place (the masked forms
-  // of the unpacks: GCC 12's unmasked ones start from an undefined vector
-  // that its own warnings call uninitialized).
-  static void transpose(__m512d (&r)[8]) noexcept {
-    __mmask8 const all = 0xFF;
-    __m512d t[8];
-    for (std::size_t i = 0; i < 8; i += 2) {
-      t[i] = _mm512_maskz_unpacklo_pd(all, r[i], r[i + 1]);
-      t[i + 1] = _mm512_maskz_unpackhi_pd(all, r[i], r[i + 1]);
-    }
-    __m512i const pairs_low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
-    __m512i const pairs_high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-    __m512d u[8];
-    for (std::size_t i = 0; i < 8; i += 4) {
-      u[i] = _mm512_permutex2var_pd(t[i], pairs_low, t[i + 2]);
-      u[i + 2] = _mm512_permutex2var_pd(t[i], pairs_high, t[i + 2]);
-      u[i + 1] = _mm512_permutex2var_pd(t[i + 1], pairs_low, t[i + 3]);
-      u[i + 3] = _mm512_permutex2var_pd(t[i + 1], pairs_high, t[i + 3]);
-    }
-    __m512i const halves_low = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
-    __m512i const halves_high = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
-    for (std::size_t i = 0; i < 4; ++i) {
-      r[i] = _mm512_permutex2var_pd(u[i], halves_low, u[i + 4]);
-      r[i + 4] = _mm512_permutex2var_pd(u[i], halves_high, u[i + 4]);
-    }
+#if CRSPLINE_DETAIL_AVX
+  // Rows r[0..3] of four doubles into columns, in place.
+  static void transpose(__m256d (&r)[4]) noexcept {
+    __m256d const t0 = _mm256_unpacklo_pd(r[0], r[1]);
+    __m256d const t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    __m256d const t2 = _mm256_unpacklo_pd(r[2], r[3]);
+    __m256d const t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
   }
 
-  // Lanes [k, k + 8): each map's first seven values, and each cubic's a[1],
-  // a[2] and a[3].xy, as rows, transposed; a[3].z one by one.
-  void fill_eight(std::size_t k) noexcept {
-    __m512d r[8];
-    for (std::size_t i = 0; i < 8; ++i) {
-      r[i] = _mm512_load_pd(&map[k + i]->u0);
+  // Lanes [k, k + 4): each map's values in two rows of four (u0 to q2, q3
+  // to the segment), and each cubic's a[1], a[2] and a[3].xy in two,
+  // transposed; a[3].z one by one.
+  void fill_four(std::size_t k) noexcept {
+    std::array<T*, 8> const maps{&u0[k], &u1[k], &q1[k], &q2[k], &q3[k], &q4[k], &q5[k], nullptr};
+    std::array<T*, 8> const cubics{&b1[0][k], &b1[1][k], &b1[2][k], &b2[0][k],
+                                   &b2[1][k], &b2[2][k], &b3[0][k], &b3[1][k]};
+    // Rows of four values, from a record's bytes (a vector load may read
+    // any object's bytes): the map's halves, and the cubic's from a[1] on.
+    auto const row = [](void const* record, std::size_t half) {
+      return reinterpret_cast<double const*>(static_cast<char const*>(record) +
+                                             half * 4 * sizeof(double));
+    };
+    for (std::size_t half = 0; half < 2; ++half) {
+      __m256d r[4];
+      for (std::size_t i = 0; i < 4; ++i) {
+        r[i] = _mm256_load_pd(row(map[k + i], half));
+      }
+      transpose(r);
+      for (std::size_t i = 0; i < 4; ++i) {
+        if (T* const to = maps[4 * half + i]) {
+          _mm256_storeu_pd(to, r[i]);
+        }
+      }
+      for (std::size_t i = 0; i < 4; ++i) {
+        r[i] = _mm256_loadu_pd(row(&cubic[k + i]->a[1], half));
+      }
+      transpose(r);
+      for (std::size_t i = 0; i < 4; ++i) {
+        std::size_t const at = 4 * half + i;  // a[1].x, ..., a[3].y
+        __m256d const scale = _mm256_set1_pd(at < 3 ? 1.0 : (at < 6 ? 2.0 : 3.0));
+        _mm256_storeu_pd(cubics[at], _mm256_mul_pd(scale, r[i]));
+      }
     }
-    transpose(r);
-    std::array<T*, 7> const maps{&u0[k], &u1[k], &q1[k], &q2[k], &q3[k], &q4[k], &q5[k]};
-    for (std::size_t i = 0; i < 7; ++i) {
-      _mm512_storeu_pd(maps[i], r[i]);
-    }
-    for (std::size_t i = 0; i < 8; ++i) {
-      r[i] = _mm512_loadu_pd(&cubic[k + i]->a[1].x);
-    }
-    transpose(r);
-    __m512d const two = _mm512_set1_pd(2.0);
-    __m512d const three = _mm512_set1_pd(3.0);
-    for (std::size_t a = 0; a < 3; ++a) {
-      _mm512_storeu_pd(&b1[a][k], r[a]);
-      _mm512_storeu_pd(&b2[a][k], _mm512_mul_pd(two, r[3 + a]));
-    }
-    _mm512_storeu_pd(&b3[0][k], _mm512_mul_pd(three, r[6]));
-    _mm512_storeu_pd(&b3[1][k], _mm512_mul_pd(three, r[7]));
-    for (std::size_t i = 0; i < 8; ++i) {
+    for (std::size_t i = 0; i < 4; ++i) {
       b3[2][k + i] = T(3) * cubic[k + i]->a[3].z;
     }
   }
