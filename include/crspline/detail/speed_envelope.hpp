@@ -38,9 +38,10 @@ struct EnvelopeInterval {
 // [u0, u1] of segment `segment`'s unit parameter, and q holds the
 // coefficients of x to x^5 of the quintic guess of u at the fraction x of
 // its length (u0 the constant), which one Newton step then makes exact
-// (quintic_coefficients). What a query reads, apart from the caps: eight
-// values aligned to their size (a 64-byte line in double), so that a lookup
-// reads one line (bench/README.md, "Time laws").
+// (quintic_coefficients). What a query reads of the interval, apart from
+// its ends (kept as the interval starts): eight values aligned to their size
+// (a 64-byte line in double), so that a lookup reads one line
+// (bench/README.md, "Time laws").
 template <scalar T>
 struct alignas(8 * sizeof(T)) EnvelopeMap {
   T u0, u1;
@@ -477,23 +478,26 @@ struct EnvelopeLanes {
     r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
   }
 
-  // Lanes [k, k + 4): each map's values in two rows of four (u0 to q2, q3
-  // to the segment), and each cubic's a[1], a[2] and a[3].xy in two,
-  // transposed; a[3].z one by one.
+  // Lanes [k, k + 4): each map's values in two rows of four (u0, u1, q[0],
+  // q[1]; q[2], q[3], q[4], the segment), and each cubic's a[1], a[2] and
+  // a[3].xy in two, transposed; a[3].z one by one.
   void fill_four(std::size_t k) noexcept {
     std::array<T*, 8> const maps{&u0[k], &u1[k], &q1[k], &q2[k], &q3[k], &q4[k], &q5[k], nullptr};
     std::array<T*, 8> const cubics{&b1[0][k], &b1[1][k], &b1[2][k], &b2[0][k],
                                    &b2[1][k], &b2[2][k], &b3[0][k], &b3[1][k]};
-    // Rows of four values, from a record's bytes (a vector load may read
-    // any object's bytes): the map's halves, and the cubic's from a[1] on.
-    auto const row = [](void const* record, std::size_t half) {
-      return reinterpret_cast<double const*>(static_cast<char const*>(record) +
-                                             half * 4 * sizeof(double));
+    // Where each record's two rows start: the map's at u0 and q[2], the
+    // cubic's at a[1].x and a[2].y; in_rows says that the values lie in a
+    // row. The segment's lane is read and not stored.
+    auto const map_row = [](EnvelopeMap<T> const& m, std::size_t half) {
+      return half == 0 ? &m.u0 : &m.q[2];
+    };
+    auto const cubic_row = [](SegmentCubic<L, T, Q> const& c, std::size_t half) {
+      return half == 0 ? &c.a[1][0] : &c.a[2][1];
     };
     for (std::size_t half = 0; half < 2; ++half) {
       __m256d r[4];
       for (std::size_t i = 0; i < 4; ++i) {
-        r[i] = _mm256_load_pd(row(map[k + i], half));
+        r[i] = _mm256_load_pd(map_row(*map[k + i], half));
       }
       transpose(r);
       for (std::size_t i = 0; i < 4; ++i) {
@@ -502,7 +506,7 @@ struct EnvelopeLanes {
         }
       }
       for (std::size_t i = 0; i < 4; ++i) {
-        r[i] = _mm256_loadu_pd(row(&cubic[k + i]->a[1], half));
+        r[i] = _mm256_loadu_pd(cubic_row(*cubic[k + i], half));
       }
       transpose(r);
       for (std::size_t i = 0; i < 4; ++i) {
@@ -542,18 +546,7 @@ void envelope_parameters(EnvelopeLanes<L, T, Q>& lanes, T* u, std::size_t n) noe
   constexpr T w1 = G::w1;
   lanes.fill(n);
   constexpr std::size_t dims = EnvelopeLanes<L, T, Q>::dims;
-  auto const& d = lanes.d;
-  auto const& h = lanes.h;
-  auto const& u0 = lanes.u0;
-  auto const& u1 = lanes.u1;
-  auto const& q1 = lanes.q1;
-  auto const& q2 = lanes.q2;
-  auto const& q3 = lanes.q3;
-  auto const& q4 = lanes.q4;
-  auto const& q5 = lanes.q5;
-  auto const& b1 = lanes.b1;
-  auto const& b2 = lanes.b2;
-  auto const& b3 = lanes.b3;
+  auto const& [map, cubic, d, h, u0, u1, q1, q2, q3, q4, q5, b1, b2, b3] = lanes;
   // The guesses (quintic_guess, lane by lane).
   std::array<T, B> g;
   for (std::size_t k = 0; k < B; ++k) {
@@ -606,7 +599,7 @@ void envelope_parameters(EnvelopeLanes<L, T, Q>& lanes, T* u, std::size_t n) noe
   for (std::size_t k = 0; k < n; ++k) {
     u[k] = v[k];
     if (!(moved[k] <= T(0))) {
-      u[k] = envelope_solve(*lanes.map[k], *lanes.cubic[k], d[k], u[k]);
+      u[k] = envelope_solve(*map[k], *cubic[k], d[k], u[k]);
     }
   }
 }
