@@ -569,6 +569,36 @@ void neighbour_read_floor(benchmark::State& state) {
 template <typename T>
 using Huge = std::vector<T, crspline::detail::LargeBlockAllocator<T>>;
 
+// The read floors' lookup, as KnotIndex's compact form: `buckets` equal
+// parts of the knots' domain, each entry the first segment reaching into
+// its part, held at most n - 4 (so that f + 3 stays inside the arrays).
+class FloorLookup {
+ public:
+  FloorLookup(Huge<float> const& knots, std::size_t n, std::size_t buckets)
+      : starts_(buckets + 1),
+        buckets_(buckets),
+        lo_(knots.front()),
+        scale_(float(buckets) / (knots[n - 1] - lo_)) {
+    for (std::size_t b = 0, j = 0; b <= buckets; ++b) {
+      while (j + 1 < n - 1 && (knots[j + 1] - lo_) * scale_ < float(b)) {
+        ++j;
+      }
+      starts_[b] = static_cast<std::uint32_t>(std::min(j, n - 4));
+    }
+  }
+  // The entry for x, and where it is held (to ask for it ahead).
+  [[nodiscard]] std::uint32_t operator()(float x) const { return *entry(x); }
+  [[nodiscard]] std::uint32_t const* entry(float x) const {
+    return &starts_[std::min(static_cast<std::size_t>((x - lo_) * scale_), buckets_ - 1)];
+  }
+
+ private:
+  Huge<std::uint32_t> starts_;
+  std::size_t buckets_;
+  float lo_;
+  float scale_;
+};
+
 // What a random position on a compact centripetal curve must read, and
 // nothing done with it but a sum of 16-byte words (the least work that reads
 // them: sums component by component were slower than evaluation of the
@@ -609,29 +639,16 @@ void centripetal_read_floor(benchmark::State& state) {
   for (std::size_t j = 0; j < n; ++j) {
     records[j] = {points[j], tangents[j], knots[j]};
   }
-  std::size_t const segments = n - 1;
-  float const lo = knots.front();
-  float const scale = float(segments) / (knots.back() - lo);
-  Huge<std::uint32_t> starts(segments + 1);
-  for (std::size_t b = 0, j = 0; b <= segments; ++b) {
-    while (j + 1 < segments && (knots[j + 1] - lo) * scale < float(b)) {
-      ++j;
-    }
-    // f + 3 stays inside the arrays.
-    starts[b] = static_cast<std::uint32_t>(std::min(j, n - 4));
-  }
-  auto const bucket = [&](float x) {
-    return std::min(static_cast<std::size_t>((x - lo) * scale), segments - 1);
-  };
-  auto const xs = random_parameters<float>(lo, knots.back(), false);
+  FloorLookup const lookup(knots, n, n - 1);
+  auto const xs = random_parameters<float>(knots.front(), knots.back(), false);
   std::vector<V> out(kSamples + 1);  // the last 16-byte store's slack
   for (auto _ : state) {
     for (std::size_t i = 0; i < kSamples; ++i) {
       if (BucketAhead > 0 && i + BucketAhead < kSamples) {
-        __builtin_prefetch(&starts[bucket(xs[i + BucketAhead])]);
+        __builtin_prefetch(lookup.entry(xs[i + BucketAhead]));
       }
       if (SegmentAhead > 0 && i + SegmentAhead < kSamples) {
-        std::size_t const f = starts[bucket(xs[i + SegmentAhead])];
+        std::size_t const f = lookup(xs[i + SegmentAhead]);
         if constexpr (PointsAndKnots) {
           std::size_t const g = f > 0 ? f - 1 : 0;
           __builtin_prefetch(&knots[g]);
@@ -648,7 +665,7 @@ void centripetal_read_floor(benchmark::State& state) {
           __builtin_prefetch(reinterpret_cast<char const*>(&tangents[f] + 3) - 1);
         }
       }
-      std::size_t const f = starts[bucket(xs[i])];
+      std::size_t const f = lookup(xs[i]);
       W sum;
       if constexpr (PointsAndKnots) {
         std::size_t const g = f > 0 ? f - 1 : 0;
@@ -693,20 +710,7 @@ void coarse_read_floor(benchmark::State& state) {
   std::fill(knots.begin() + std::ptrdiff_t(n), knots.end(), curve.knots().back());
   Huge<V> const points(curve.points().begin(), curve.points().end());
   Huge<V> const tangents(curve.tangents().begin(), curve.tangents().end());
-  std::size_t const segments = n - 1;
-  std::size_t const buckets = (segments + Per - 1) / Per;
-  float const lo = knots.front();
-  float const scale = float(buckets) / (knots[n - 1] - lo);
-  Huge<std::uint32_t> starts(buckets + 1);
-  for (std::size_t b = 0, j = 0; b <= buckets; ++b) {
-    while (j + 1 < segments && (knots[j + 1] - lo) * scale < float(b)) {
-      ++j;
-    }
-    starts[b] = static_cast<std::uint32_t>(std::min(j, n - 4));
-  }
-  auto const bucket = [&](float x) {
-    return std::min(static_cast<std::size_t>((x - lo) * scale), buckets - 1);
-  };
+  FloorLookup const lookup(knots, n, (n - 1 + Per - 1) / Per);
   auto const search = [&](std::size_t f, float x) {
     std::uint32_t c = 0;
     for (std::size_t k = 1; k <= Per + 4; ++k) {
@@ -714,20 +718,20 @@ void coarse_read_floor(benchmark::State& state) {
     }
     return static_cast<std::uint32_t>(std::min(f + c, n - 3));
   };
-  auto const xs = random_parameters<float>(lo, knots[n - 1], false);
+  auto const xs = random_parameters<float>(knots.front(), knots[n - 1], false);
   std::vector<V> out(kSamples + 1);         // the last 16-byte store's slack
   std::array<std::uint32_t, 256> firsts{};  // rings: each parameter's entry, then its segment
   std::array<std::uint32_t, 256> found{};
   for (auto _ : state) {
     for (std::size_t i = 0; i < std::min(BucketAhead, kSamples); ++i) {
-      firsts[i & 255] = starts[bucket(xs[i])];
+      firsts[i & 255] = lookup(xs[i]);
     }
     for (std::size_t i = 0; i < std::min(SegmentAhead, kSamples); ++i) {
       found[i & 255] = search(firsts[i & 255], xs[i]);
     }
     for (std::size_t i = 0; i < kSamples; ++i) {
       if (i + BucketAhead < kSamples) {
-        std::uint32_t const f = starts[bucket(xs[i + BucketAhead])];
+        std::uint32_t const f = lookup(xs[i + BucketAhead]);
         firsts[(i + BucketAhead) & 255] = f;
         __builtin_prefetch(&knots[f]);
         __builtin_prefetch(&knots[f + Per + 4]);
