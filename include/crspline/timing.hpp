@@ -340,7 +340,7 @@ class TimedPath {
   // before s: a few steps forward, the index beyond them.
   [[nodiscard]] std::size_t interval_after(std::size_t k, T s) const noexcept {
     for (int step = 0; step < 4; ++step) {
-      if (k + 1 >= grid_.size() || s < interval_starts_[k + 1]) {
+      if (k + 1 >= maps_.size() || s < interval_starts_[k + 1]) {
         return k;
       }
       ++k;
@@ -523,6 +523,9 @@ class TimedPath {
     }
     pieces_ = std::move(pieces);
     index();
+    // The caps only make the profile: a query reads the maps and the
+    // interval starts.
+    detail::LargeBuffer<Interval>().swap(grid_);
     return std::nullopt;
   }
 
@@ -741,7 +744,7 @@ class TimedPath {
 
   measured_type measured_;
   detail::LargeBuffer<Cubic> cubics_;
-  detail::LargeBuffer<Interval> grid_;
+  detail::LargeBuffer<Interval> grid_;  // while the profile is made; empty after
   detail::LargeBuffer<Map> maps_;
   detail::LargeBuffer<Piece> pieces_;
   // The keys the lookups and walks compare, apart from the records, so that
