@@ -321,8 +321,8 @@ class TimedPath {
     for (std::size_t k = 0; k < f.n; ++k) {
       std::size_t const i = f.interval[k];
       Map const& m = maps_[i];
-      lanes.set(k, m, cubics_[m.segment], f.s[k] - interval_starts_[i],
-                interval_starts_[i + 1] - interval_starts_[i]);
+      auto const [into, span] = within_interval(i, f.s[k]);
+      lanes.set(k, m, cubics_[m.segment], into, span);
     }
     detail::envelope_parameters(lanes, u.data(), f.n);
     for (std::size_t k = 0; k < f.n; ++k) {
@@ -330,6 +330,14 @@ class TimedPath {
     }
   }
 
+  // Distance s from the start of interval i, and the interval's length.
+  struct Within {
+    T into;
+    T span;
+  };
+  [[nodiscard]] Within within_interval(std::size_t i, T s) const noexcept {
+    return {s - interval_starts_[i], interval_starts_[i + 1] - interval_starts_[i]};
+  }
   [[nodiscard]] auto interval_start() const noexcept {
     return [this](std::size_t i) { return interval_starts_[i]; };
   }
@@ -374,8 +382,8 @@ class TimedPath {
     Map const& m = maps_[i];
     std::size_t const j = m.segment;
     Cubic const& c = cubics_[j];
-    T const u = detail::envelope_parameter(m, c, s - interval_starts_[i],
-                                           interval_starts_[i + 1] - interval_starts_[i]);
+    auto const [into, span] = within_interval(i, s);
+    T const u = detail::envelope_parameter(m, c, into, span);
     std::span<T const> const knots = measured_.knots();
     T const k0 = knots[j];
     T const k1 = knots[j + 1];
